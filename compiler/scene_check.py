@@ -35,7 +35,8 @@ def check_scene(check: "DomainCheck") -> None:
     if scene is None:
         return
     spacing = _spacing(scene)
-    rules = [rule for etiquette in check.etiquette for rule in etiquette.rules]
+    known = check.relations()  # a rule with an unknown relation is reported by the domain check
+    rules = [rule for etiquette in check.etiquette for rule in etiquette.rules if rule.relation.name in known]
     for rule in rules:
         _rule_fits(check, rule, spacing)
     _schema(check, scene, rules, spacing)
@@ -143,8 +144,8 @@ def _start_slots(check: "DomainCheck") -> None:
         for other, other_xy, other_radius in placed.get(on.name, []):
             gap, need = math.dist(xy, other_xy), radius + other_radius
             if gap < need:
-                check.report.error(span, f"the {obj.name.text} starts on top of the {other.name.text}: their centres "
-                                         f"are {_cm(gap)} apart, {_cm(need)} needed")
+                check.report.error(span, f"the {obj.name.text}'s start slot overlaps the {other.name.text}'s: their "
+                                         f"centres are {_cm(gap)} apart, {_cm(need)} needed")
         placed.setdefault(on.name, []).append((obj, xy, radius))
         top = _top(check, on.name)
         if top is not None and top.overhang(xy, radius) > 1e-9:
@@ -158,7 +159,8 @@ def _rule_fits(check: "DomainCheck", rule, spacing: dict[str, float]) -> None:
     relation = _canonical(rule.relation)
     obj, anchor = check.objects.get(rule.obj.name), check.objects.get(rule.anchor.name)
     if relation in SPACED and relation not in spacing:
-        check.report.error(rule.relation.span, f"the scene gives no spacing for {relation.lower()}")
+        alias = f" ({rule.relation.text} means {relation.lower()})" if relation != rule.relation.name else ""
+        check.report.error(rule.relation.span, f"the scene gives no spacing for {relation.lower()}{alias}")
         return
     if obj is None or anchor is None:
         return
