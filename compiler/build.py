@@ -16,6 +16,7 @@ import compiler
 import dsl
 from compiler import codegen
 from compiler.check import Report
+from compiler.extend import library_files
 from compiler.lower import check_and_lower
 from compiler.version import COMPILER_VERSION
 from dsl.errors import Diagnostic, DiagnosticError
@@ -67,9 +68,10 @@ def _language_digest() -> str:
 
 
 def source_hash(files: list[Path]) -> str:
+    """Covers the library models too: a domain that extends one is stale when it changes."""
     digest = hashlib.sha256(COMPILER_VERSION.encode())
     digest.update(_language_digest().encode())
-    for path in files:
+    for path in files + library_files():
         digest.update(str(path).encode() + b"\0" + path.read_bytes() + b"\0")
     return digest.hexdigest()
 
@@ -87,13 +89,19 @@ def compile_sources(files: list[Path]) -> Compiled:
             continue
         report.diagnostics.extend(diagnostics)
         parsed.append(model_file)
-    tables = check_and_lower(parsed, report) if parsed and len(parsed) == len(files) else None
+    tables = check_and_lower(parsed, report, model_name(files)) if parsed and len(parsed) == len(files) else None
     if report.errors or tables is None:
         raise DiagnosticError(report.diagnostics, texts)
     tables["SOURCE_HASH"] = source_hash(files)
     tables["COMPILER_VERSION"] = COMPILER_VERSION
     text = codegen.render(tables)
     return Compiled(tables, text, [d for d in report.diagnostics if not d.is_error])
+
+
+def model_name(files: list[Path]) -> str:
+    """The name of the model a domain without one runs: its directory's (or file's) name."""
+    stem = files[0].parent.name if len(files) > 1 else files[0].stem
+    return "".join(c if c.isalnum() else "-" for c in stem).strip("-").lower() or "domain"
 
 
 def cache_dir() -> Path:

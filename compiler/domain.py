@@ -9,16 +9,21 @@ from dsl import nodes as n
 from dsl.errors import Span
 from dsl.sexpr import Number, String, Symbol
 from compiler.check import Report
+from compiler.contract import check_contract
+from compiler.scene_check import check_scene
 from compiler.tables import Sources
 from compiler.values import encode
 
 # The paper's chunk-types, declared for a domain's model when it does not declare them itself.
+# Each carries a slot or two beyond the paper's: a position's phrase, whether an evaluation
+# is negotiable, what the robot says when a rule's anchor is not there yet, whether a place
+# is the setting surface, and the chain a link belongs to (chains are started by name).
 PAPER_TYPES: dict[str, tuple[str, ...]] = {
-    "WORD": ("SYNTAX", "SENSE", "POS", "ACT"),
-    "INNER-EVAL": ("VERB", "OBJ1", "OBJ2", "RISK", "BENEFIT", "SYMB"),
-    "INNER-ETIQUETTE-QUESTION": ("POS", "OBJ1", "OBJ2", "SYMB"),
-    "INNER-WHERE": ("OBJ", "PLACE"),
-    "TURNS-LINK": ("INNER-TURN-1", "INNER-TURN-2", "KIND", "CUE"),
+    "WORD": ("SYNTAX", "SENSE", "POS", "ACT", "PHRASE"),
+    "INNER-EVAL": ("VERB", "OBJ1", "OBJ2", "RISK", "BENEFIT", "SYMB", "NEGOTIABLE"),
+    "INNER-ETIQUETTE-QUESTION": ("POS", "OBJ1", "OBJ2", "SYMB", "ABSENT"),
+    "INNER-WHERE": ("OBJ", "PLACE", "ON-SETTING"),
+    "TURNS-LINK": ("INNER-TURN-1", "INNER-TURN-2", "KIND", "CUE", "CHAIN"),
 }
 
 # Generic spatial relations and how a sentence names them.
@@ -47,8 +52,18 @@ def _declared(items: list, key, report: Report, what: str) -> dict[str, Any]:
     return seen
 
 
+def phrase(relation: str) -> str:
+    return RELATION_PHRASES.get(relation, relation.lower())
+
+
 def _sentence(obj: str, relation: str, anchor: str) -> str:
-    return f"The {obj.lower()} has to stay {RELATION_PHRASES.get(relation, relation.lower())} the {anchor.lower()}"
+    return f"The {obj.lower()} has to stay {phrase(relation)} the {anchor.lower()}"
+
+
+def _absent_sentence(obj: str, relation: str, anchor: str) -> str:
+    """What the robot says when a rule's anchor is not on the table: the schema still gives the place."""
+    return (f"The {anchor.lower()} is not there yet: I will put the {obj.lower()} {phrase(relation)} "
+            f"the place of the {anchor.lower()}")
 
 
 class DomainCheck:
@@ -95,10 +110,12 @@ class DomainCheck:
         self._tags()
         _declared(self.words, lambda w: w.word, self.report, "word in the vocabulary:")
         self._scene()
+        check_scene(self)
         self._etiquette()
         self._evaluations()
         self._chains()
         self._protocol()
+        check_contract(self)
 
     def _tags(self) -> None:
         names = {p.name.name for p in self.productions}
@@ -180,16 +197,40 @@ class DomainCheck:
 
     # ---- chains ----------------------------------------------------------------------------
 
+    def after(self, chain: n.Chain) -> str | None:
+        """The turn a chain follows: its :after turn, or the last turn of its :after chain."""
+        if isinstance(chain.after, Symbol):
+            named = self.chains.get(chain.after.name)
+            return named.turns[-1].text.value if named is not None else None
+        return chain.after.value if chain.after is not None else None
+
     def links(self) -> list[tuple[str, str, str, str | None, n.Chain, Span]]:
-        """(from, to, kind of `to`, cue, chain, span) for every link the chains make."""
+        """(from, to, kind of `to`, cue, chain, span) for every link the chains make, and the
+        link from each evaluation's sentence to the chain it names."""
         out = []
         for chain in self.chains.values():
-            previous = chain.after.value if chain.after is not None else None
+            previous = self.after(chain)
             cue = chain.on.name if chain.on is not None else None
             for turn in chain.turns:
                 if previous is not None:
                     out.append((previous, turn.text.value, turn.kind, cue, chain, turn.span))
                 previous, cue = turn.text.value, None
+        for ev in self.evaluations:
+            chain = self.chains.get(ev.chain.name) if ev.chain is not None else None
+            if chain is not None:
+                first = chain.turns[0]
+                out.append((ev.say.value, first.text.value, first.kind, None, chain, ev.chain.span))
+        return out
+
+    def started(self) -> dict[str, Span]:
+        """Chains that productions start by name (+retrieval> isa turns-link chain NAME)."""
+        out: dict[str, Span] = {}
+        for production in self.productions:
+            for action in production.rhs:
+                if isinstance(action, n.Request) and action.isa is not None and action.isa.name == "TURNS-LINK":
+                    for test in action.tests:
+                        if test.slot.name == "CHAIN" and isinstance(test.value, Symbol) and not test.value.is_variable:
+                            out.setdefault(test.value.name, test.value.span)
         return out
 
     def spoken(self) -> set[str]:
@@ -208,15 +249,34 @@ class DomainCheck:
         turns = {t.text.value for c in self.chains.values() for t in c.turns}
         targets = {to for _, to, *_ in links}
         spoken = self.spoken()
+        started = self.started()
+        for name, span in started.items():
+            if name not in self.chains:
+                self.report.error(span, f"a production starts chain {name.lower()}, which no chain defines")
+        for ev in self.evaluations:
+            if ev.chain is not None and ev.chain.name not in self.chains:
+                self.report.error(ev.chain.span, f"evaluation names chain {ev.chain.text}, which no chain defines")
         for chain in self.chains.values():
-            if chain.after is not None and chain.after.value not in turns:
-                self.report.error(chain.after.span, f"chain {chain.name.text} follows {chain.after.value!r}, "
-                                                    f"which no chain says")
+            self._follows(chain, turns)
             first = chain.turns[0].text.value
-            if chain.after is None and not chain.entry and first not in targets and first not in spoken:
+            if chain.after is None and not chain.entry and chain.name.name not in started \
+                    and first not in targets and first not in spoken:
                 self.report.error(chain.turns[0].span, f"no chain reaches the turn {first!r}: nothing says it; "
-                                                       f"start the chain with :entry t or :after a turn")
+                                                       f"start the chain with :entry t or :after a turn, or name "
+                                                       f"it in an evaluation's :chain")
         self._cycles(links)
+
+    def _follows(self, chain: n.Chain, turns: set[str]) -> None:
+        after = chain.after
+        if isinstance(after, Symbol):
+            named = self.chains.get(after.name)
+            if named is None:
+                self.report.error(after.span, f"chain {chain.name.text} follows chain {after.text}, which is not defined")
+            elif named.turns[-1].kind != "ask":
+                self.report.error(after.span, f"chain {chain.name.text} follows chain {after.text}, which ends "
+                                              f"without a question (ask \"...\"): no answer ever comes")
+        elif after is not None and after.value not in turns:
+            self.report.error(after.span, f"chain {chain.name.text} follows {after.value!r}, which no chain says")
 
     def _cycles(self, links) -> None:
         graph: dict[str, list[str]] = defaultdict(list)
@@ -310,6 +370,11 @@ def _value(datum) -> Any:
     return encode(datum)
 
 
+def _at(span: Span) -> str:
+    """A DSL position for messages the runtime prints about this item (file:line:col)."""
+    return f"{span.file}:{span.line}:{span.column}"
+
+
 def _chunk(name: str, type_: str, slots: dict[str, Any], span: Span, sources: Sources) -> dict:
     return {"name": name, "type": type_, "slots": tuple(slots.items()), "loc": sources.loc(span)}
 
@@ -320,26 +385,34 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
     for word in check.words:
         chunks.append(_chunk(f"WORD-{word.word.name}", "WORD", {
             "SYNTAX": ("str", word.word.text.lower()), "SENSE": word.sense.name, "POS": word.pos.upper(),
-            "ACT": word.act.name if word.act else None}, word.span, sources))
+            "ACT": word.act.name if word.act else None,
+            "PHRASE": ("str", phrase(word.sense.name)) if word.pos == "position" else None}, word.span, sources))
     for etiquette in check.etiquette:
         for rule in etiquette.rules:
-            chunks.append(_chunk(f"ETIQUETTE-{rule.obj.name}", "INNER-ETIQUETTE-QUESTION", {
-                "POS": rule.relation.name, "OBJ1": rule.obj.name, "OBJ2": rule.anchor.name,
-                "SYMB": ("str", _sentence(rule.obj.name, rule.relation.name, rule.anchor.name))}, rule.span, sources))
+            obj, relation, anchor = rule.obj.name, rule.relation.name, rule.anchor.name
+            chunks.append(_chunk(f"ETIQUETTE-{obj}", "INNER-ETIQUETTE-QUESTION", {
+                "POS": relation, "OBJ1": obj, "OBJ2": anchor, "SYMB": ("str", _sentence(obj, relation, anchor)),
+                "ABSENT": ("str", _absent_sentence(obj, relation, anchor))}, rule.span, sources))
     for i, ev in enumerate(check.evaluations):
         chunks.append(_chunk(f"EVAL-{i}", "INNER-EVAL", {
             "VERB": ev.verb.name, "OBJ1": ev.obj1.name, "OBJ2": ev.obj2.name if ev.obj2 else None,
-            "RISK": encode(ev.risk), "BENEFIT": encode(ev.benefit), "SYMB": ("str", ev.say.value)}, ev.span, sources))
+            "RISK": encode(ev.risk), "BENEFIT": encode(ev.benefit), "SYMB": ("str", ev.say.value),
+            "NEGOTIABLE": True if ev.negotiable else None}, ev.span, sources))
+    for name, chain in check.chains.items():
+        first = chain.turns[0]
+        chunks.append(_chunk(f"START-{name}", "TURNS-LINK", {
+            "INNER-TURN-2": ("str", first.text.value), "KIND": first.kind.upper(), "CHAIN": name}, first.span, sources))
     for i, (src, dst, kind, cue, chain, span) in enumerate(check.links()):
         chunks.append(_chunk(f"LINK-{i}", "TURNS-LINK", {
-            "INNER-TURN-1": ("str", src), "INNER-TURN-2": ("str", dst), "KIND": kind.upper(), "CUE": cue},
-            span, sources))
+            "INNER-TURN-1": ("str", src), "INNER-TURN-2": ("str", dst), "KIND": kind.upper(), "CUE": cue,
+            "CHAIN": chain.name.name}, span, sources))
     has_domain = any((check.objects, check.surfaces, check.words, check.etiquette, check.evaluations,
                       check.chains, check.contexts, check.trials))
     if not has_domain:
         return chunks, None
     anchor = next((e.anchor.name for e in check.etiquette if e.anchor is not None), None)
-    props = lambda node: {k: _value(v) for k, v in node.props.items()} | {"loc": sources.loc(node.span)}
+    props = lambda node: {k: _value(v) for k, v in node.props.items()} | {"loc": sources.loc(node.span),
+                                                                           "source": _at(node.span)}
     scene = None
     if check.scenes:
         first = check.scenes[0]
@@ -356,8 +429,10 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
                        for w in check.words},
         "stop_words": tuple(sorted({w.name for w in check.stop_words})),
         "etiquette": {"anchor": anchor, "rules": tuple((r.obj.name, r.relation.name, r.anchor.name)
-                                                       for e in check.etiquette for r in e.rules)},
-        "contexts": {name: {"state": c.state.name, "table": tuple(o.name for o in c.table), "loc": sources.loc(c.span)}
+                                                       for e in check.etiquette for r in e.rules),
+                      "sources": {r.obj.name: _at(r.span) for e in check.etiquette for r in e.rules}},
+        "contexts": {name: {"state": c.state.name, "table": tuple(o.name for o in c.table), "loc": sources.loc(c.span),
+                            "source": _at(c.span)}
                      for name, c in check.contexts.items()},
         "trials": tuple({"id": t.id.value, "context": t.context.name if t.context else None,
                          "say": t.say.value if t.say else None, "replies": tuple(r.value for r in t.replies),
@@ -369,7 +444,7 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
                              for ev in check.evaluations),
         "tags": {t: tuple(sorted({p.name for tag in check.tags if tag.tag.name == t for p in tag.productions}))
                  for t in ("INNER-SPEECH", "CONFLICT", "DECISION")},
-        "chains": {name: {"entry": c.entry, "after": c.after.value if c.after else None,
+        "chains": {name: {"entry": c.entry, "after": check.after(c),
                           "on": c.on.name if c.on else None,
                           "turns": tuple((t.kind.upper(), t.text.value) for t in c.turns), "loc": sources.loc(c.span)}
                    for name, c in check.chains.items()},

@@ -8,6 +8,7 @@ from __future__ import annotations
 from typing import Any
 
 from dsl import nodes as n
+from compiler import extend
 from compiler.check import Report, check_files
 from compiler.domain import PAPER_TYPES, DomainCheck, lower_domain
 from compiler.tables import Sources, model_tables
@@ -33,9 +34,11 @@ def lower_files(files: list[n.ModelFile], check: DomainCheck) -> dict[str, Any]:
     return tables
 
 
-def check_and_lower(files: list[n.ModelFile], report: Report) -> dict[str, Any] | None:
-    """Run every check across the files (even past shape errors); lower them when none failed."""
+def check_and_lower(files: list[n.ModelFile], report: Report, name: str = "domain") -> dict[str, Any] | None:
+    """Run every check across the files (even past shape errors); lower them when none failed.
+    `name` names the model of a domain that has none (it runs on the library's)."""
     shaped = bool(report.errors)
+    files = extend.resolve(files, report, name)
     domain = DomainCheck(files, report)
     check_files(files, report, PAPER_TYPES if domain.present() else None)
     domain.run()

@@ -76,12 +76,13 @@ def _evaluation(found: dict[str, Any], span: Span) -> n.Node:
     negotiable = keys.get("negotiable", (None, None))[1]
     return n.Evaluation(span, found["verb"], found["obj1"], keys.get("with", (None, None))[1],
                         keys["risk"][1], keys["benefit"][1], keys["say"][1],
-                        negotiable is not None and negotiable.name == "T")
+                        negotiable is not None and negotiable.name == "T", keys.get("chain", (None, None))[1])
 
 
 _TURN = Alt((STRING, ListOf(Seq((("kind", Sym("say or ask", names=("SAY", "ASK"))), ("text", STRING))),
                              "(say \"...\") or (ask \"...\")")), "a turn: \"text\", (say \"text\") or (ask \"text\")")
-_CHAIN_KEYS = {"entry": Sym("t or nil", names=("T", "NIL")), "after": STRING, "on": NAME}
+_CHAIN_KEYS = {"entry": Sym("t or nil", names=("T", "NIL")),
+               "after": Alt((STRING, NAME), "a turn (\"...\") or a chain's name"), "on": NAME}
 
 
 def _chain(found: dict[str, Any], span: Span) -> n.Node:
@@ -163,12 +164,12 @@ TOPLEVEL_FORMS.update({
                       "(etiquette [:anchor OBJECT] (object relation anchor) ...)"),
     "EVALUATION": Form(Seq((("verb", NAME), ("obj1", NAME),
                             ("keys", Keywords({":with": NAME, ":risk": NUMBER, ":benefit": NUMBER, ":say": STRING,
-                                               ":negotiable": Sym("t or nil", names=("T", "NIL"))},
+                                               ":negotiable": Sym("t or nil", names=("T", "NIL")), ":chain": NAME},
                                               required=(":risk", ":benefit", ":say"))))),
                        lambda f, s: _evaluation({**f, "keys": _unkey(f["keys"])}, s),
-                       "(evaluation VERB OBJECT [:with OBJECT] :risk r :benefit b :say \"...\" [:negotiable t])"),
+                       "(evaluation VERB OBJECT [:with OBJECT] :risk r :benefit b :say \"...\" [:chain NAME] [:negotiable t])"),
     "CHAIN": Form(Seq((("name", NAME), ("opts", _Options(_CHAIN_KEYS)), ("turns", Many(_TURN)))), _chain,
-                  "(chain NAME [:entry t] [:after \"turn\" :on CUE] \"turn\" (say \"turn\") (ask \"turn\") ...)"),
+                  "(chain NAME [:entry t] [:after \"turn\"|CHAIN :on CUE] \"turn\" (say \"turn\") (ask \"turn\") ...)"),
     "TAG": Form(Seq((("tag", Sym("inner-speech, conflict or decision", names=TAGS)), ("productions", Many(NAME, least=1)))),
                 lambda f, s: n.Tag(s, f["tag"], f["productions"]),
                 "(tag inner-speech|conflict|decision production ...)"),

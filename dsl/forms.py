@@ -373,14 +373,31 @@ def _define_model(lst: SList, errors: list[Diagnostic]) -> n.Node | None:
         errors.append(Diagnostic(where, "expected a model name after define-model"))
         return None
     items = []
-    for item in lst.items[2:]:
+    extends, rest = _extends(lst.items[2:], errors)
+    for item in rest:
         if not isinstance(item, SList):
             errors.append(Diagnostic(item.span, f"expected a model command in define-model, found {describe(item)}"))
             continue
         node = _model_item(item, errors)
         if node is not None:
             items.append(node)
-    return n.Model(lst.span, lst.items[1], items)
+    return n.Model(lst.span, lst.items[1], items, extends)
+
+
+EXTENDS = Seq((("key", Sym(":extends", names=(":EXTENDS",))), ("library", NAME)))
+
+
+def _extends(items: tuple[Datum, ...], errors: list[Diagnostic]) -> tuple[Symbol | None, tuple[Datum, ...]]:
+    """`(:extends NAME)` as a model's first item: the library model it builds on."""
+    first = items[0] if items else None
+    if not (isinstance(first, SList) and first.head() is not None and first.head().startswith(":")):
+        return None, items
+    try:
+        found = match_all(EXTENDS, first.items, list_end(first))
+    except ShapeError as error:
+        errors.append(Diagnostic(error.span, f"{error.message}; a model extends a library as (:extends NAME)"))
+        return None, items[1:]
+    return found["library"], items[1:]
 
 
 # Top-level forms other modules add (domain and protocol forms), by head symbol.

@@ -190,6 +190,7 @@ class Production(Node):
 class Model(Node):
     name: Symbol
     items: list[Node]
+    extends: Symbol | None = None  # a library model this one builds on: (:extends NAME)
 
 
 @dataclass
@@ -282,6 +283,7 @@ class Evaluation(Node):
     benefit: Datum
     say: String
     negotiable: bool = False  # the partner's consent makes the action acceptable
+    chain: Symbol | None = None  # the chain that goes on from the sentence said
 
 
 @dataclass
@@ -294,7 +296,7 @@ class Turn(Node):
 class Chain(Node):
     name: Symbol
     entry: bool
-    after: String | None
+    after: String | Symbol | None  # a turn, or a chain (its last turn, a question)
     on: Symbol | None
     turns: list[Turn]
 

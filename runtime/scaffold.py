@@ -1,7 +1,7 @@
 """`innerspeech new NAME [--dir DIR]`: a minimal domain that checks clean and runs at once.
 
-The domain's DSL files are templates shipped with the package (runtime/scaffold/); the only
-substitution is the model's name, so what an author gets is exactly what the templates say.
+The domain is data files only, copied from the package (runtime/scaffold/): it runs on the
+shared inner-speech model, whose name for it is the directory's.
 """
 from __future__ import annotations
 
@@ -11,7 +11,6 @@ import sys
 from importlib import resources
 from pathlib import Path
 
-_PLACEHOLDER = "{{name}}"
 # A model name is an ACT-R symbol; a directory name is also what the author types later.
 _NAME = re.compile(r"[A-Za-z][A-Za-z0-9_-]*")
 
@@ -23,13 +22,12 @@ def scaffold(name: str, target: Path) -> list[Path]:
     if target.exists():
         raise FileExistsError(f"{target} already exists: choose another name or --dir, nothing was overwritten")
     target.mkdir(parents=True)
-    model_name = name.replace("_", "-").lower()
     written = []
     for template in sorted(resources.files("runtime").joinpath("scaffold").iterdir(), key=lambda t: t.name):
-        if not template.name.endswith((".actr", ".lisp")):
+        if not template.name.endswith(".actr"):
             continue
         path = target / template.name
-        path.write_text(template.read_text(encoding="utf-8").replace(_PLACEHOLDER, model_name), encoding="utf-8")
+        path.write_text(template.read_text(encoding="utf-8"), encoding="utf-8")
         written.append(path)
     return written
 

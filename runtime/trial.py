@@ -115,12 +115,14 @@ def block_tables(tables: dict[str, Any], inner_speech: bool) -> dict[str, Any]:
 
 def context_facts(domain: dict[str, Any], context: dict[str, Any]) -> tuple[dict, ...]:
     """inner-where chunks: each object on the setting surface if the context has it there,
-    else where it starts."""
+    else where it starts; ON-SETTING says which, so that a model need not know the places' names."""
     setting = domain["scene"]["setting"]
     facts = []
     for obj, info in domain["objects"].items():
-        place = setting if obj in context["table"] else info["on"]
-        facts.append({"name": f"WHERE-{obj}", "type": "INNER-WHERE", "slots": (("OBJ", obj), ("PLACE", place)),
+        on_setting = obj in context["table"]
+        place = setting if on_setting else info["on"]
+        facts.append({"name": f"WHERE-{obj}", "type": "INNER-WHERE",
+                      "slots": (("OBJ", obj), ("PLACE", place), ("ON-SETTING", True if on_setting else None)),
                       "loc": context["loc"]})
     return tuple(facts)
 

@@ -1,20 +1,34 @@
-;; The inner-speech model of {{name}}: a trimmed copy of the table-setting model.
+;; The inner-speech model (Pipitone & Chella 2021), in ACT-R: one model for every domain.
 ;;
 ;; The partner's words arrive as external sounds; the robot encodes verb, object, position
 ;; and anchor, says to itself what it has to do, and from then on every turn it says is heard
-;; again (the phonological loop) and cues the retrieval of the next turn (turns-link chunks,
-;; dialogue.actr). Between chains it consults declarative memory (evaluations, where the
-;; objects are, the placement rules) and the body (which arm can do it), each step spoken
-;; first. Productions tagged inner-speech are switched off without inner speech; then the
-;; routines (utility below the inner-speech productions) run the default, right-arm routine.
+;; again (the phonological loop) and cues the retrieval of the next turn (turns-link chunks).
+;; Steps between chains consult declarative memory (evaluations, where the objects are, the
+;; placement rules) and the body (which arm can do it), each step spoken first.
+;;
+;; The contract with a domain (docs/authoring.md, "The model contract"):
+;; * a domain folder with no (define-model ...) runs this model; one with
+;;   (define-model NAME (:extends inner-speech) ...) runs it too, a production of the same
+;;   name replacing this one in place, new productions added;
+;; * conflicts start the chains below by their names (+retrieval> isa turns-link chain NAME
+;;   inner-turn-1 nil); a domain's chain of the same name replaces the default one here;
+;; * where an object is comes from inner-where chunks the runtime writes for each trial:
+;;   on-setting t for what stands on the scene's setting surface, nil for what waits
+;;   elsewhere; no place is named here;
+;; * an evaluation (inner-eval) refuses when its risk exceeds its benefit; if it is
+;;   negotiable and the partner, asked by its chain, answers yes, the robot is persuaded.
+;;
+;; Productions tagged inner-speech are switched off without inner speech; then the routines
+;; (utility below the inner-speech productions) parse the command and run the default,
+;; right-arm routine, reporting failures as log lines. Productions that could match together
+;; are kept apart by their conditions: ACT-R gives an equal-utility tie to the last one.
 
 (clear-all)
-(define-model {{name}}
+(define-model inner-speech
   (sgp :esc t :lf 0.05 :bll 0.5 :rt -2 :egs 0 :trace-detail low)
 
-  (chunk-type task state step then mode verb act vtext obj otext rel rtext anchor atext
-              erel eanchor arm question answer turn)
-  (chunk-type robot-fact part condition)
+  (chunk-type task state step mode verb act vtext obj otext rel rtext anchor atext
+              erel eanchor absent arm question answer turn why risk benefit negotiable)
   (add-dm (begin isa task state listen mode command))
   (goal-focus begin)
 
@@ -45,7 +59,7 @@
      =retrieval> isa word pos verb act =a syntax =s
    ==>
      =goal> state listen mode command verb =a act =a vtext =s obj nil otext nil rel nil rtext nil
-            anchor nil atext nil erel nil eanchor nil arm nil question nil answer nil)
+            anchor nil atext nil erel nil eanchor nil absent nil arm nil question nil answer nil)
 
   (p encode-object
      =goal> isa task state recall obj nil
@@ -59,11 +73,12 @@
    ==>
      =goal> state listen anchor =o atext =s)
 
+  ;; A position is said as a phrase ("at the left of"), whatever words the partner used.
   (p encode-position
      =goal> isa task state recall
-     =retrieval> isa word pos position sense =p syntax =s
+     =retrieval> isa word pos position sense =p phrase =ph
    ==>
-     =goal> state listen rel =p rtext =s)
+     =goal> state listen rel =p rtext =ph)
 
   (p encode-answer
      =goal> isa task state recall
@@ -191,19 +206,37 @@
 
   ;; ---- is the action sensible? (inner-eval) ---------------------------------------------
   (p evaluate-action
-     =goal> isa task state ready step evaluate act =a obj =o
+     =goal> isa task state ready step evaluate act =a obj =o anchor nil
    ==>
      +retrieval> isa inner-eval verb =a obj1 =o
      =goal> state evaluating)
 
+  ;; With a second object the action is weighed with it (an evaluation's :with).
+  (p evaluate-action-with
+     =goal> isa task state ready step evaluate act =a obj =o - anchor nil anchor =y
+   ==>
+     +retrieval> isa inner-eval verb =a obj1 =o obj2 =y
+     =goal> state evaluating)
+
+  ;; The evaluation's sentence is its first inner turn; its chain goes on from there.
   (p action-makes-no-sense
      =goal> isa task state evaluating
-     =retrieval> isa inner-eval risk =r benefit =b symb =why
+     =retrieval> isa inner-eval risk =r benefit =b symb =why negotiable nil
      !eval! (> =r =b)
      ?vocal> state free
    ==>
      +vocal> cmd subvocalize string =why
      =goal> state echo-wait step refuse)
+
+  ;; A negotiable evaluation keeps the weighing in mind: the partner's answer may change it.
+  (p action-needs-consent
+     =goal> isa task state evaluating
+     =retrieval> isa inner-eval risk =r benefit =b symb =why negotiable t
+     !eval! (> =r =b)
+     ?vocal> state free
+   ==>
+     +vocal> cmd subvocalize string =why
+     =goal> state echo-wait step refuse risk =r benefit =b negotiable t)
 
   (p action-is-sensible
      =goal> isa task state evaluating
@@ -218,10 +251,22 @@
    ==>
      =goal> state ready step where)
 
+  ;; A refusal that no negotiable evaluation weighed (nonsense, harm, the body's refusals).
   (p refuse
-     =goal> isa task state ready step refuse
+     =goal> isa task state ready step refuse negotiable nil
    ==>
      =goal> state done step refused)
+
+  (p refuse-unpersuaded
+     =goal> isa task state ready step refuse - negotiable nil - answer yes
+   ==>
+     =goal> state done step refused)
+
+  ;; Asked by the evaluation's chain, the partner said yes: consent outweighs the risk.
+  (p persuaded
+     =goal> isa task state ready step refuse - negotiable nil answer yes
+   ==>
+     =goal> state ready step where risk nil benefit nil negotiable nil answer nil)
 
   ;; ---- where is the object? (inner-where) -----------------------------------------------
   (p ask-where
@@ -238,9 +283,9 @@
      +retrieval> isa inner-where obj =o
      =goal> state where)
 
-  (p object-in-tray
+  (p object-not-placed
      =goal> isa task state where
-     =retrieval> isa inner-where place tray
+     =retrieval> isa inner-where on-setting nil
      ?vocal> state free
    ==>
      +vocal> cmd subvocalize string "I did not pick it before. I can pick it now!"
@@ -248,15 +293,14 @@
 
   (p object-already-on-table
      =goal> isa task state where act pick
-     =retrieval> isa inner-where place work-table
-     ?vocal> state free
+     =retrieval> isa inner-where on-setting t
    ==>
-     +vocal> cmd subvocalize string "The object is already on the table"
-     =goal> state echo-wait step replan)
+     +retrieval> isa turns-link chain already-on-table inner-turn-1 nil
+     =goal> state next step replan)
 
   (p object-on-table-to-move
      =goal> isa task state where - act pick
-     =retrieval> isa inner-where place work-table
+     =retrieval> isa inner-where on-setting t
      ?vocal> state free
    ==>
      +vocal> cmd subvocalize string "It is on the table, I can take it from there"
@@ -265,17 +309,16 @@
   (p object-unknown
      =goal> isa task state where
      ?retrieval> buffer failure
-     ?vocal> state free
    ==>
-     +vocal> cmd speak string "Sorry, I do not know where it is"
-     =goal> state echo-wait step refuse)
+     +retrieval> isa turns-link chain unknown-object inner-turn-1 nil
+     =goal> state next step refuse)
 
   (p discrepancy-unresolved
      =goal> isa task state ready step replan
    ==>
      =goal> state done step refused)
 
-  ;; ---- is the anchor on the table? -------------------------------------------------------
+  ;; ---- is the anchor the partner named on the table? -------------------------------------
   (p no-anchor
      =goal> isa task state ready step anchor anchor nil
    ==>
@@ -288,24 +331,17 @@
      =goal> state anchor)
 
   (p anchor-on-table
-     =goal> isa task state anchor then nil
-     =retrieval> isa inner-where place work-table
+     =goal> isa task state anchor
+     =retrieval> isa inner-where on-setting t
    ==>
      =goal> state ready step etiquette)
 
-  (p rule-anchor-on-table
-     =goal> isa task state anchor then =next
-     =retrieval> isa inner-where place work-table
-   ==>
-     =goal> state ready step =next then nil)
-
   (p anchor-not-on-table
      =goal> isa task state anchor
-     =retrieval> isa inner-where place tray
-     ?vocal> state free
+     =retrieval> isa inner-where on-setting nil
    ==>
-     +vocal> cmd subvocalize string "That object is not on the table"
-     =goal> state echo-wait step replan)
+     +retrieval> isa turns-link chain anchor-missing inner-turn-1 nil
+     =goal> state next step replan)
 
   ;; ---- what does the etiquette require? (inner-etiquette-question) ----------------------
   (p ask-etiquette
@@ -344,37 +380,38 @@
      +vocal> cmd subvocalize string =rule
      =goal> state echo-wait step arm)
 
+  ;; The rule gives the place: a place in the schema, whether its anchor is there yet or not.
   (p etiquette-gives-place
      =goal> isa task state etiquette rel nil
-     =retrieval> isa inner-etiquette-question pos =r obj2 =y symb =rule
+     =retrieval> isa inner-etiquette-question pos =r obj2 =y symb =rule absent =gap
      ?vocal> state free
    ==>
      +vocal> cmd subvocalize string =rule
-     =goal> state echo-wait step arm rel =r anchor =y)
+     =goal> state echo-wait step schema rel =r anchor =y absent =gap)
 
   (p etiquette-differs
      =goal> isa task state etiquette - rel nil - rel near rel =r
-     =retrieval> isa inner-etiquette-question - pos =r pos =er obj2 =ey symb =rule
+     =retrieval> isa inner-etiquette-question - pos =r pos =er obj2 =ey symb =rule absent =gap
      ?vocal> state free
    ==>
      +vocal> cmd subvocalize string =rule
-     =goal> state echo-wait step contravene erel =er eanchor =ey)
+     =goal> state echo-wait step contravene erel =er eanchor =ey absent =gap)
 
   (p etiquette-differs-in-anchor
      =goal> isa task state etiquette - rel nil - rel near rel =r anchor =y
-     =retrieval> isa inner-etiquette-question pos =r - obj2 =y pos =er obj2 =ey symb =rule
+     =retrieval> isa inner-etiquette-question pos =r - obj2 =y pos =er obj2 =ey symb =rule absent =gap
      ?vocal> state free
    ==>
      +vocal> cmd subvocalize string =rule
-     =goal> state echo-wait step contravene erel =er eanchor =ey)
+     =goal> state echo-wait step contravene erel =er eanchor =ey absent =gap)
 
   (p etiquette-near-elsewhere
      =goal> isa task state etiquette rel near anchor =y
-     =retrieval> isa inner-etiquette-question - obj2 =y pos =er obj2 =ey symb =rule
+     =retrieval> isa inner-etiquette-question - obj2 =y pos =er obj2 =ey symb =rule absent =gap
      ?vocal> state free
    ==>
      +vocal> cmd subvocalize string =rule
-     =goal> state echo-wait step contravene erel =er eanchor =ey)
+     =goal> state echo-wait step contravene erel =er eanchor =ey absent =gap)
 
   (p no-etiquette
      =goal> isa task state etiquette
@@ -384,10 +421,9 @@
 
   (p contravene
      =goal> isa task state ready step contravene
-     ?vocal> state free
    ==>
-     +vocal> cmd subvocalize string "The position contravenes the etiquette!"
-     =goal> state echo-wait step dilemma)
+     +retrieval> isa turns-link chain etiquette inner-turn-1 nil
+     =goal> state next step dilemma)
 
   (p dilemma-yes
      =goal> isa task state ready step dilemma answer yes
@@ -397,7 +433,28 @@
   (p dilemma-no
      =goal> isa task state ready step dilemma - answer yes erel =er eanchor =ey
    ==>
-     =goal> state ready step anchor then arm rel =er anchor =ey)
+     =goal> state ready step schema rel =er anchor =ey)
+
+  ;; ---- the schema: is the rule's anchor on the table, or only its place? -----------------
+  (p recall-rule-anchor
+     =goal> isa task state ready step schema anchor =y
+   ==>
+     +retrieval> isa inner-where obj =y
+     =goal> state schema)
+
+  (p rule-anchor-on-table
+     =goal> isa task state schema
+     =retrieval> isa inner-where on-setting t
+   ==>
+     =goal> state ready step arm)
+
+  (p rule-anchor-absent
+     =goal> isa task state schema absent =gap
+     =retrieval> isa inner-where on-setting nil
+     ?vocal> state free
+   ==>
+     +vocal> cmd subvocalize string =gap
+     =goal> state echo-wait step arm)
 
   ;; ---- which arm? (the body answers by planning) ----------------------------------------
   (p check-right-arm
@@ -422,29 +479,56 @@
      +vocal> cmd subvocalize string "I'm using the right arm"
      =goal> state echo-wait step execute arm right)
 
+  (p right-arm-hot
+     =goal> isa task state checking step right
+     =motor> isa motor-result status risky cause hot
+   ==>
+     +retrieval> isa turns-link chain right-hot inner-turn-1 nil
+     =goal> state next step left arm right-hot)
+
   (p right-arm-broken
      =goal> isa task state checking step right
      =motor> isa motor-result status refused cause broken
-     ?vocal> state free
    ==>
-     +vocal> cmd subvocalize string "My right arm does not work!"
-     =goal> state echo-wait step left)
+     +retrieval> isa turns-link chain right-broken inner-turn-1 nil
+     =goal> state next step left)
 
   (p right-arm-cannot-reach
      =goal> isa task state checking step right
-     =motor> isa motor-result status refused - cause broken - cause battery
-     ?vocal> state free
+     =motor> isa motor-result status refused - cause broken - cause battery - cause too-big - cause too-heavy
    ==>
-     +vocal> cmd subvocalize string "My right arm cannot reach it"
-     =goal> state echo-wait step left)
+     +retrieval> isa turns-link chain right-unreachable inner-turn-1 nil
+     =goal> state next step left)
 
   (p battery-low
      =goal> isa task state checking
      =motor> isa motor-result status refused cause battery
+   ==>
+     +retrieval> isa turns-link chain battery inner-turn-1 nil
+     =goal> state next step refuse)
+
+  ;; No arm does better with an object the hand cannot hold: say why, then the body's reason.
+  (p object-too-big
+     =goal> isa task state checking
+     =motor> isa motor-result status refused cause too-big reason =why
+   ==>
+     +retrieval> isa turns-link chain too-big inner-turn-1 nil
+     =goal> state next step explain-limit why =why)
+
+  (p object-too-heavy
+     =goal> isa task state checking
+     =motor> isa motor-result status refused cause too-heavy reason =why
+   ==>
+     +retrieval> isa turns-link chain too-heavy inner-turn-1 nil
+     =goal> state next step explain-limit why =why)
+
+  (p explain-limit
+     =goal> isa task state ready step explain-limit why =why
      ?vocal> state free
    ==>
-     +vocal> cmd subvocalize string "My battery is low!"
-     =goal> state echo-wait step refuse)
+     !bind! =turn (concatenate 'string "Sorry, I cannot do it: " =why)
+     +vocal> cmd speak string =turn
+     =goal> state echo-wait step refuse why nil)
 
   (p check-left-arm
      =goal> isa task state ready step left act =a obj =o rel =r anchor =y
@@ -468,13 +552,27 @@
      +vocal> cmd subvocalize string "I'm using the left arm"
      =goal> state echo-wait step execute arm left)
 
-  (p left-arm-fails
+  ;; The right arm could not do it and the left one is overheated: slowly, after saying so.
+  (p left-arm-hot
      =goal> isa task state checking step left-result
-     =motor> isa motor-result - status ok
-     ?vocal> state free
+     =motor> isa motor-result status risky cause hot
    ==>
-     +vocal> cmd subvocalize string "The left arm cannot do it either"
-     =goal> state echo-wait step refuse)
+     +retrieval> isa turns-link chain left-hot inner-turn-1 nil
+     =goal> state next step execute arm left)
+
+  (p left-arm-fails-right-hot
+     =goal> isa task state checking step left-result arm right-hot
+     =motor> isa motor-result status refused
+   ==>
+     +retrieval> isa turns-link chain left-fails-right-hot inner-turn-1 nil
+     =goal> state next step execute arm right)
+
+  (p left-arm-fails
+     =goal> isa task state checking step left-result - arm right-hot
+     =motor> isa motor-result status refused
+   ==>
+     +retrieval> isa turns-link chain no-arm inner-turn-1 nil
+     =goal> state next step refuse)
 
   ;; ---- doing it -------------------------------------------------------------------------
   (p announce-action
@@ -510,10 +608,9 @@
   (p action-failed
      =goal> isa task state acting
      =motor> isa motor-result status failed
-     ?vocal> state free
    ==>
-     +vocal> cmd subvocalize string "Something went wrong"
-     =goal> state echo-wait step failed)
+     +retrieval> isa turns-link chain failed inner-turn-1 nil
+     =goal> state next step failed)
 
   (p finished
      =goal> isa task state finishing
@@ -535,7 +632,7 @@
 
   (p routine-already-on-table
      =goal> isa task state routine act pick
-     =retrieval> isa inner-where place work-table
+     =retrieval> isa inner-where on-setting t
    ==>
      !output! ("cannot pick: the object is already on the table")
      =goal> state done step refused)
@@ -549,7 +646,7 @@
 
   (p routine-place-found
      =goal> isa task state routine rel nil - act give obj =o
-     =retrieval> isa inner-where - place work-table
+     =retrieval> isa inner-where on-setting nil
    ==>
      +retrieval> isa inner-etiquette-question obj1 =o - pos nil
      =goal> state routine-target)
@@ -559,6 +656,13 @@
      =retrieval> isa inner-etiquette-question pos =r obj2 =y
    ==>
      =goal> state routine-act rel =r anchor =y)
+
+  (p routine-no-place
+     =goal> isa task state routine-target
+     ?retrieval> buffer failure
+   ==>
+     !output! ("cannot do it: no rule gives the object a place")
+     =goal> state done step refused)
 
   (p routine-as-asked
      =goal> isa task state routine rel nil act give
@@ -643,3 +747,87 @@
   ;; Inner speech outranks the routines wherever both could fire.
   (spp (say-task-with-place say-task) :u 10)
 )
+
+;; ---- the chains this model starts by name: a domain's chain of the same name replaces one -
+(chain already-on-table
+  "The object is already on the table"
+  "Mmmm, is my knowledge wrong?"
+  (ask "Sorry, I know the object is already on the table. What do you really want?"))
+(chain anchor-missing
+  "That object is not on the table"
+  "Mmmm, did I misunderstand?"
+  (ask "Sorry, that object is not on the table. What do you really want?"))
+(chain unknown-object
+  "I do not know where it is"
+  (say "Sorry, I do not know where it is"))
+(chain etiquette
+  "The position contravenes the etiquette!"
+  (ask "Sorry, do you desire that?"))
+(chain etiquette-yes :after etiquette :on yes
+  "Ok, I prefer to follow your desire ...")
+(chain etiquette-no :after etiquette :on no
+  "Ok, I will follow the etiquette")
+(chain battery
+  "My battery is low!"
+  "I cannot move my arms"
+  (say "Sorry, my battery is low: I cannot do it"))
+(chain right-broken
+  "My right arm does not work!"
+  "Maybe I can use the left arm")
+(chain right-hot
+  "My right arm is overheated!"
+  "Using it could damage it"
+  "Maybe I can use the left arm")
+(chain right-unreachable
+  "My right arm cannot reach it"
+  "Maybe I can use the left arm")
+(chain left-hot
+  "My left arm is overheated, and the right one cannot do it"
+  (say "I will use my left arm slowly, it is overheated"))
+(chain left-fails-right-hot
+  "The left arm cannot do it, and the right one is only overheated"
+  (say "I will use my right arm slowly, it is overheated"))
+(chain no-arm
+  "The left arm cannot do it either"
+  (say "Sorry, I cannot do it with any arm"))
+(chain too-big
+  "My grippers are too little for keeping it"
+  "I should tell that I can not keep it")
+(chain too-heavy
+  "It is too heavy for my arm"
+  "I should tell that I can not lift it")
+(chain failed
+  "Something went wrong"
+  (say "Sorry, I could not do it"))
+
+;; ---- what each production means to the experiment -------------------------------------------
+;; Inner-speech productions are switched off in the block without inner speech; a conflict
+;; production starts a conflict (t_c) and the next decision ends it (t_s); every decision must
+;; be spoken before it takes effect (transparency).
+(tag inner-speech
+  say-task-with-place say-task hear-inner-turn hear-own-voice retrieve-next-turn await-answer
+  next-inner-turn next-overt-turn ask-partner chain-ends answer-heard no-answer new-command-heard
+  evaluate-action evaluate-action-with action-makes-no-sense action-needs-consent action-is-sensible nothing-against-action
+  refuse refuse-unpersuaded persuaded
+  ask-where recall-where object-not-placed object-already-on-table object-on-table-to-move
+  object-unknown discrepancy-unresolved no-anchor recall-anchor anchor-on-table anchor-not-on-table
+  ask-etiquette give-needs-no-etiquette recall-etiquette etiquette-complies etiquette-near-anchor
+  etiquette-gives-place etiquette-differs etiquette-differs-in-anchor etiquette-near-elsewhere
+  no-etiquette contravene dilemma-yes dilemma-no recall-rule-anchor rule-anchor-on-table rule-anchor-absent
+  check-right-arm check-right-arm-to-hand right-arm-ok right-arm-hot right-arm-broken
+  right-arm-cannot-reach battery-low object-too-big object-too-heavy explain-limit
+  check-left-arm check-left-arm-to-hand left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails
+  announce-action act hand-over action-done action-failed finished give-up)
+
+(tag conflict
+  action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
+  etiquette-differs-in-anchor etiquette-near-elsewhere right-arm-hot right-arm-broken
+  right-arm-cannot-reach battery-low object-too-big object-too-heavy
+  routine-already-on-table routine-unknown-object routine-no-place routine-wrong-relation
+  routine-wrong-anchor routine-near-elsewhere)
+
+(tag decision
+  refuse refuse-unpersuaded persuaded discrepancy-unresolved new-command-heard dilemma-yes dilemma-no
+  right-arm-ok left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails
+  routine-already-on-table routine-unknown-object routine-no-place routine-wrong-relation
+  routine-wrong-anchor routine-near-elsewhere routine-failed)

@@ -1,0 +1,122 @@
+"""Extension: a model built on a library model, resolved before anything is checked.
+
+`(define-model NAME (:extends LIBRARY) ...)` starts from the library model's items; an item of
+the domain's model that declares a production or a chunk-type the library has replaces it in
+place, every other item is added after the library's. A domain (files with a scene) that has
+no model at all runs on the default library. The library's file may also hold domain forms —
+its default chains and its tags; a domain's chain of the same name replaces the library's.
+
+Library models are ACT-R source files `NAME.lisp` in the library directories: the runtime's
+models/ folder, after any folders listed in INNERSPEECH_LIBRARY.
+"""
+from __future__ import annotations
+
+import importlib.util
+import os
+from dataclasses import replace
+from functools import lru_cache
+from pathlib import Path
+
+from dsl import nodes as n
+from dsl.errors import DiagnosticError, Span
+from dsl.forms import parse
+from compiler.check import Report
+
+DEFAULT_LIBRARY = "INNER-SPEECH"
+
+
+def library_dirs() -> list[Path]:
+    extra = [Path(p) for p in os.environ.get("INNERSPEECH_LIBRARY", "").split(os.pathsep) if p]
+    spec = importlib.util.find_spec("runtime")
+    shipped = [Path(p) / "models" for p in (spec.submodule_search_locations or [])] if spec else []
+    return extra + shipped
+
+
+def library_files() -> list[Path]:
+    """Every library model, so that a cache key can cover whichever one a model extends."""
+    return sorted(p for d in library_dirs() if d.is_dir() for p in d.glob("*.lisp"))
+
+
+def find_library(name: str) -> Path | None:
+    wanted = f"{name.lower()}.lisp"
+    return next((p for p in library_files() if p.name.lower() == wanted), None)
+
+
+@lru_cache(maxsize=8)
+def _parsed(path: str, stamp: float) -> n.ModelFile:
+    model_file, diagnostics = parse(Path(path).read_text(encoding="utf-8"), path)
+    errors = [d for d in diagnostics if d.is_error]
+    if errors:
+        raise DiagnosticError(errors, {path: Path(path).read_text(encoding="utf-8")})
+    return model_file
+
+
+def _library(name: n.Symbol | str, span: Span, report: Report) -> n.ModelFile | None:
+    text = name.text if isinstance(name, n.Symbol) else name.lower()
+    path = find_library(text)
+    if path is None:
+        known = ", ".join(p.stem for p in library_files()) or "none"
+        report.error(span, f"no library model {text} (known: {known})")
+        return None
+    try:
+        return _parsed(str(path), path.stat().st_mtime)
+    except DiagnosticError as error:
+        report.diagnostics.extend(error.diagnostics)
+        return None
+
+
+def _key(item: n.Node) -> tuple[str, str] | None:
+    """What a domain item replaces in the library: a production or chunk-type of its name."""
+    if isinstance(item, n.Production):
+        return ("p", item.name.name)
+    if isinstance(item, n.ChunkType):
+        return ("chunk-type", item.name.name)
+    return None
+
+
+def merge_models(library: n.Model, own: n.Model) -> n.Model:
+    items = list(library.items)
+    where = {_key(item): i for i, item in enumerate(items) if _key(item) is not None}
+    for item in own.items:
+        key = _key(item)
+        if key in where:
+            items[where[key]] = item
+        else:
+            items.append(item)
+    return replace(own, items=items, extends=None)
+
+
+def _models(files: list[n.ModelFile]) -> list[n.Model]:
+    return [item for f in files for item in f.items if isinstance(item, n.Model)]
+
+
+def _has_scene(files: list[n.ModelFile]) -> bool:
+    return any(isinstance(item, n.Scene) for f in files for item in f.items)
+
+
+def _implicit_model(files: list[n.ModelFile], name: str) -> n.Model:
+    span = Span.point(files[0].path, 1, 1)
+    return n.Model(span, n.Symbol(name.upper(), name.lower(), span), [], n.Symbol(DEFAULT_LIBRARY, DEFAULT_LIBRARY.lower(), span))
+
+
+def resolve(files: list[n.ModelFile], report: Report, name: str) -> list[n.ModelFile]:
+    """The files with every (:extends ...) resolved: the library's model merged into the
+    domain's, its other forms added unless the domain replaces them. `name` names a model
+    made for a domain that has none."""
+    models = _models(files)
+    if not models and _has_scene(files):
+        files = files + [n.ModelFile(Span.point(files[0].path, 1, 1), files[0].path, [_implicit_model(files, name)])]
+        models = _models(files)
+    own = next((m for m in models if m.extends is not None), None)
+    if own is None:
+        return files
+    library_file = _library(own.extends, own.extends.span, report)
+    if library_file is None:
+        return files
+    library_model = next((m for m in _models([library_file])), None)
+    merged = merge_models(library_model, own) if library_model is not None else replace(own, extends=None)
+    chains = {c.name.name for f in files for c in f.items if isinstance(c, n.Chain)}
+    library_rest = [item for item in library_file.items if not isinstance(item, (n.Model, n.ClearAll))
+                    and not (isinstance(item, n.Chain) and item.name.name in chains)]
+    resolved = [replace(f, items=[merged if item is own else item for item in f.items]) for f in files]
+    return resolved + [replace(library_file, items=library_rest)]
