@@ -125,7 +125,10 @@ def run_domain(args: argparse.Namespace) -> int:
     body = runner.new_body()
     if args.gif:
         body.start_recording()
-    result = runner.run(spec, inner_speech=not args.no_inner_speech, body=body)
+    try:
+        result = runner.run(spec, inner_speech=not args.no_inner_speech, body=body)
+    except DomainError as error:
+        return _fail(str(error))
     print(f"\n{'success' if result.success else 'failure'}: {result.verdict.task} — {result.verdict.reason}")
     print(f"t_e {result.te_ms} ms, t_d {result.td_ms} ms, transparent: {result.transparent}")
     if args.gif:
@@ -154,7 +157,10 @@ def experiment(args: argparse.Namespace) -> int:
         print(f"[{time.perf_counter() - started:6.1f} s] {block}: trial {result.spec.id} ({i}/{n}) "
               f"{'success' if result.success else 'failure'}", file=sys.stderr, flush=True)
 
-    blocks = run_blocks(runner, trials, progress)
+    try:
+        blocks = run_blocks(runner, trials, progress)
+    except DomainError as error:
+        return _fail(str(error))
     for block in blocks:
         print(f"{'with' if block.inner_speech else 'without'} inner speech: N {block.n}  Ts {block.ts}  "
               f"RI {block.ri:.3f}  t_d {block.td_mean_ms / 1000:.1f} s  t_e {block.te_mean_ms / 1000:.1f} s  "

@@ -9,7 +9,7 @@ import sys
 from typing import Any, Callable
 
 from runtime.domain_cli import choose_context, make_runner, open_domain, printer, show_action
-from runtime.scene_from_domain import name
+from runtime.scene_from_domain import DomainError, name
 from runtime.trial import TrialSpec
 
 PROMPT = "you> "
@@ -80,6 +80,9 @@ def talk(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:
         print("\nsession ended")
         return 0
+    except DomainError as error:
+        print(f"innerspeech: {error}", file=sys.stderr)
+        return 1
     print(f"\n{'success' if result.success else 'failure'}: {result.verdict.task} — {result.verdict.reason}")
     print(f"t_e {result.te_ms} ms, t_d {result.td_ms} ms, transparent: {result.transparent}")
     return 0

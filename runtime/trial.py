@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from compiler.tables import build_index
-from runtime.body.interface import Body
+from runtime.body.interface import Body, LayoutError
 from runtime.body.robot import RobotState
 from runtime.body.spec import SceneSpec, Target
 from runtime.engine.audio import Audio
@@ -25,7 +25,7 @@ from runtime.judge import Verdict, judge
 from runtime.middleware import Middleware
 from runtime.partner import Answerer, Partner, protocol_answers
 from runtime.robot_port import RobotPort
-from runtime.scene_from_domain import name
+from runtime.scene_from_domain import DomainError, layout_message, name
 
 # A trial that has not ended by then is stopped (model seconds).
 TIME_LIMIT_S = 600.0
@@ -159,10 +159,19 @@ class TrialRunner:
         if not self._poses:
             body = self.new_body()
             layout = list(self.scene.layout)
-            body.reset(layout)
-            self._poses = {obj: Target(pose=body.object_pose(obj)[0]) for obj in layout}
-            body.close()
+            try:
+                self._reset(body, layout)
+                self._poses = {obj: Target(pose=body.object_pose(obj)[0]) for obj in layout}
+            finally:
+                body.close()
         return self._poses
+
+    def _reset(self, body: Body, table) -> None:
+        """Lay the table out; a layout the body cannot make is the domain's error, at its DSL line."""
+        try:
+            body.reset(table)
+        except LayoutError as error:
+            raise DomainError(layout_message(self.domain, error)) from error
 
     def run(self, spec: TrialSpec, inner_speech: bool = True, sinks=(), answer: Answerer | None = None,
             body: Body | None = None) -> TrialResult:
@@ -173,8 +182,8 @@ class TrialRunner:
         own = body is None
         body = self.new_body() if own else body
         body.state = RobotState(name(context["state"]))
-        body.reset({obj: self._setting()[obj] for obj in sorted(table)})
         try:
+            self._reset(body, {obj: self._setting()[obj] for obj in sorted(table)})
             return self._run(spec, inner_speech, sinks, answer, body, context, table)
         finally:
             if own:

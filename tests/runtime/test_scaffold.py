@@ -30,11 +30,22 @@ def _give(domain: Path) -> str:
     return run.stdout
 
 
-def test_scaffold_checks_clean_and_names_the_model(domain):
+def test_scaffold_is_data_only_and_checks_clean(domain):
     checked = _cli("check", str(domain))
     assert checked.returncode == 0, checked.stderr
-    assert "(define-model kitchen" in (domain / "model.lisp").read_text()
-    assert "{{" not in "".join(p.read_text() for p in domain.iterdir())
+    assert checked.stderr == ""
+    assert sorted(p.suffix for p in domain.iterdir()) == [".actr"] * 5
+    text = "".join(p.read_text() for p in domain.iterdir())
+    assert "define-model" not in text and "(p " not in text and "(tag " not in text
+
+
+def test_scaffold_runs_on_the_shared_model_named_after_its_directory(domain):
+    from compiler.build import load_model
+
+    tables = load_model(domain)
+    assert tables["MODEL_NAME"] == "KITCHEN"
+    library = [f for f in tables["SOURCES"] if f.endswith("inner-speech.lisp")]
+    assert library and all(tables["SOURCES"][p["loc"][0]] == library[0] for p in tables["PRODUCTIONS"])
 
 
 def test_new_refuses_to_overwrite(domain):
