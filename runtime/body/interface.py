@@ -17,7 +17,7 @@ from .client import connect
 from .collision import CollisionChecker
 from .execute import KINEMATIC_STRIDE, PHYSICS_DT, SETTLE_S, Executor
 from .kinematics import ACCELERATION_LIMIT, ARMS, Pepper
-from .motion import GIVE, GRASP, RELEASE, Failure, MotionPlanner, Plan
+from .motion import GIVE, GRASP, RELEASE, Failure, MotionPlanner, Plan, during
 from .relations import resolve
 from .robot import RobotState
 from .scene import build_world
@@ -27,6 +27,15 @@ VERBS = ("pick-place", "hand-over")
 RECORD_KEYS = ("t", "verb", "object", "arm", "target", "planned", "executed", "duration_s",
                "planning_ms", "max_vel_ratio", "max_acc_ratio", "placement_error_m",
                "handed_over", "reason")
+
+
+class LayoutError(ValueError):
+    """A reset cannot set `object` where it should stand; `reason` says why."""
+
+    def __init__(self, obj: str, reason: str) -> None:
+        super().__init__(f"cannot lay out {obj}: {reason}")
+        self.object = obj
+        self.reason = reason
 
 
 @dataclass(frozen=True)
@@ -121,7 +130,8 @@ class Body:
     # -- scene -----------------------------------------------------------------------------
     def reset(self, table: Iterable[str] | Mapping[str, Target] = ()) -> None:
         """Robot home; the objects named in `table` on the main surface (at the scene's
-        layout, or at the targets given), every other object at its start."""
+        layout, or at the targets given), every other object at its start. A target that
+        does not resolve raises LayoutError."""
         self.robot.go_home()
         self.handed_over.clear()
         for obj in self.spec.objects:
@@ -139,7 +149,7 @@ class Body:
         for name in ordered:
             pos, reason = resolve(self.world, name, targets[name])
             if pos is None:
-                raise ValueError(f"cannot lay out {name}: {reason}")
+                raise LayoutError(name, reason)
             self.world.place_object(name, pos, self.spec.object(name).yaw)
         self.executor.settle(0.25)
 
@@ -321,7 +331,8 @@ class Body:
                 if progress is not None:
                     progress(planned.label, done / total if total else 1.0)
                 if hit is not None:
-                    return self._failed(request, fields, t0, f"collision with {hit} during {planned.label}")
+                    return self._failed(request, fields, t0,
+                                        f"collision with {hit} during {during(planned.label)}")
                 if planned.then == GRASP:
                     grasp, why = executor.grasp(arm, plan.carried, plan.grasp_point)
                     if grasp is None:
@@ -363,7 +374,7 @@ class Body:
         self.executor.release(grasp)
         if error > self.spec.handover_tolerance:
             return dict(placement_error_m=error, handed_over=False, executed=False,
-                        reason=f"the object stopped {error * 100:.1f} cm from the hand-over point")
+                        reason=f"the {name} stopped {error * 100:.1f} cm from the hand-over point")
         self.world.remove_object(name)
         self.handed_over.add(name)
         return dict(placement_error_m=error, handed_over=True)

@@ -1,4 +1,8 @@
-"""Spatial relations: where "REL of ANCHOR" is, read in the diner's frame."""
+"""Spatial relations: where "REL of ANCHOR" is, read in the diner's frame.
+
+The scene's layout is a schema: an anchor that is not on the setting surface (it still waits
+at its start, or it was handed over) counts as standing where the layout would put it, so a
+relation to it gives the same place whether or not the anchor has been set yet."""
 from __future__ import annotations
 
 import math
@@ -11,35 +15,94 @@ from .spec import Target, Vec3
 _PLANAR = {"left": (0.0, 1.0), "right": (0.0, -1.0), "over": (1.0, 0.0), "under": (-1.0, 0.0)}
 _ALIASES = {"up": "over", "beyond": "over", "down": "under", "below": "under", "top": "on"}
 RELATIONS = ("on", "near", *_PLANAR)
+# Where "near" looks for room, as (forward, left) directions: the four planar directions
+# first, then every 15 degrees around the anchor.
+_NEAR_DIRECTIONS = tuple(_PLANAR.values()) + tuple(
+    (round(math.cos(math.radians(a)), 12), round(math.sin(math.radians(a)), 12))
+    for a in range(15, 360, 15) if a % 90)
+# Vertical slack (metres) when telling whether one object rests on another or on a surface.
+_REST_TOLERANCE = 0.01
 
 
 def canonical(relation: str) -> str:
     return _ALIASES.get(relation, relation)
 
 
-def _planar_offset(world: World, relation: str, distance: float) -> tuple[float, float]:
-    fwd, left = _PLANAR[relation]
+def _planar_offset(world: World, direction: tuple[float, float], distance: float) -> tuple[float, float]:
+    fwd, left = direction
     yaw = world.spec.diner_yaw
     fx, fy = math.cos(yaw), math.sin(yaw)
     lx, ly = -fy, fx
     return (distance * (fwd * fx + left * lx), distance * (fwd * fy + left * ly))
 
 
-def _free(world: World, obj: str, anchor: str, xy: tuple[float, float]) -> bool:
-    """No object but the anchor (whose spacing already keeps it clear) overlaps xy."""
+def on_setting(world: World, name: str) -> bool:
+    """Whether the object stands on the scene's main surface, directly or on other objects."""
+    pos = world.object_position(name)
+    spec = world.spec.object(name)
+    if pos is None or spec is None:
+        return False
+    surface = world.surface_under(pos[0], pos[1])
+    return (surface is not None and surface.name == world.spec.main_surface
+            and pos[2] - spec.height / 2 >= surface.height - _REST_TOLERANCE)
+
+
+def reference(world: World, name: str) -> tuple[Vec3 | None, str | None]:
+    """Where an anchor counts as standing: where it is when it is on the setting surface (or
+    the layout does not place it), else where the layout puts it."""
+    return _reference(world, name, frozenset())
+
+
+def _reference(world: World, name: str, chain: frozenset[str]) -> tuple[Vec3 | None, str | None]:
+    if world.spec.object(name) is None:
+        return None, f"the {name} is not in the scene"
+    target = world.spec.layout.get(name)
+    if target is None or on_setting(world, name):
+        pos = world.object_position(name)
+        return (pos, None) if pos is not None else (None, f"the {name} is not in the scene")
+    if name in chain:
+        return None, f"the layout places the {name} relative to itself, through its anchors"
+    return _resolve(world, name, target, chain | {name})
+
+
+def _stacked(world: World, anchor: str, at: Vec3) -> set[str]:
+    """The anchor and the objects piled with it, on it or under it, however high the pile;
+    the anchor counts as standing at `at`."""
+    def rests(a: str, pa: Vec3, b: str, pb: Vec3) -> bool:
+        sa, sb = world.spec.object(a), world.spec.object(b)
+        overlap = math.hypot(pa[0] - pb[0], pa[1] - pb[1]) < sa.footprint_radius + sb.footprint_radius
+        return overlap and abs(pa[2] - pb[2]) >= (sa.height + sb.height) / 2 - _REST_TOLERANCE
+
+    positions = {o.name: world.object_position(o.name) for o in world.spec.objects if o.name != anchor}
+    positions = {n: p for n, p in positions.items() if p is not None}
+    pile, frontier = {anchor: at}, [anchor]
+    while frontier:
+        member = frontier.pop()
+        for other, pos in positions.items():
+            if other not in pile and rests(member, pile[member], other, pos):
+                pile[other] = pos
+                frontier.append(other)
+    return set(pile)
+
+
+def _free(world: World, obj: str, ignored: set[str], xy: tuple[float, float]) -> bool:
+    """No object but `obj` and the `ignored` ones overlaps the object's footprint at xy."""
     spec = world.spec.object(obj)
     for other in world.spec.objects:
         pos = world.object_position(other.name)
-        if other.name in (obj, anchor) or pos is None:
+        if other.name == obj or other.name in ignored or pos is None:
             continue
-        gap = math.hypot(pos[0] - xy[0], pos[1] - xy[1])
-        if gap < spec.footprint_radius + other.footprint_radius:
+        if math.hypot(pos[0] - xy[0], pos[1] - xy[1]) < spec.footprint_radius + other.footprint_radius:
             return False
     return True
 
 
 def resolve(world: World, obj: str, target: Target) -> tuple[Vec3 | None, str | None]:
     """The object's target centre, or None and the reason it has none."""
+    return _resolve(world, obj, target, frozenset())
+
+
+def _resolve(world: World, obj: str, target: Target, chain: frozenset[str]) -> tuple[Vec3 | None, str | None]:
     spec = world.spec.object(obj)
     if target.pose is not None:
         return tuple(target.pose), None
@@ -48,25 +111,32 @@ def resolve(world: World, obj: str, target: Target) -> tuple[Vec3 | None, str | 
     relation = canonical(target.relation)
     if relation not in RELATIONS:
         return None, f"unknown relation {target.relation!r}"
+    anchor, why = _reference(world, target.anchor, chain)
+    if anchor is None:
+        return None, why
     anchor_spec = world.spec.object(target.anchor)
-    anchor = world.object_position(target.anchor)
-    if anchor_spec is None or anchor is None:
-        return None, f"{target.anchor} is not in the scene"
     if relation == "on":
         return (anchor[0], anchor[1], anchor[2] + anchor_spec.height / 2 + spec.height / 2), None
-    candidates = list(_PLANAR) if relation == "near" else [relation]
-    for rel in candidates:
-        distance = world.spec.spacing.get(rel)
-        if distance is None:
-            return None, f"the scene gives no spacing for {rel!r}"
-        dx, dy = _planar_offset(world, rel, distance)
+    distance = world.spec.spacing.get(relation)
+    if distance is None:
+        return None, f"the scene gives no spacing for {relation!r}"
+    # A relation keeps to the anchor's table: "left of" an object never lands on the next one.
+    home = world.surface_under(anchor[0], anchor[1])
+
+    def landing(direction: tuple[float, float]):
+        dx, dy = _planar_offset(world, direction, distance)
         xy = (anchor[0] + dx, anchor[1] + dy)
         surface = world.surface_under(*xy)
-        if surface is None:
-            continue
-        if relation == "near" and not _free(world, obj, target.anchor, xy):
-            continue
-        return (xy[0], xy[1], surface.height + spec.height / 2), None
+        return xy, surface if surface is not None and (home is None or surface == home) else None
+
     if relation == "near":
-        return None, f"no free place near {target.anchor}"
-    return None, f"{target.relation} {target.anchor} is off every surface"
+        ignored = _stacked(world, target.anchor, anchor)
+        for direction in _NEAR_DIRECTIONS:
+            xy, surface = landing(direction)
+            if surface is not None and _free(world, obj, ignored, xy):
+                return (xy[0], xy[1], surface.height + spec.height / 2), None
+        return None, f"no free place near the {target.anchor}"
+    xy, surface = landing(_PLANAR[relation])
+    if surface is None:
+        return None, f"the place {target.describe()} is off {'the ' + home.name if home else 'every surface'}"
+    return (xy[0], xy[1], surface.height + spec.height / 2), None

@@ -51,7 +51,7 @@ ETIQUETTE = {
     "spoon": Target("right", "knife"),
     "glass": Target("over", "knife"),
 }
-SPACING = {"left": 0.095, "right": 0.09, "over": 0.065, "under": 0.09}
+SPACING = {"left": 0.095, "right": 0.09, "over": 0.065, "under": 0.09, "near": 0.10}
 HANDOVER_POINT = (0.42, -0.22, 0.78)
 
 # What must already be on the table for each utensil's etiquette place to exist.
@@ -76,6 +76,19 @@ def waiting_scene() -> SceneSpec:
     objects = tuple(replace(o, start_on="main-table", start=(0.85, 0.10 + 0.09 * k))
                     for k, o in enumerate(OBJECTS))
     return replace(scene_for("plate"), objects=objects, layout=dict(ETIQUETTE))
+
+
+# Where each utensil waits when all of them are in the basket, apart enough not to touch.
+BASKET_SLOTS = {"plate": (0.41, -0.47), "napkin": (0.18, -0.37), "fork": (0.38, -0.37),
+                "knife": (0.30, -0.48), "spoon": (0.26, -0.37), "glass": (0.18, -0.45)}
+
+
+def basket_scene(names=UTENSILS) -> SceneSpec:
+    """The utensils named, all waiting in the basket, and the etiquette's layout of them."""
+    objects = tuple(replace(o, start_on="basket", start=BASKET_SLOTS[o.name]) for o in OBJECTS
+                    if o.name in names)
+    return replace(scene_for("plate"), objects=objects,
+                   layout={n: t for n, t in ETIQUETTE.items() if n in names})
 
 
 def mirrored(scene: SceneSpec) -> SceneSpec:

@@ -37,15 +37,18 @@ def test_on_stacks_on_the_anchor(body):
     assert _at(body, "on") == pytest.approx((plate[0], plate[1], plate[2] + 0.01 + 0.01))
 
 
-def test_near_takes_the_first_free_side(body):
+def test_near_takes_the_first_free_side_at_the_near_spacing(body):
+    px, py, _ = body.object_pose("plate")[0]
+    near = body.spec.spacing["near"]
     # left of the plate is free; right of it is the knife's place
-    assert _at(body, "near") == _at(body, "left")
-    near_knife = _at(body, "near", "knife")
-    assert near_knife == _at(body, "right", "knife")  # its left is the plate
+    assert _at(body, "near")[:2] == pytest.approx((px, py - near), abs=1e-9)
+    kx, ky, _ = body.object_pose("knife")[0]
+    # the knife's left is the plate, its right is free
+    assert _at(body, "near", "knife")[:2] == pytest.approx((kx, ky + near), abs=1e-9)
 
 
 def test_explicit_pose_and_unresolvable_targets(body):
     assert resolve(body.world, "spoon", Target(pose=PLATE_AT)) == (PLATE_AT, None)
     assert resolve(body.world, "spoon", Target("left", "glass")) == (
-        None, "glass is not in the scene")
+        None, "the glass is not in the scene")
     assert resolve(body.world, "spoon", Target("beside", "plate"))[1] == "unknown relation 'beside'"
