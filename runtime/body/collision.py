@@ -52,7 +52,7 @@ class CollisionChecker:
                                           physicsClientId=self.world.client)
 
     def collides(self, arm: str, q: np.ndarray) -> str | None:
-        """What the arm (or what it carries) would hit at q, or None."""
+        """What the arm (or what it carries) would hit at q, as a message names it, or None."""
         robot, client = self.robot, self.world.client
         for body, (pos, orn) in self.placed.items():
             p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=client)
@@ -67,7 +67,7 @@ class CollisionChecker:
             if self.carried is not None:
                 if p.getClosestPoints(self.carried.body, body, -PENETRATION,
                                       physicsClientId=client):
-                    return f"the carried object against {self.name(body)}"
+                    return f"{self.name(body)} with the object it carries"
         for link in robot.arm_links[arm][1:]:
             for trunk in robot.trunk_links:
                 if p.getClosestPoints(robot.body, robot.body, 0.0, linkIndexA=link,
@@ -78,15 +78,16 @@ class CollisionChecker:
             for point in p.getClosestPoints(self.carried.body, robot.body, -PENETRATION,
                                             physicsClientId=client):
                 if point[4] not in (hand, robot.arm_links[arm][-2]):
-                    return "the carried object against the robot"
+                    return "the robot with the object it carries"
         return None
 
     def name(self, body: int) -> str:
+        """The body as a message names what is hit: "the side-table"."""
         for group in (self.world.surfaces, self.world.containers, self.world.objects):
             for name, b in group.items():
                 if b == body:
-                    return name
-        return f"body {body}"
+                    return f"the {name}"
+        return f"body #{body}"
 
     def path_collides(self, arm: str, path: list[np.ndarray]) -> str | None:
         for q in path:

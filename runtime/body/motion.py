@@ -41,6 +41,16 @@ CARRY_MAX_TILT = math.radians(2)
 HANDOVER_MAX_TILT = math.radians(10)
 
 
+# Each segment's label as the noun a message says it with ("during the descent").
+_ACTIVITIES = {"approach": "the approach", "descend": "the descent", "lift": "the lift",
+               "transit": "the transit", "place": "the placing", "retreat": "the retreat",
+               "home": "the way home"}
+
+
+def during(label: str) -> str:
+    return _ACTIVITIES.get(label, f"the {label}")
+
+
 # What happens when a segment ends.
 GRASP, RELEASE, GIVE = "grasp", "release", "give"
 
@@ -88,7 +98,8 @@ class MotionPlanner:
     def _checker(self, ignored=(), carried: Carried | None = None, placed=None) -> CollisionChecker:
         return CollisionChecker(self.robot, self.world, set(ignored), carried, placed or {})
 
-    def _ik(self, arm: str, goal: IKGoal, checker: CollisionChecker, near, what: str):
+    def _ik(self, arm: str, goal: IKGoal, checker: CollisionChecker, near, task: str):
+        """`task` completes "the right arm cannot ..." ("lift the cup", "reach above the cup")."""
         hits = []
 
         def free(q) -> bool:
@@ -98,9 +109,9 @@ class MotionPlanner:
 
         q = self.robot.solve_any(arm, goal, near=near, accept=free)
         if q is None and not hits:
-            raise Failure(f"the {arm} arm cannot reach {what}")
+            raise Failure(f"the {arm} arm cannot {task}")
         if q is None:
-            raise Failure(f"the {arm} arm can reach {what} only by hitting {hits[0]}")
+            raise Failure(f"the {arm} arm can {task} only by hitting {hits[0]}")
         return q
 
     def _path(self, arm: str, label: str, start, goal, checker: CollisionChecker,
@@ -113,7 +124,7 @@ class MotionPlanner:
         waypoints, replanned = plan_path(
             start, goal, lower, upper, lambda q: checker.collides(arm, q) is not None, seed=seed)
         if waypoints is None:
-            raise Failure(f"no collision-free path for the {arm} arm to {label}")
+            raise Failure(f"the {arm} arm finds no collision-free path for {during(label)}")
         return PlannedSegment(label, waypoints, carrying, checker, replanned)
 
     def _straight(self, arm: str, label: str, start, goal, line: IKGoal, origin,
@@ -134,7 +145,7 @@ class MotionPlanner:
         for a, b in zip(waypoints, waypoints[1:]):
             hit = checker.path_collides(arm, densify(a, b, 0.02))
             if hit is not None:
-                raise Failure(f"the {arm} arm would hit {hit} during {label}")
+                raise Failure(f"the {arm} arm would hit {hit} during {during(label)}")
         return PlannedSegment(label, waypoints, carrying, checker)
 
     def time_plan(self, plan: Plan, velocity_limit: np.ndarray, acceleration_limit: np.ndarray,
@@ -150,7 +161,7 @@ class MotionPlanner:
                                                   for q in densify(a, b, step)[1:]]
                 timed = parametrize(waypoints, velocity_limit, acceleration_limit, dt)
                 if timed is None:
-                    raise Failure(f"toppra finds no feasible timing for {planned.label}")
+                    raise Failure(f"toppra finds no feasible timing for {during(planned.label)}")
                 samples = list(timed.q[::check_every]) + [timed.q[-1]]
                 hit = planned.checker.path_collides(plan.arm, samples)
                 if hit is None:
@@ -158,9 +169,9 @@ class MotionPlanner:
                     break
             else:
                 raise Failure(f"the timed path of the {plan.arm} arm hits {hit} during "
-                              f"{planned.label}")
+                              f"{during(planned.label)}")
 
-    def _above(self, arm: str, point, hand_point, axis, max_tilt, checker, near, what: str):
+    def _above(self, arm: str, point, hand_point, axis, max_tilt, checker, near, task: str):
         """The pose straight above `point` to come down from, and its configuration; lower
         approach heights are tried where the full one leaves the workspace."""
         failure = None
@@ -168,7 +179,7 @@ class MotionPlanner:
             above = (point[0], point[1], point[2] + height)
             try:
                 return above, self._ik(arm, IKGoal(hand_point, above, axis, max_tilt), checker,
-                                       near, what)
+                                       near, task)
             except Failure as exc:
                 failure = exc
         raise failure
@@ -199,8 +210,8 @@ class MotionPlanner:
             if target is None:
                 yield q_grasp, None
                 continue
-            self.grasp_problem = (f"the {arm} arm cannot reach the target of the {obj} "
-                                  "holding it as it can grasp it")
+            self.grasp_problem = (f"the {arm} arm cannot reach the target of the {obj} holding "
+                                  "it the way it can grasp it")
             top = (target[0], target[1], target[2] + PLACE_GAP + spec.height / 2 + GRASP_GAP)
             q_place = robot.solve_any(arm, IKGoal(robot.tool[arm], top, attitude,
                                                   ATTITUDE_TOLERANCE), near=q_grasp)
@@ -223,7 +234,7 @@ class MotionPlanner:
         # The hand comes down with the attitude it grasps with: world up in the hand frame.
         attitude = tuple(_rotation(hand_orn)[2])
         above, q_pre = self._above(arm, grasp, robot.tool[arm], attitude, CARRY_MAX_TILT,
-                                   clear, q_grasp, f"above the {obj}")
+                                   clear, q_grasp, f"reach above the {obj}")
         plan.segments.append(self._path(arm, "approach", q_start, q_pre, clear, False, self.seed))
         descend = self._straight(arm, "descend", q_pre, q_grasp,
                                  IKGoal(robot.tool[arm], grasp, attitude), above, touching, False)
@@ -249,9 +260,9 @@ class MotionPlanner:
         up = plan.up_in_hand
         release = (target[0], target[1], target[2] + PLACE_GAP)
         q_place = self._ik(arm, IKGoal(carried.position, release, up, CARRY_MAX_TILT),
-                           carrying, seed, f"the target of the {obj}")
+                           carrying, seed, f"set the {obj} down at its target")
         above, q_above = self._above(arm, release, carried.position, up, CARRY_MAX_TILT,
-                                     carrying, q_place, f"above the target of the {obj}")
+                                     carrying, q_place, f"hold the {obj} above its target")
         plan.segments.append(self._path(arm, "transit", q_from, q_above, carrying, True,
                                         self.seed + 1))
         lower = self._straight(arm, "place", q_above, q_place,
@@ -265,7 +276,7 @@ class MotionPlanner:
         carrying = self._checker(carried=plan.carried)
         q_give = self._ik(arm, IKGoal(plan.carried.position, point, plan.up_in_hand,
                                       HANDOVER_MAX_TILT),
-                          carrying, q_from, "the hand-over point")
+                          carrying, q_from, f"bring the {obj} to the hand-over point")
         transit = self._path(arm, "transit", q_from, q_give, carrying, True, self.seed + 1)
         transit.then = GIVE
         plan.segments.append(transit)
@@ -287,7 +298,7 @@ class MotionPlanner:
         tool = robot.tool_point(arm)
         leaving = self._checker(ignored=[body], placed=released)
         up_goal = IKGoal(robot.tool[arm], tuple(tool + np.array((0, 0, APPROACH_HEIGHT))))
-        q_up = self._ik(arm, up_goal, leaving, q_from, "clear of the placed object")
+        q_up = self._ik(arm, up_goal, leaving, q_from, f"rise clear of the {obj} once it is placed")
         plan.segments.append(self._straight(arm, "retreat", q_from, q_up, up_goal, tuple(tool),
                                             leaving, False))
         self.go_home(arm, q_up, plan, placed=released)

@@ -60,6 +60,12 @@ class ObjectSpec:
         return self.size[0]
 
 
+# How each relation word (and its synonyms) reads before its anchor.
+_PHRASES = {"left": "at the left of the {}", "right": "at the right of the {}", "on": "on the {}",
+            "top": "on top of the {}", "over": "over the {}", "up": "over the {}", "beyond": "beyond the {}",
+            "under": "under the {}", "down": "under the {}", "below": "below the {}", "near": "near the {}"}
+
+
 @dataclass(frozen=True)
 class Target:
     """Where an object should go: `relation` of the object `anchor`, or an explicit `pose`
@@ -69,9 +75,11 @@ class Target:
     pose: Vec3 | None = None
 
     def describe(self) -> str:
+        """The place as words of a sentence: "at the left of the box", "on the box"."""
         if self.pose is not None:
-            return "(" + " ".join(f"{v:.3f}" for v in self.pose) + ")"
-        return f"{self.relation} {self.anchor}"
+            return "at (" + " ".join(f"{v:.3f}" for v in self.pose) + ")"
+        phrase = _PHRASES.get(self.relation, f"{self.relation} the {{}}")
+        return phrase.format(self.anchor)
 
 
 @dataclass(frozen=True)
