@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from runtime.body.interface import LayoutError
 from runtime.body.spec import ContainerSpec, HandSpec, ObjectSpec, SceneSpec, SurfaceSpec, Target
 
 _GREY = (0.7, 0.7, 0.7, 1.0)
@@ -33,6 +34,28 @@ def placement_rules(domain: dict[str, Any]) -> dict[str, tuple[str, str]]:
     return {name(o): (name(r), name(a)) for o, r, a in domain["etiquette"]["rules"]}
 
 
+def object_source(domain: dict[str, Any], obj: str) -> str | None:
+    """The DSL position (file:line:col) of the object's (object ...) form; None for a name
+    the domain does not have."""
+    return next((info.get("source") for symbol, info in domain.get("objects", {}).items()
+                 if name(symbol) == obj), None)
+
+
+def place_source(domain: dict[str, Any], obj: str) -> str | None:
+    """The DSL position of what says where the object goes: its placement rule, else (the
+    anchor, placed by the scene) its object form."""
+    rules = domain["etiquette"].get("sources", {})
+    return next((where for symbol, where in rules.items() if name(symbol) == obj), None) \
+        or object_source(domain, obj)
+
+
+def layout_message(domain: dict[str, Any], error: LayoutError) -> str:
+    """A body's LayoutError as the modeller reads it: "FILE:LINE:COL: cannot lay out OBJ:
+    REASON", at the rule (or object form) that asked for the place."""
+    where = place_source(domain, error.object)
+    return f"{where}: {error}" if where else str(error)
+
+
 def _layout(domain: dict[str, Any], spec_objects: dict[str, ObjectSpec], surfaces: dict[str, SurfaceSpec]) -> dict[str, Target]:
     scene = domain["scene"]
     anchor = domain["etiquette"]["anchor"]
@@ -48,7 +71,10 @@ def _layout(domain: dict[str, Any], spec_objects: dict[str, ObjectSpec], surface
     while pending:
         ready = [o for o, (_, a) in pending.items() if a in layout]
         if not ready:
-            raise DomainError(f"placement rules never reach {', '.join(sorted(pending))} from the anchor")
+            start = f"the anchor {name(anchor)}" if anchor is not None else "an anchor (the etiquette names none)"
+            where = place_source(domain, next(iter(pending)))
+            raise DomainError(f"{where + ': ' if where else ''}placement rules never reach "
+                              f"{', '.join(sorted(pending))} from {start}")
         for o in ready:
             relation, a = pending.pop(o)
             layout[o] = Target(relation, a)
