@@ -53,6 +53,10 @@ def _parser() -> argparse.ArgumentParser:
     new.add_argument("name", metavar="NAME")
     new.add_argument("--dir", metavar="DIR", help="where to write it (default: ./NAME)")
 
+    probe = sub.add_parser("probe", help="what the body cannot do in a domain, and why")
+    probe.add_argument("source", metavar="DIR")
+    probe.add_argument("--mode", choices=("kinematic", "dynamic"), default="kinematic")
+
     exp = sub.add_parser("experiment", help="run both blocks of a domain's protocol")
     exp.add_argument("source", metavar="DIR")
     exp.add_argument("--trials", metavar="FILE", help="a protocol file to run instead of the domain's own")
@@ -77,6 +81,10 @@ def main(argv: list[str] | None = None) -> int:
         from runtime import talk
 
         return talk.talk(args)
+    if args.command == "probe":
+        from runtime import probe
+
+        return probe.main(args)
     if args.command == "experiment":
         from runtime import domain_cli
 
