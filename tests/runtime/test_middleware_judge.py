@@ -44,19 +44,19 @@ RULES = {"napkin": ("on", "plate"), "fork": ("left", "plate")}
 
 
 def test_a_request_the_rules_allow_is_the_target():
-    assert _target(Command("place", "napkin", "on", "plate", None), RULES, asked=False, said_yes=False).describe() == "on plate"
-    assert _target(Command("place", "fork", "near", "plate", None), RULES, asked=False, said_yes=False).describe() == "near plate"
+    assert _target(Command("place", "napkin", "on", "plate", None), RULES, asked=False, said_yes=False).describe() == "on the plate"
+    assert _target(Command("place", "fork", "near", "plate", None), RULES, asked=False, said_yes=False).describe() == "near the plate"
 
 
 def test_a_rule_breaking_request_needs_the_partner():
     breaking = Command("place", "napkin", "on", "fork", None)
     assert isinstance(_target(breaking, RULES, asked=False, said_yes=False), str)
-    assert _target(breaking, RULES, asked=True, said_yes=True).describe() == "on fork"
-    assert _target(breaking, RULES, asked=True, said_yes=False).describe() == "on plate"
+    assert _target(breaking, RULES, asked=True, said_yes=True).describe() == "on the fork"
+    assert _target(breaking, RULES, asked=True, said_yes=False).describe() == "on the plate"
 
 
 def test_pick_means_the_rule_place():
-    assert _target(Command("pick", "fork", None, None, None), RULES, asked=False, said_yes=False).describe() == "left plate"
+    assert _target(Command("pick", "fork", None, None, None), RULES, asked=False, said_yes=False).describe() == "at the left of the plate"
 
 
 def test_an_action_riskier_than_it_is_worth_is_done_right_by_not_doing_it():

@@ -67,7 +67,7 @@ def test_thread2_dilemma_is_asked_and_the_partner_decides(thread2):
         ("inner", "Ok, I prefer to follow your desire ..."),
         ("inner", "I'm using the right arm")])
     assert [(a["verb"], a["object"], a["target"], a["executed"]) for a in inner.actions] == [
-        ("pick-place", "napkin", "on fork", True)]
+        ("pick-place", "napkin", "on the fork", True)]
     assert inner.success and inner.transparent
     assert inner.td_ms > 0
 
