@@ -1,6 +1,6 @@
 """The scene checks (compiler.scene_check), run directly on parsed files: each tests/data/bad/scene_*
-file gives exactly its sidecar's diagnostics, the real domains give none, and the geometry agrees
-with the body's."""
+file gives exactly its sidecar's diagnostics, the real domains no error, and the geometry (boxes
+as turned rectangles, cylinders as circles) agrees with the body's."""
 from __future__ import annotations
 
 import math
@@ -11,7 +11,8 @@ import pytest
 from compiler.build import source_files
 from compiler.check import Report
 from compiler.domain import DomainCheck
-from compiler.scene_check import ALIASES, PLANAR, _footprint, _offset, check_scene
+from compiler.scene_check import (ALIASES, NEAR_DIRECTIONS, PLANAR, Footprint, _footprint, _offset, check_scene,
+                                  clearance, overlap)
 from dsl.forms import parse
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -28,12 +29,12 @@ def domain_check(target: Path) -> DomainCheck:
     return DomainCheck(files, Report())
 
 
-def scene_headlines(target: Path, prefix: str = "") -> list[str]:
+def scene_headlines(target: Path, prefix: str = "", errors_only: bool = False) -> list[str]:
     """What check_scene adds, each diagnostic's headline without `prefix`."""
     check = domain_check(target)
     before = len(check.report.diagnostics)
     check_scene(check)
-    shown = [d.headline() for d in check.report.diagnostics[before:]]
+    shown = [d.headline() for d in check.report.diagnostics[before:] if d.is_error or not errors_only]
     assert all(line.startswith(prefix) for line in shown), shown
     return [line[len(prefix):] for line in shown]
 
@@ -53,30 +54,35 @@ def test_scene_check_reports_exactly_the_expected_diagnostics(source, monkeypatc
 
 @pytest.mark.parametrize("source", SCENE_CASES, ids=lambda p: p.name)
 def test_scene_bad_files_break_no_other_check(source):
-    """Their sidecars hold only the scene's diagnostics, so that the other checks must add none."""
+    """Their sidecars hold only the scene's diagnostics: the whole domain check (which runs the
+    scene checks) adds none of its own."""
     check = domain_check(source)
     check.run()
-    assert [d.headline() for d in check.report.diagnostics] == []
+    assert [d.headline() for d in check.report.diagnostics] == scene_headlines(source)
 
 
-# The real domains break scene checks today (see the reasons); strict, so that the marks go
-# once the domains are fixed.
+# The real domains give no scene error (warnings, objects lying over a container's 1 cm rim, are
+# allowed). Household's book, set "over the mat", is a real misfit its rule has to change
+# (the scene's :at values cannot fix it); strict, so that the mark goes once it is fixed.
 REAL = {
-    "domains/table_setting": "plate, napkin, fork, spoon stick out of the basket; spoon overlaps napkin; "
-                             "fork too wide for the left spacing and off the table's edge",
-    "domains/household": "mat, wallet, pen, remote stick out of the crate; remote overlaps wallet; book off the "
-                         "shelf; pen and book too wide for their spacing; book off the desk, over three places",
-    "domains/medication": "dish, vitamins, sedative, inhaler stick out of the tray; inhaler overlaps vitamins; "
-                          "sedative too wide for the left spacing and off the nightstand's edge",
-    "runtime/scaffold": "bowl and lid stick out of the tray",
-    "tests/data/good/domain": "spoon overlaps the saucer and sticks out of the tray",
+    "domains/table_setting": None,
+    "domains/household": "the book (22 x 15 cm) set over the mat overlaps the mat and the wallet on it (over "
+                         "spacing 0.065 m < 0.165 m needed) and sticks 2.5 cm off the desk's robot side",
+    "domains/medication": None,
+    "runtime/scaffold": None,
+    "tests/data/good/domain": None,
 }
 
 
-@pytest.mark.parametrize("target", [pytest.param(t, marks=pytest.mark.xfail(strict=True, reason=why))
+@pytest.mark.parametrize("target", [pytest.param(t, marks=pytest.mark.xfail(strict=True, reason=why) if why else ())
                                     for t, why in REAL.items()])
 def test_real_domains_pass_the_scene_checks(target):
-    assert scene_headlines(ROOT / target) == []
+    assert scene_headlines(ROOT / target, errors_only=True) == []
+
+
+def test_the_scaffold_has_no_scene_warning_either():
+    """A new domain starts from it: it must check clean."""
+    assert scene_headlines(ROOT / "runtime" / "scaffold") == []
 
 
 def test_relation_tables_agree_with_the_body():
@@ -92,13 +98,50 @@ def test_the_diner_facing_the_robot_has_the_robots_right_on_the_left():
     assert _offset("UNDER", 1.0, math.pi / 2) == pytest.approx((0.0, -1.0))
 
 
+def test_near_looks_where_the_body_looks():
+    relations = pytest.importorskip("runtime.body.relations")
+    assert NEAR_DIRECTIONS == relations._NEAR_DIRECTIONS
+
+
 def test_footprints_agree_with_the_body():
+    """The body's circle of an object (spec.footprint_radius) is the farthest reach of its footprint."""
     spec = pytest.importorskip("runtime.body.spec")
     check = domain_check(ROOT / "domains" / "table_setting")
     for name, obj in check.objects.items():
         size = tuple(float(x.value) for x in obj.props["size"])
         body = spec.ObjectSpec(name, obj.props["shape"].name.lower(), size, 0.1, (1, 1, 1, 1), "x", (0, 0))
-        assert _footprint(obj) == pytest.approx(body.footprint_radius)
+        assert _footprint(obj).radius == pytest.approx(body.footprint_radius)
+
+
+STICK = Footprint((0.05, 0.01))          # a box 10 x 2 cm, along x
+TURNED = Footprint((0.05, 0.01), math.pi / 2)
+DISC = Footprint((0.03, 0.03), circle=True)
+
+
+def test_boxes_overlap_as_turned_rectangles():
+    assert not overlap(STICK, (0, 0), STICK, (0, 0.03))         # side by side; their circles would overlap
+    assert overlap(STICK, (0, 0), STICK, (0, 0.019))
+    assert overlap(STICK, (0, 0), TURNED, (0, 0.05))            # the turned one crosses the other
+    assert not overlap(STICK, (0, 0), TURNED, (0, 0.061))
+    assert not overlap(STICK, (0, 0), STICK, (0.1, 0))          # touching is not overlapping
+    diagonal = Footprint((0.05, 0.01), math.pi / 4)
+    assert not overlap(diagonal, (0, 0), diagonal, (0.02, -0.02))  # parallel, 2.8 cm apart across
+    assert overlap(diagonal, (0, 0), diagonal, (0.01, -0.01))
+
+
+def test_a_box_and_a_circle_overlap_at_the_box_corner_only_when_they_reach():
+    corner = (0.05 + 0.03 / math.sqrt(2), 0.01 + 0.03 / math.sqrt(2))
+    assert not overlap(STICK, (0, 0), DISC, (corner[0] + 1e-4, corner[1] + 1e-4))
+    assert overlap(STICK, (0, 0), DISC, (corner[0] - 1e-3, corner[1] - 1e-3))
+    assert overlap(DISC, (0, 0), STICK, (0.0, 0.0))
+
+
+def test_clearance_is_the_spacing_that_keeps_them_apart():
+    assert clearance(STICK, STICK, (0.0, 1.0)) == pytest.approx(0.02)
+    assert clearance(STICK, TURNED, (1.0, 0.0)) == pytest.approx(0.06)
+    assert clearance(DISC, STICK, (0.0, 1.0)) == pytest.approx(0.04)
+    assert clearance(DISC, DISC, (0.6, 0.8)) == pytest.approx(0.06)
+    assert clearance(STICK, STICK, (math.sqrt(0.5), math.sqrt(0.5))) == pytest.approx(0.02 * math.sqrt(2))
 
 
 def test_a_malformed_size_is_skipped(tmp_path):
