@@ -26,7 +26,7 @@ def test_trial16_typed_in_a_terminal():
     child.expect_exact("you> ")
     child.sendline("Yes, I do")
     child.expect_exact("(thinks) Ok, I prefer to follow your desire ...")
-    child.expect(r"ACTION:\s+pick-place napkin on fork \(right arm, [0-9.]+ s\) done")
+    child.expect(r"ACTION:\s+pick-place napkin on the fork \(right arm, [0-9.]+ s\) done")
     child.expect(r"success: place napkin on fork")
     child.expect(pexpect.EOF)
     child.close()
