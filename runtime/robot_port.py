@@ -2,7 +2,7 @@
 
 `cmd check` asks whether an arm can do the action now (the body answers by IK and collision
 checking) and `cmd execute` does it. Answers carry a status and a cause the model can match
-on (battery, broken, hot, too-big, too-heavy, unreachable, unknown), and the body's own reason
+on (battery, broken, hot, too-big, too-heavy, no-place, unreachable, unknown), and the body's own reason
 as text. Model time for an action is the duration of its time-parameterised trajectory; a check takes a fixed
 short time, since the planner's wall-clock time would make runs differ.
 """
@@ -47,10 +47,9 @@ class RobotPort:
         if obj is None or self.body.spec.object(obj) is None:
             return None, f"there is no {obj or 'object'} the body can take"
         target = None
-        if verb == "pick-place":
-            if request.get("relation") is None or request.get("anchor") is None:
-                return None, f"no place is given for the {obj}"
+        if verb == "pick-place" and request.get("relation") is not None and request.get("anchor") is not None:
             target = Target(request["relation"], request["anchor"])
+        # Without a place the body still answers for the hand (too big, too heavy) first.
         return ActionRequest(verb, obj, request.get("arm"), target, float(request.get("t", 0.0))), None
 
     def _cause(self, action: ActionRequest | None, arm: str | None) -> str:
@@ -64,6 +63,8 @@ class RobotPort:
             return "battery"
         if arm is not None and state.refusal(arm) is not None:
             return "broken"
+        if self.body.target_of(action) is None:
+            return "no-place"
         return "unreachable"
 
     def _check(self, request, action: ActionRequest | None, problem: str | None) -> dict[str, Any]:

@@ -82,7 +82,7 @@ class CollisionChecker:
         return None
 
     def name(self, body: int) -> str:
-        """The body as a message names what is hit: "the side-table"."""
+        """The body as a message names what is hit: "the " and its name in the scene."""
         for group in (self.world.surfaces, self.world.containers, self.world.objects):
             for name, b in group.items():
                 if b == body:

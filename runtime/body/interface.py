@@ -181,7 +181,7 @@ class Body:
                 return None, "the scene has no hand-over point"
             return self.spec.handover_point, None
         if request.target is None:
-            return None, "no target was given"
+            return None, f"nothing says where the {request.object} goes"
         return resolve(self.world, request.object, request.target)
 
     def _check_request(self, request: ActionRequest) -> str | None:

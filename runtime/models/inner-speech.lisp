@@ -496,6 +496,7 @@
   (p right-arm-cannot-reach
      =goal> isa task state checking step right
      =motor> isa motor-result status refused - cause broken - cause battery - cause too-big - cause too-heavy
+             - cause no-place
    ==>
      +retrieval> isa turns-link chain right-unreachable inner-turn-1 nil
      =goal> state next step left)
@@ -506,6 +507,14 @@
    ==>
      +retrieval> isa turns-link chain battery inner-turn-1 nil
      =goal> state next step refuse)
+
+  ;; The place does not exist (off the table, nothing free near the anchor): no arm helps.
+  (p no-place-for-it
+     =goal> isa task state checking
+     =motor> isa motor-result status refused cause no-place reason =why
+   ==>
+     +retrieval> isa turns-link chain no-place inner-turn-1 nil
+     =goal> state next step explain-limit why =why)
 
   ;; No arm does better with an object the hand cannot hold: say why, then the body's reason.
   (p object-too-big
@@ -657,12 +666,12 @@
    ==>
      =goal> state routine-act rel =r anchor =y)
 
+  ;; No rule gives a place: the routine still asks the body, which says what stops it.
   (p routine-no-place
      =goal> isa task state routine-target
      ?retrieval> buffer failure
    ==>
-     !output! ("cannot do it: no rule gives the object a place")
-     =goal> state done step refused)
+     =goal> state routine-act)
 
   (p routine-as-asked
      =goal> isa task state routine rel nil act give
@@ -790,6 +799,9 @@
 (chain no-arm
   "The left arm cannot do it either"
   (say "Sorry, I cannot do it with any arm"))
+(chain no-place
+  "There is no place for it there"
+  "I should tell why")
 (chain too-big
   "My grippers are too little for keeping it"
   "I should tell that I can not keep it")
@@ -815,19 +827,19 @@
   etiquette-gives-place etiquette-differs etiquette-differs-in-anchor etiquette-near-elsewhere
   no-etiquette contravene dilemma-yes dilemma-no recall-rule-anchor rule-anchor-on-table rule-anchor-absent
   check-right-arm check-right-arm-to-hand right-arm-ok right-arm-hot right-arm-broken
-  right-arm-cannot-reach battery-low object-too-big object-too-heavy explain-limit
+  right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy explain-limit
   check-left-arm check-left-arm-to-hand left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails
   announce-action act hand-over action-done action-failed finished give-up)
 
 (tag conflict
   action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
   etiquette-differs-in-anchor etiquette-near-elsewhere right-arm-hot right-arm-broken
-  right-arm-cannot-reach battery-low object-too-big object-too-heavy
-  routine-already-on-table routine-unknown-object routine-no-place routine-wrong-relation
+  right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy
+  routine-already-on-table routine-unknown-object routine-wrong-relation
   routine-wrong-anchor routine-near-elsewhere)
 
 (tag decision
   refuse refuse-unpersuaded persuaded discrepancy-unresolved new-command-heard dilemma-yes dilemma-no
   right-arm-ok left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails
-  routine-already-on-table routine-unknown-object routine-no-place routine-wrong-relation
+  routine-already-on-table routine-unknown-object routine-wrong-relation
   routine-wrong-anchor routine-near-elsewhere routine-failed)

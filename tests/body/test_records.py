@@ -60,7 +60,7 @@ def test_domain_failures_are_records_not_exceptions():
             ActionRequest("juggle", "plate", None, ETIQUETTE["plate"]): "unknown action",
             ActionRequest("pick-place", "teapot", None, ETIQUETTE["plate"]): "no teapot",
             ActionRequest("pick-place", "plate", "middle", ETIQUETTE["plate"]): "unknown arm",
-            ActionRequest("pick-place", "plate", None, None): "no target",
+            ActionRequest("pick-place", "plate", None, None): "nothing says where the plate goes",
             ActionRequest("pick-place", "plate", None, Target("beside", "plate")): "unknown relation",
             ActionRequest("pick-place", "plate", None, Target("left", "teapot")): "teapot is not",
         }

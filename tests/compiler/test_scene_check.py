@@ -62,20 +62,12 @@ def test_scene_bad_files_break_no_other_check(source):
 
 
 # The real domains give no scene error (warnings, objects lying over a container's 1 cm rim, are
-# allowed). Household's book, set "over the mat", is a real misfit its rule has to change
-# (the scene's :at values cannot fix it); strict, so that the mark goes once it is fixed.
-REAL = {
-    "domains/table_setting": None,
-    "domains/household": "the book (22 x 15 cm) set over the mat overlaps the mat and the wallet on it (over "
-                         "spacing 0.065 m < 0.165 m needed) and sticks 2.5 cm off the desk's robot side",
-    "domains/medication": None,
-    "runtime/scaffold": None,
-    "tests/data/good/domain": None,
-}
+# allowed).
+REAL = ("domains/table_setting", "domains/household", "domains/medication", "runtime/scaffold",
+        "tests/data/good/domain")
 
 
-@pytest.mark.parametrize("target", [pytest.param(t, marks=pytest.mark.xfail(strict=True, reason=why) if why else ())
-                                    for t, why in REAL.items()])
+@pytest.mark.parametrize("target", REAL)
 def test_real_domains_pass_the_scene_checks(target):
     assert scene_headlines(ROOT / target, errors_only=True) == []
 

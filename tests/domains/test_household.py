@@ -12,7 +12,7 @@ def test_the_book_is_refused_by_the_body_and_the_robot_says_why(household):
     assert "My grippers are too little for keeping it" in inner
     assert inner.index("My grippers are too little for keeping it") < inner.index("I should tell that I can not keep it")
     overt = household.said(result, "overt")
-    assert overt == ["Sorry human, I can not do it: the book is too big for the hand: 15 cm across, "
+    assert overt == ["Sorry, I cannot do it: the book is too big for the hand: 15 cm across, "
                      "and the hand opens 9 cm"]
     assert result.transparent
 
@@ -30,7 +30,7 @@ def test_the_jar_is_too_heavy_for_the_hand(household):
     assert household.executed(result) == []
     assert "It is too heavy for my arm" in household.said(result, "inner")
     assert household.said(result, "overt") == [
-        "Sorry human, I can not do it: the jar is too heavy for the hand: 0.14 kg, the hand holds 0.10 kg"]
+        "Sorry, I cannot do it: the jar is too heavy for the hand: 0.14 kg, the hand holds 0.10 kg"]
 
 
 def test_the_door_and_the_table_are_refused_by_evaluations(household):
