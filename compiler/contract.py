@@ -56,6 +56,8 @@ def _requests(check: "DomainCheck", buffer: str, isa: str) -> list[n.Request]:
 
 
 def _states(check: "DomainCheck") -> None:
+    if not check.productions:  # data without a model to run: nothing to hold it to
+        return
     motor = _lhs(check, "MOTOR")
     for context in check.contexts.values():
         answer = STATE_ANSWERS.get(context.state.name)
