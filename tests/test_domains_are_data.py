@@ -52,3 +52,17 @@ def test_no_domain_sentence_in_code(domain_dir):
     code = {path: path.read_text(encoding="utf-8").lower() for path in CODE}
     found = [f"{path.relative_to(ROOT)}: {s!r}" for s in sentences for path, text in code.items() if s.lower() in text]
     assert found == []
+
+
+LIBRARY = sorted((ROOT / "runtime" / "models").glob("*.lisp"))
+
+
+@pytest.mark.parametrize("domain_dir", DOMAINS, ids=lambda p: p.name)
+def test_the_shared_model_names_no_thing_of_a_domain(domain_dir):
+    """Its productions and default chains read places from memory (on-setting), never by name."""
+    assert LIBRARY
+    pattern = re.compile(r"\b(" + "|".join(sorted(map(re.escape, _domain_words(domain_dir)))) + r")\b", re.IGNORECASE)
+    found = [f"{path.relative_to(ROOT)}:{i}: {m.group(0)}"
+             for path in LIBRARY for i, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
+             for m in [pattern.search(line)] if m]
+    assert found == []
