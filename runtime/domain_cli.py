@@ -125,8 +125,13 @@ def run_domain(args: argparse.Namespace) -> int:
     body = runner.new_body()
     if args.gif:
         body.start_recording()
+    sinks = ()
+    if args.trace:
+        from runtime.engine.trace import ActrTextSink, JsonLinesSink
+
+        sinks = (JsonLinesSink(sys.stdout) if args.trace == "json" else ActrTextSink(sys.stdout),)
     try:
-        result = runner.run(spec, inner_speech=not args.no_inner_speech, body=body)
+        result = runner.run(spec, inner_speech=not args.no_inner_speech, sinks=sinks, body=body)
     except DomainError as error:
         return _fail(str(error))
     print(f"\n{'success' if result.success else 'failure'}: {result.verdict.task} — {result.verdict.reason}")

@@ -185,3 +185,18 @@ def test_trial_18_follows_the_rule_to_the_knifes_place(table_setting):
     assert "The knife is not there yet: I will put the glass over the place of the knife" in _said(result, "inner")
     assert result.success, result.verdict.reason
     assert result.transparent
+
+
+def test_a_domain_run_prints_actrs_trace_when_asked():
+    import subprocess
+    import sys
+
+    run = subprocess.run([sys.executable, "-m", "runtime.cli", "run", str(ROOT / "domains" / "table_setting"),
+                          "--context", "I7", "--say", "Pick the knife", "--mode", "kinematic", "--trace", "actr"],
+                         capture_output=True, text=True, timeout=120)
+    assert run.returncode == 0, run.stderr
+    lines = run.stdout.splitlines()
+    fired = [line.split()[-1] for line in lines if "PRODUCTION-FIRED" in line]
+    assert fired[fired.index("BATTERY-LOW") + 1] == "NEXT-INNER-TURN"
+    assert any(line.split()[1:] == ["DECLARATIVE", "SET-BUFFER-CHUNK", "RETRIEVAL", "START-BATTERY"] for line in lines)
+    assert "(thinks) My battery is low!" in run.stdout
