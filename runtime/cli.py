@@ -26,15 +26,15 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--no-inner-speech", action="store_true")
     run.add_argument("--word", action="append", default=[], metavar="WORD@ONSET")
     run.add_argument("--sgp", action="append", default=[], metavar=":NAME=VALUE")
-    run.add_argument("--time", type=float, default=None, metavar="SECONDS")
-    run.add_argument("--trace", choices=("actr", "json"), default=None)
+    run.add_argument("--time", default=None, metavar="SECONDS", help="a positive number (model files)")
+    run.add_argument("--trace", default=None, metavar="actr|json")
     run.add_argument("--json", metavar="OUT")
     run.add_argument("--audio-out", metavar="DIR")
-    run.add_argument("--seed", type=int, default=None, metavar="N")
+    run.add_argument("--seed", default=None, metavar="N", help="an integer from 0 to 2^32-1")
     run.add_argument("--reply", action="append", default=[], metavar="TEXT",
                      help="what the partner answers when asked (domain runs; repeat for more)")
-    run.add_argument("--mode", choices=("kinematic", "dynamic"), default="dynamic",
-                     help="how the body executes motions (domain runs)")
+    run.add_argument("--mode", default=None, metavar="kinematic|dynamic",
+                     help="how the body executes motions (domain runs; default dynamic)")
     run.add_argument("--gif", metavar="OUT.gif", help="record an animated GIF of the trial (domain runs)")
     run.add_argument("--png", metavar="OUT.png", help="a picture of the scene at the end (domain runs)")
     run.add_argument("--voice", action="store_true", help="say the robot's sentences aloud (domain runs)")
@@ -46,8 +46,8 @@ def _parser() -> argparse.ArgumentParser:
     talk.add_argument("--context", metavar="ID")
     talk.add_argument("--no-inner-speech", action="store_true")
     talk.add_argument("--mic", action="store_true", help="speak instead of typing (needs a microphone)")
-    talk.add_argument("--seed", type=int, default=None, metavar="N")
-    talk.add_argument("--mode", choices=("kinematic", "dynamic"), default="kinematic")
+    talk.add_argument("--seed", default=None, metavar="N")
+    talk.add_argument("--mode", default="kinematic", metavar="kinematic|dynamic")
 
     new = sub.add_parser("new", help="scaffold a minimal domain that checks clean and runs")
     new.add_argument("name", metavar="NAME")
@@ -55,20 +55,27 @@ def _parser() -> argparse.ArgumentParser:
 
     probe = sub.add_parser("probe", help="what the body cannot do in a domain, and why")
     probe.add_argument("source", metavar="DIR")
-    probe.add_argument("--mode", choices=("kinematic", "dynamic"), default="kinematic")
+    probe.add_argument("--mode", default="kinematic", metavar="kinematic|dynamic")
 
     exp = sub.add_parser("experiment", help="run both blocks of a domain's protocol")
     exp.add_argument("source", metavar="DIR")
     exp.add_argument("--trials", metavar="FILE", help="a protocol file to run instead of the domain's own")
     exp.add_argument("--json", metavar="OUT")
     exp.add_argument("--report", metavar="DIR")
-    exp.add_argument("--seed", type=int, default=None, metavar="N")
-    exp.add_argument("--mode", choices=("kinematic", "dynamic"), default="kinematic")
+    exp.add_argument("--seed", default=None, metavar="N")
+    exp.add_argument("--mode", default="kinematic", metavar="kinematic|dynamic")
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    from runtime.options import OptionError, validate
+
+    try:
+        validate(args)  # every value, before anything is compiled or a body opened
+    except OptionError as error:
+        print(f"innerspeech: {error}", file=sys.stderr)
+        return error.status
     if args.command in ("check", "compile"):
         from compiler import commands
 

@@ -12,6 +12,7 @@ from typing import Any
 from compiler.build import load_model
 from dsl.errors import DiagnosticError
 from runtime.experiment import experiment_json, run_blocks
+from runtime.options import OptionError, check_domain
 from runtime.scene_from_domain import DomainError, scene_spec
 from runtime.trial import Line, TrialRunner, TrialSpec
 
@@ -44,12 +45,24 @@ def open_domain(args: argparse.Namespace) -> dict[str, Any] | None:
     return None
 
 
+def domain_options(args: argparse.Namespace, tables: dict[str, Any]) -> int:
+    """0, or the exit status (2) once a value the domain has no place for (--context) is named;
+    checked right after loading, before a body is made."""
+    try:
+        check_domain(args, tables)
+    except OptionError as error:
+        print(f"innerspeech: {error}", file=sys.stderr)
+        return error.status
+    return 0
+
+
 def choose_context(tables: dict[str, Any], requested: str | None) -> str | None:
     """The context asked for (the first one when none is), or None after saying why not."""
     contexts = tables["DOMAIN"]["contexts"]
     context = (requested or next(iter(contexts), "")).upper()
     if context not in contexts:
-        _fail(f"unknown context {requested!r}; the domain has {', '.join(sorted(contexts))}")
+        _fail(f"--context: must be one of the domain's contexts {', '.join(sorted(contexts)) or '(none)'}, "
+              f"not {requested!r}")
         return None
     return context
 
@@ -113,10 +126,13 @@ def _heard(args: argparse.Namespace, tables: dict[str, Any]) -> str | None:
 
 
 def run_domain(args: argparse.Namespace) -> int:
-    if not (args.say or args.hear):
-        return _fail("a domain run needs the partner's command: --say TEXT or --hear FILE.wav")
-    tables = open_domain(args)
-    context = choose_context(tables, args.context) if tables else None
+    tables = open_domain(args)  # the options are checked (runtime.options); --context needs the domain
+    if tables is None:
+        return 1
+    status = domain_options(args, tables)
+    if status:
+        return status
+    context = choose_context(tables, args.context)
     command = _heard(args, tables) if context else None
     if command is None:
         return 1

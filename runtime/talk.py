@@ -8,7 +8,7 @@ import argparse
 import sys
 from typing import Any, Callable
 
-from runtime.domain_cli import choose_context, make_runner, open_domain, printer, show_action
+from runtime.domain_cli import choose_context, domain_options, make_runner, open_domain, printer, show_action
 from runtime.scene_from_domain import DomainError, name
 from runtime.trial import TrialSpec
 
@@ -55,7 +55,12 @@ def _progress(phase: str, fraction: float) -> None:
 
 def talk(args: argparse.Namespace) -> int:
     tables = open_domain(args)
-    context = choose_context(tables, args.context) if tables else None
+    if tables is None:
+        return 1
+    status = domain_options(args, tables)  # --context, before anything else happens
+    if status:
+        return status
+    context = choose_context(tables, args.context)
     if context is None:
         return 1
     domain = tables["DOMAIN"]

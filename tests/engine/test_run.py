@@ -53,12 +53,13 @@ def test_time_limit(capsys):
 
 
 @pytest.mark.parametrize("argv, status, message", [
-    (["--sgp", ":no-such=1"], 1, "sgp: unknown parameter :NO-SUCH"),
-    (["--sgp", "lf=1"], 2, "expected :NAME=VALUE"),
-    (["--sgp", ":lf=x"], 1, "parameter :LF must be a non-negative number, not X"),
-    (["--word", "fork"], 2, "expected WORD@ONSET"),
-    (["--word", "fork@soon"], 2, "is not a number"),
-    (["--time", "-1"], 2, "--time must not be negative"),
+    # checked before the model is compiled (runtime/options.py; tests/runtime/test_options.py has one per option)
+    (["--sgp", ":no-such=1"], 2, "--sgp: unknown parameter :NO-SUCH"),
+    (["--sgp", "lf=1"], 2, "--sgp: must be :NAME=VALUE"),
+    (["--sgp", ":lf=x"], 2, "--sgp: parameter :LF must be a non-negative number, not X"),
+    (["--word", "fork"], 2, "--word: must be WORD@ONSET"),
+    (["--word", "fork@soon"], 2, "the onset must be a non-negative number of seconds, not soon"),
+    (["--time", "-1"], 2, "--time: must be a positive number of seconds, not -1"),
 ])
 def test_bad_options_are_one_line_messages(capsys, argv, status, message):
     code, _, err = run(capsys, str(ROOT / "examples" / "count.lisp"), *argv)
