@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import hashlib
 import os
+import stat
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -21,6 +22,7 @@ from compiler.lower import check_and_lower
 from compiler.version import COMPILER_VERSION
 from dsl.errors import Diagnostic, DiagnosticError
 from dsl.forms import parse
+from dsl.source import MAX_FILE_BYTES, read_source
 
 SOURCE_SUFFIXES = (".lisp", ".actr", ".lsp", ".cl")
 
@@ -72,18 +74,43 @@ def source_hash(files: list[Path]) -> str:
     digest = hashlib.sha256(COMPILER_VERSION.encode())
     digest.update(_language_digest().encode())
     for path in files + library_files():
-        digest.update(str(path).encode() + b"\0" + path.read_bytes() + b"\0")
+        digest.update(str(path).encode() + b"\0")
+        _hash_file(digest, path)
+        digest.update(b"\0")
     return digest.hexdigest()
+
+
+def _hash_file(digest, path: Path) -> None:
+    """The file's bytes, read in pieces; a file the reader refuses (unreadable, not a regular
+    file, too big) adds its state instead, so that compiling it says why."""
+    try:
+        info = path.stat()
+        if not stat.S_ISREG(info.st_mode) or info.st_size > MAX_FILE_BYTES:
+            raise OSError("refused")
+        with path.open("rb") as stream:
+            for piece in iter(lambda: stream.read(1 << 20), b""):
+                digest.update(piece)
+    except (OSError, ValueError):
+        digest.update(b"\0unreadable\0" + os.urandom(16))  # never a cache hit
 
 
 def compile_sources(files: list[Path]) -> Compiled:
     """Parse, check and lower; raise DiagnosticError with every error (warnings included)."""
-    texts = {str(p): p.read_text(encoding="utf-8") for p in files}
     report = Report()
-    parsed = []
-    for name, text in texts.items():
+    texts: dict[str, str] = {}  # what each file's diagnostics show their lines from
+    readable = []
+    for p in files:
         try:
-            model_file, diagnostics = parse(text, name)
+            texts[str(p)] = read_source(p)
+        except DiagnosticError as error:  # not UTF-8, beyond a limit, unreadable
+            report.diagnostics.extend(error.diagnostics)
+            texts.update(error.sources)
+        else:
+            readable.append(str(p))
+    parsed = []
+    for name in readable:
+        try:
+            model_file, diagnostics = parse(texts[name], name)
         except DiagnosticError as error:
             report.diagnostics.extend(error.diagnostics)
             continue

@@ -20,6 +20,7 @@ from pathlib import Path
 from dsl import nodes as n
 from dsl.errors import DiagnosticError, Span
 from dsl.forms import parse
+from dsl.source import read_source
 from compiler.check import Report
 
 DEFAULT_LIBRARY = "INNER-SPEECH"
@@ -44,10 +45,11 @@ def find_library(name: str) -> Path | None:
 
 @lru_cache(maxsize=8)
 def _parsed(path: str, stamp: float) -> n.ModelFile:
-    model_file, diagnostics = parse(Path(path).read_text(encoding="utf-8"), path)
+    text = read_source(path)
+    model_file, diagnostics = parse(text, path)
     errors = [d for d in diagnostics if d.is_error]
     if errors:
-        raise DiagnosticError(errors, {path: Path(path).read_text(encoding="utf-8")})
+        raise DiagnosticError(errors, {path: text})
     return model_file
 
 
@@ -59,7 +61,11 @@ def _library(name: n.Symbol | str, span: Span, report: Report) -> n.ModelFile | 
         report.error(span, f"no library model {text} (known: {known})")
         return None
     try:
-        return _parsed(str(path), path.stat().st_mtime)
+        stamp = path.stat().st_mtime
+    except OSError:
+        stamp = 0.0  # gone since the listing: the read below says so
+    try:
+        return _parsed(str(path), stamp)
     except DiagnosticError as error:
         report.diagnostics.extend(error.diagnostics)
         return None

@@ -1,8 +1,11 @@
 """Diagnostics: `file:line:col: severity: message`, with the source line and a caret."""
 from __future__ import annotations
 
+import os
+import re
+import stat
 from dataclasses import dataclass, field
-from pathlib import Path
+from functools import lru_cache
 
 
 @dataclass(frozen=True, order=True)
@@ -47,16 +50,50 @@ class Diagnostic:
 
 
 def _excerpt(source: str | None, span: Span) -> list[str]:
-    if source is None:
-        try:
-            source = Path(span.file).read_text(encoding="utf-8", errors="replace")
-        except OSError:
-            return []
-    lines = source.splitlines()
+    lines = _lines(source, span.file)
     if not 1 <= span.line <= len(lines):
         return []
-    text = lines[span.line - 1].expandtabs(1)
-    return [f"    {text}", "    " + " " * (span.column - 1) + "^"]
+    text, column = _shown(lines[span.line - 1], span.column)
+    return [f"    {text}", "    " + " " * (column - 1) + "^"]
+
+
+_EXCERPT_LONG, _EXCERPT_CHARS = 200, 120  # a longer line: the part around the caret
+
+
+def _shown(line: str, column: int) -> tuple[str, int]:
+    """The line as printed (tabs as one space, control characters as U+FFFD, a long line cut
+    around the column) and where the column falls in it."""
+    line = _CONTROLS.sub("\ufffd", line.rstrip("\r").expandtabs(1))
+    if len(line) <= _EXCERPT_LONG:
+        return line, column
+    start = max(0, min(column - 1 - _EXCERPT_CHARS // 2, len(line) - _EXCERPT_CHARS))
+    part = line[start:start + _EXCERPT_CHARS]
+    head = "..." if start > 0 else ""
+    tail = "..." if start + _EXCERPT_CHARS < len(line) else ""
+    return head + part + tail, column - start + len(head)
+
+
+_CONTROLS = re.compile("[\x00-\x08\x0b-\x1f\x7f]")
+
+
+def _lines(source: str | None, file: str) -> list[str]:
+    """The file's lines as the reader counts them (split at newlines only)."""
+    if source is None:
+        from dsl.source import MAX_FILE_BYTES, display_text  # dsl.source builds on this module
+        try:
+            info = os.stat(file)
+            if not stat.S_ISREG(info.st_mode) or info.st_size > MAX_FILE_BYTES:
+                return []  # never block on a pipe, nor load what the reader refused
+            with open(file, "rb") as stream:
+                source = display_text(stream.read(MAX_FILE_BYTES))
+        except (OSError, ValueError):
+            return []
+    return _split(source)
+
+
+@lru_cache(maxsize=8)  # a render shows many lines of one text: split it once
+def _split(source: str) -> list[str]:
+    return source.split("\n")
 
 
 class DiagnosticError(Exception):

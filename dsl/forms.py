@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import difflib
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any, Callable
 
 from dsl import nodes as n
@@ -448,10 +447,3 @@ def parse(text: str, file: str = "<string>") -> tuple[n.ModelFile, list[Diagnost
             items.append(node)
     end = data[-1].span if data else Span.point(file, 1, 1)
     return n.ModelFile(Span(file, 1, 1, end.end_line, end.end_column), file, items), diagnostics + warnings
-
-
-def parse_file(path: str | Path) -> tuple[n.ModelFile, list[Diagnostic], str]:
-    path = Path(path)
-    text = path.read_text(encoding="utf-8")
-    model_file, diagnostics = parse(text, str(path))
-    return model_file, diagnostics, text

@@ -8,14 +8,15 @@ from __future__ import annotations
 
 import math
 import re
+from contextvars import ContextVar
 from functools import lru_cache
 from importlib import resources
-from pathlib import Path
 
 from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
 
 from dsl.errors import Diagnostic, DiagnosticError, Span
+from dsl.source import MAX_DEPTH
 from dsl.sexpr import Char, Datum, FunctionRef, Number, Quote, SList, String, Symbol
 
 _TOKEN_NAMES = {
@@ -40,8 +41,67 @@ def make_parser(**options) -> Lark:
         strict=True,
         propagate_positions=True,
         maybe_placeholders=False,
+        lexer_callbacks=_DEPTH_CALLBACKS,
         **options,
     )
+
+
+class _TooDeep(Exception):
+    def __init__(self, token: Token):
+        super().__init__(token)
+        self.token = token
+
+
+class _Depth:
+    """What is open as the lexer goes: '(' and quotes waiting for their datum. Nesting beyond
+    MAX_DEPTH stops the read at the token that opens one level too many, long before the
+    recursive stages after the parser (and Python's parser, for the generated module) give up."""
+
+    def __init__(self):
+        self.open: list[str] = []
+
+    def opening(self, token: Token) -> Token:
+        if len(self.open) >= MAX_DEPTH:
+            raise _TooDeep(token)
+        self.open.append(token.type)
+        return token
+
+    def closing(self, token: Token) -> Token:
+        self._datum_done()  # a quote before ')' quotes nothing; the recovery says so
+        if self.open and self.open[-1] == "LPAR":
+            self.open.pop()
+            self._datum_done()
+        return token
+
+    def atom(self, token: Token) -> Token:
+        self._datum_done()
+        return token
+
+    def _datum_done(self) -> None:
+        while self.open and self.open[-1] != "LPAR":
+            self.open.pop()
+
+
+_depth: ContextVar[_Depth] = ContextVar("reader_depth")
+
+
+def _track(method: str):
+    def callback(token: Token) -> Token:
+        tracker = _depth.get(None)
+        return token if tracker is None else getattr(tracker, method)(token)
+    return callback
+
+
+_DEPTH_CALLBACKS = {
+    "LPAR": _track("opening"), "QUOTE": _track("opening"), "FUNCTION_QUOTE": _track("opening"),
+    "RPAR": _track("closing"),
+    **{atom: _track("atom") for atom in ("STRING", "NUMBER", "CHAR", "BAR_SYMBOL", "SYMBOL")},
+}
+
+
+def _too_deep(file: str, token: Token) -> Diagnostic:
+    what = "parentheses" if token.type == "LPAR" else "parentheses and quotes"
+    return Diagnostic(Span.point(file, token.line, token.column), f"nested deeper than {MAX_DEPTH} {what}")
 
 
 class _Builder(Transformer):
@@ -184,14 +244,19 @@ def _char_hint(char: str) -> str:
 def read(text: str, file: str = "<string>") -> list[Datum]:
     """Read every datum in `text`; raise DiagnosticError listing all syntax errors."""
     recovery = _Recovery(file, text)
+    depth = _depth.set(_Depth())
     try:
         tree = _parser().parse(text, on_error=recovery)
+    except _TooDeep as error:
+        raise DiagnosticError(recovery.diagnostics + [_too_deep(file, error.token)], {file: text}) from None
     except UnexpectedInput as error:
         if not recovery.diagnostics:
             line = getattr(error, "line", 1) or 1
             column = getattr(error, "column", 1) or 1
             recovery.diagnostics.append(Diagnostic(Span.point(file, line, column), "syntax error"))
         raise DiagnosticError(recovery.diagnostics, {file: text}) from None
+    finally:
+        _depth.reset(depth)
     if recovery.diagnostics:
         raise DiagnosticError(recovery.diagnostics, {file: text})
     builder = _Builder(file)
@@ -208,9 +273,3 @@ def read(text: str, file: str = "<string>") -> list[Datum]:
 @lru_cache(maxsize=1)
 def _parser() -> Lark:
     return make_parser()
-
-
-def read_file(path: str | Path) -> tuple[list[Datum], str]:
-    path = Path(path)
-    text = path.read_text(encoding="utf-8")
-    return read(text, str(path)), text
