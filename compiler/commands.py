@@ -7,13 +7,16 @@ from pathlib import Path
 
 from compiler.build import compile_sources, source_files, write_atomic
 from dsl.errors import DiagnosticError
+from dsl.source import os_reason
 
 
 def _compile(target: str) -> tuple[list[Path], object | None, int]:
     try:
         files = source_files(target)
-    except FileNotFoundError as error:
-        print(f"innerspeech: {error}", file=sys.stderr)
+    except OSError as error:  # no such file; or a directory it may not list, a name too long ...
+        # source_files' own errors carry their message; the system's are said the same way
+        said = str(error) if error.errno is None else f"{target}: cannot read: {os_reason(error)}"
+        print(f"innerspeech: {said}", file=sys.stderr)
         return [], None, 1
     try:
         compiled = compile_sources(files)
@@ -44,7 +47,13 @@ def compile_(args: argparse.Namespace) -> int:
     out = Path(args.output) if args.output else Path(f"{Path(args.source).stem}_tables.py")
     if out.is_dir():
         out = out / f"{Path(args.source).stem}_tables.py"
-    write_atomic(out, compiled.text)
+    try:
+        write_atomic(out, compiled.text)
+    except OSError as error:
+        blocker = next((p for p in out.parents if p.exists() and not p.is_dir()), None)
+        reason = f"{blocker} is not a directory" if blocker else os_reason(error)
+        print(f"innerspeech: cannot write {out}: {reason}", file=sys.stderr)
+        return 1
     print(f"wrote {out}")
     return 0
 
