@@ -20,8 +20,10 @@ is a usage error too, rather than silently ignored.
 from __future__ import annotations
 
 import argparse
+import errno
 import math
 import os
+import stat
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from difflib import get_close_matches
@@ -50,9 +52,12 @@ class Missing(Invalid):
     """The command's source does not exist (exit status 1, as the compiler has always said)."""
 
 
-def shown(text: str) -> str:
-    """A value as the user typed it, quoted when it would otherwise be invisible or ambiguous."""
-    return text if text and not any(c.isspace() or c in "'\"" for c in text) else repr(text)
+def shown(text: str, limit: int = 100) -> str:
+    """A value as the user typed it, quoted when it would otherwise be invisible or ambiguous,
+    cut in the middle when very long."""
+    if len(text) > limit:
+        text = f"{text[:limit // 2]}…{text[-limit // 2:]}"
+    return text if text and text.isprintable() and not any(c.isspace() or c in "'\"" for c in text) else repr(text)
 
 
 # ---------------------------------------------------------------------------------- values
@@ -190,15 +195,34 @@ def sgp(text: str) -> str:
 
 # ---------------------------------------------------------------------------------- paths
 
+class Unusable(Invalid):
+    """The system cannot even look at the path (a name too long, a NUL byte, no permission)."""
+
+
+def _kind(path: Path) -> str | None:
+    """"dir", "file", "other" (a device, a FIFO ...) or None when nothing is there."""
+    try:
+        mode = path.stat().st_mode
+    except ValueError:  # an embedded NUL byte
+        raise Unusable("the name holds a NUL byte") from None
+    except OSError as error:
+        if error.errno in (errno.ENOENT, errno.ENOTDIR):
+            return None
+        raise Unusable(os.strerror(error.errno).lower() if error.errno else str(error)) from None
+    return "dir" if stat.S_ISDIR(mode) else "file" if stat.S_ISREG(mode) else "other"
+
+
+_NOT = {"dir": "a directory", "other": "not a regular file", None: "no such file"}
+
+
 def source(text: str) -> str:
-    if not Path(text).exists():
+    if _kind(Path(text)) is None:
         raise Missing("no such file or directory")
     return text
 
 
 def domain_dir(text: str) -> str:
-    path = Path(source(text))
-    if not path.is_dir():
+    if _kind(Path(source(text))) != "dir":
         raise Invalid(f"must be a domain directory, not the file {shown(text)}")
     return text
 
@@ -206,12 +230,11 @@ def domain_dir(text: str) -> str:
 def wav(text: str) -> str:
     import wave
 
-    path = Path(text)
-    if not path.is_file():
-        why = "a directory" if path.is_dir() else "no such file"
-        raise Invalid(f"must be a 16-bit PCM WAV file, not {shown(text)} ({why})")
+    kind = _kind(Path(text))
+    if kind != "file":
+        raise Invalid(f"must be a 16-bit PCM WAV file, not {shown(text)} ({_NOT[kind]})")
     try:
-        with wave.open(str(path), "rb") as audio:
+        with wave.open(text, "rb") as audio:
             width = audio.getsampwidth()
     except OSError as error:
         raise Invalid(f"must be a readable 16-bit PCM WAV file, not {shown(text)} ({error.strerror or error})") \
@@ -224,42 +247,44 @@ def wav(text: str) -> str:
 
 
 def existing_file(text: str) -> str:
-    path = Path(text)
-    if not path.is_file():
-        raise Invalid(f"must be an existing file, not {shown(text)} ({'a directory' if path.is_dir() else 'no such file'})")
-    if not os.access(path, os.R_OK):
+    kind = _kind(Path(text))
+    if kind != "file":
+        raise Invalid(f"must be an existing file, not {shown(text)} ({_NOT[kind]})")
+    if not os.access(text, os.R_OK):
         raise Invalid(f"must be a readable file, not {shown(text)} (permission denied)")
     return text
 
 
 def _writable_dir(path: Path, text: str, what: str) -> None:
-    if not path.is_dir():
-        raise Invalid(f"must be {what}, not {shown(text)} ({path} is not a directory)")
+    if _kind(path) != "dir":
+        raise Invalid(f"must be {what}, not {shown(text)} ({shown(str(path))} is not a directory)")
     if not os.access(path, os.W_OK | os.X_OK):
-        raise Invalid(f"must be {what}, not {shown(text)} ({path} is not writable)")
+        raise Invalid(f"must be {what}, not {shown(text)} ({shown(str(path))} is not writable)")
 
 
 def _nearest(path: Path) -> Path:
     """The path itself or its nearest ancestor that exists (what `mkdir -p` would start from)."""
     path = path.absolute()
-    while not path.exists() and path != path.parent:
+    while _kind(path) is None and path != path.parent:
         path = path.parent
     return path
 
 
-def out_file(suffix: str | None = None, *, makes_parents: bool = False) -> Callable[[str], str]:
-    """A file the command writes: not a directory, with `suffix` if given, in a writable
-    directory (that exists, or, when the command creates it, can be created)."""
-    what = f"a {suffix} file" if suffix else "a file"
-    place = "in a writable directory" if makes_parents else "in an existing, writable directory"
+def out_file(suffix: str | None = None) -> Callable[[str], str]:
+    """A file the command writes (not creating its directory): not a directory, with `suffix`
+    if given, in an existing, writable directory."""
+    what = f"a {suffix} file in an existing, writable directory" if suffix else \
+        "a file in an existing, writable directory"
 
     def check(text: str) -> str:
+        if not text:
+            raise Invalid(f"must be {what}, not ''")
         path = Path(text)
-        if not text or path.is_dir():
-            raise Invalid(f"must be {what} {place}, not {shown(text)}{' (a directory)' if text else ''}")
+        if _kind(path) == "dir":
+            raise Invalid(f"must be {what}, not {shown(text)} (a directory)")
         if suffix and path.suffix.lower() != suffix:
-            raise Invalid(f"must be {what} (the name ending in {suffix}), not {shown(text)}")
-        _writable_dir(_nearest(path.parent) if makes_parents else path.absolute().parent, text, f"{what} {place}")
+            raise Invalid(f"must be a {suffix} file (the name ending in {suffix}), not {shown(text)}")
+        _writable_dir(path.absolute().parent, text, what)
         return text
     return check
 
@@ -269,29 +294,27 @@ def compile_output(text: str) -> str:
     if not text:
         raise Invalid("must be a file or a directory, not ''")
     path = Path(text)
-    if path.is_dir():
+    if _kind(path) == "dir":
         _writable_dir(path, text, "a writable directory or a file in one")
         return text
     _writable_dir(_nearest(path.parent), text, "a file in a writable directory")
     return text
 
 
-def out_dir(text: str) -> str:
-    """A directory the command creates if need be (and writes files into)."""
-    path = Path(text)
-    if not text or (path.exists() and not path.is_dir()):
-        raise Invalid(f"must be a directory (created if need be), not {shown(text)}{' (a file)' if text else ''}")
-    _writable_dir(_nearest(path), text, "a writable directory (created if need be)")
-    return text
+def _made_dir(what: str, writable: str) -> Callable[[str], str]:
+    """A directory the command creates with its parents if need be (and writes files into)."""
+    def check(text: str) -> str:
+        kind = _kind(Path(text)) if text else "file"
+        if kind not in ("dir", None):
+            raise Invalid(f"must be {what}, not {shown(text)}{' (a file)' if text else ''}")
+        _writable_dir(_nearest(Path(text)), text, writable)
+        return text
+    return check
 
 
-def new_dir(text: str) -> str:
-    """--dir of new: created with its parents; an existing one is refused by the scaffold itself."""
-    path = Path(text)
-    if not text or (path.exists() and not path.is_dir()):
-        raise Invalid(f"must be a directory to create, not {shown(text)}{' (a file)' if text else ''}")
-    _writable_dir(_nearest(path), text, "a directory to create in a writable place")
-    return text
+out_dir = _made_dir("a directory (created if need be)", "a writable directory (created if need be)")
+# --dir of new: an existing directory is refused by the scaffold itself (status 1, nothing overwritten)
+new_dir = _made_dir("a directory to create", "a directory to create in a writable place")
 
 
 def domain_name(text: str) -> str:
@@ -360,7 +383,10 @@ DEFAULTS = {(RUN_DIR, "mode"): "dynamic"}
 
 def command_of(args: argparse.Namespace) -> str:
     if args.command == "run":
-        return RUN_DIR if Path(args.source).is_dir() else RUN_FILE
+        try:
+            return RUN_DIR if _kind(Path(args.source)) == "dir" else RUN_FILE
+        except Unusable:
+            return RUN_FILE  # the source rule says why
     return args.command
 
 
@@ -372,7 +398,11 @@ def _one(rule: Rule, value: str, check: Callable[..., Any], *extra: Any) -> Any:
     try:
         return check(value, *extra)
     except Missing as error:
-        raise OptionError(value, str(error), status=1) from None
+        raise OptionError(shown(value), str(error), status=1) from None
+    except Unusable as error:
+        if rule.option.startswith("-"):
+            raise OptionError(rule.option, f"cannot use {shown(value)}: {error}") from None
+        raise OptionError(shown(value), f"cannot read: {error}", status=1) from None
     except Invalid as error:
         raise OptionError(rule.option, str(error)) from None
 

@@ -214,6 +214,17 @@ CASES = {
     "compile-output-empty": (["compile", COUNT, "-o", ""], "innerspeech: -o: must be a file or a directory, not ''"),
 }
 
+LONG = "a" * 5000  # longer than any file name the system allows
+# Values the system cannot even look up are said as such, not a traceback.
+CASES.update({
+    "json-name-too-long": (["run", DOMAIN, *SAY, "--json", f"{LONG}/x.json"],
+                           f"innerspeech: --json: cannot use {'a' * 50}…{'a' * 43}/x.json: file name too long"),
+    "dir-with-a-nul-byte": (["new", "kitchen", "--dir", "kitchen\0"],
+                            "innerspeech: --dir: cannot use 'kitchen\\x00': the name holds a NUL byte"),
+    "hear-not-a-regular-file": (["run", DOMAIN, "--hear", "/dev/null"],
+                                "innerspeech: --hear: must be a 16-bit PCM WAV file, not /dev/null (not a regular file)"),
+})
+
 # A source that does not exist keeps the compiler's message and exit status 1 (DESIGN §6).
 MISSING = {
     "check-missing-file": (["check", COUNT, "nope.lisp"], "innerspeech: nope.lisp: no such file or directory"),
@@ -224,6 +235,7 @@ MISSING = {
     "talk-missing-directory": (["talk", "nowhere"], "innerspeech: nowhere: no such file or directory"),
     "experiment-missing-directory": (["experiment", "nowhere"], "innerspeech: nowhere: no such file or directory"),
     "probe-missing-directory": (["probe", "nowhere", "--mode", "x"], "innerspeech: nowhere: no such file or directory"),
+    "source-name-too-long": (["run", LONG], f"innerspeech: {'a' * 50}…{'a' * 50}: cannot read: file name too long"),
 }
 
 
