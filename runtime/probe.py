@@ -1,8 +1,8 @@
 """`innerspeech probe DIR`: what the body cannot do in a domain, and why.
 
 Each object is picked from where it starts and handed over, and each object is set at its
-place in the layout with the rest of the setting laid out around it (the object itself
-waiting at its start), once per arm, in physics; the planner answers without moving
+place in the layout with the rest of the setting laid out around it (the object itself, and
+what the layout places relative to it, waiting at their starts), once per arm, in physics; the planner answers without moving
 anything. Every line starts at the DSL form it is about: the object's form for a pick, its
 placement rule for a placement. Productions play no part: only the scene and the rules."""
 from __future__ import annotations
@@ -107,6 +107,16 @@ def _setting(domain: dict[str, Any], scene: SceneSpec, mode: str) -> tuple[dict[
         body.close()
 
 
+def _anchors(scene: SceneSpec, obj: str) -> set[str]:
+    """Every object the layout places `obj` relative to, directly or through another."""
+    found: set[str] = set()
+    target = scene.layout.get(obj)
+    while target is not None and target.anchor is not None and target.anchor not in found:
+        found.add(target.anchor)
+        target = scene.layout.get(target.anchor)
+    return found
+
+
 def probe(domain: dict[str, Any], mode: str = "kinematic") -> Probe:
     """Every check of a domain, in the order of its objects and of its layout."""
     scene = scene_spec(domain)
@@ -128,7 +138,9 @@ def probe(domain: dict[str, Any], mode: str = "kinematic") -> Probe:
         if obj in problems:
             placements.append(Check(place_source(domain, obj), obj, what, {}, problems[obj]))
             continue
-        others = {other: place for other, place in setting.items() if other != obj}
+        # What is placed relative to the object waits with it: it could only stand in the way.
+        others = {other: place for other, place in setting.items()
+                  if other != obj and obj not in _anchors(scene, other)}
         placements.append(_check(domain, scene, mode, obj, what, others, "pick-place", target))
     return Probe(limits, picks, placements)
 

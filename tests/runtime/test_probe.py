@@ -45,7 +45,10 @@ def test_a_domain_with_faults_says_what_no_arm_can_do_and_why(bad_run):
     # What only the faults spoil is still done.
     assert f"{at}:19:1: napkin: pick from the basket: right arm ok, left arm: the left arm cannot reach " \
            "the napkin without a collision" in lines
-    assert lines[-1].startswith("6 picks and 6 placements: no arm can do 6: ")
+    # The glass stands over the knife: while the knife's place is tried it waits at its start.
+    assert f"{rule}:9:3: knife: place at the right of the plate: right arm ok, left arm: the left arm cannot " \
+           "reach the knife without a collision" in lines
+    assert lines[-1].startswith("6 picks and 6 placements: no arm can do 5: ")
     assert "glass (pick from the basket)" in lines[-1] and "napkin (place under the plate)" in lines[-1]
 
 
