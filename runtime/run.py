@@ -16,6 +16,7 @@ from typing import TextIO
 
 import runtime.engine.audio  # noqa: F401  (registers the aural module)
 import runtime.engine.speech  # noqa: F401  (registers the vocal module)
+from runtime.engine.fault import fault_of
 from runtime.engine.lisp import LispError
 from runtime.engine.model import Model, ModelError
 from runtime.engine.module import ModuleError
@@ -62,7 +63,13 @@ def main(args: argparse.Namespace, out: TextIO | None = None) -> int:
             for word, onset in words:
                 audio.new_word_sound(word, onset)
         model.run(args.time if args.time is not None else DEFAULT_TIME_S)
-    except (ModelError, ProductionError, ModuleError, ParameterError, LispError) as exc:
-        out.flush()
-        return _fail(str(exc))
+    except Exception as exc:
+        out.flush()  # the trace so far stays printed
+        fault = fault_of(exc)
+        if fault is not None:  # mid-run: what was running, where and when
+            print(f"innerspeech: {fault.message}", file=sys.stderr)
+            return 1
+        if isinstance(exc, (ModelError, ProductionError, ModuleError, ParameterError, LispError)):
+            return _fail(str(exc))
+        raise
     return 0

@@ -181,7 +181,16 @@ class Model:
         print ACT-R's closing line; returns that line's reason."""
         limit = None if seconds is None else self.scheduler.now_ms + seconds_to_ms(seconds)
         self.procedural.wait_for_change()
-        reason = self.scheduler.run(limit)
+        try:
+            reason = self.scheduler.run(limit)
+        except Exception as exc:
+            # the exception goes on as it is, carrying what was running (runtime.engine.fault)
+            from runtime.engine.fault import describe
+
+            fault = describe(self, exc, self.scheduler.failed_event)
+            exc.run_fault = fault
+            exc.add_note(f"while running: {fault.message}")
+            raise
         if reason != BREAK:  # the break event's own line closes the trace
             self.trace.event(self.scheduler.now_ms, "------", reason, "low")
         return reason

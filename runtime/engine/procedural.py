@@ -34,14 +34,20 @@ Bindings = dict[str, Any]
 
 
 class ProductionError(RuntimeError):
-    """A production failed at run time; the message starts with its DSL `file:line`."""
+    """A production failed at run time; the message starts with its DSL `file:line`.
+    `production` names it when it is known (a fault report then says what failed alone)."""
+
+    def __init__(self, message: str, production: str | None = None) -> None:
+        super().__init__(message)
+        self.production = production
 
 
 def _bound(p: Production, b: Bindings, var: str) -> Any:
     try:
         return b[var]
     except KeyError:
-        raise ProductionError(f"{p.where}: production {p.name}: variable ={var.lower()} is not bound") from None
+        raise ProductionError(f"{p.where}: production {p.name}: variable ={var.lower()} is not bound",
+                              p.name) from None
 
 
 def _negated(value: Any) -> Any:
@@ -119,6 +125,7 @@ class Procedural(Module):
         self._due = None  # conflict resolution scheduled after a firing
         self._fired_since_reward: list[tuple[Production, int]] = []
         self.firings = 0  # productions fired since reset, for statistics
+        self.last_fired: Production | None = None  # for fault reports: what ran last
         self._lhs_trace = True
         self._rhs_high: str | None = "high"
         self._rhs_medium: str | None = "medium"
@@ -214,6 +221,7 @@ class Procedural(Module):
         self._due = None
         self._fired_since_reward = []
         self.firings = 0
+        self.last_fired = None
         iu = self.param(":IU")
         for p in self.productions:
             p.utility = iu
@@ -286,7 +294,7 @@ class Procedural(Module):
         try:
             return lisp.evaluate(expr, lisp.Env(b, self.model.globals, self.rng))
         except lisp.LispError as exc:
-            raise ProductionError(f"{p.where}: production {p.name}: {exc}") from None
+            raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from None
 
     def candidates(self) -> list[Production]:
         """The productions that can match the buffers now, in source order."""
@@ -436,6 +444,7 @@ class Procedural(Module):
 
     def _fired(self, p: Production, b: Bindings, selected_ms: int) -> None:
         self.firings += 1
+        self.last_fired = p
         for step in p.steps:
             step(b)
         sched = self.model.scheduler.schedule
@@ -453,7 +462,7 @@ class Procedural(Module):
         try:
             return lisp.output_text(args, b)
         except lisp.LispError as exc:
-            raise ProductionError(f"{p.where}: production {p.name}: {exc}") from None
+            raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from None
 
     def _modify(self, p: Production, buffer: str, slots: tuple) -> None:
         if self.model.buffers[buffer].chunk is None:
@@ -467,7 +476,7 @@ class Procedural(Module):
             chunk = self.model.chunks.get(self._value(p, action["chunk"], b))
             if chunk is None:
                 raise ProductionError(f"{p.where}: production {p.name}: @{action['buffer'].lower()}> "
-                                      f"names no chunk")
+                                      f"names no chunk", p.name)
         else:
             slots = {slot: self._value(p, v, b) for slot, v in action["slots"]}
             chunk = self.model.chunks.create(None, slots)
@@ -477,7 +486,7 @@ class Procedural(Module):
         try:
             self.model.buffers[request.buffer].module.request(request)
         except ModuleError as exc:
-            raise ProductionError(f"{p.where}: production {p.name}: {exc}") from None
+            raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from None
 
     # ------------------------------------------------------------------ utility learning
 

@@ -76,6 +76,7 @@ class Scheduler:
     _waiting: list[_Waiting] = field(default_factory=list)
     _seq: int = 0
     _break: bool = False
+    failed_event: Event | None = None  # the event whose action raised, after a failed run
 
     def reset(self) -> None:
         self.now_ms = 0
@@ -122,28 +123,35 @@ class Scheduler:
         """Run events until none is left, the time limit passes or a break; return why it ended."""
         queue = self._queue
         pop = heapq.heappop
-        while True:
-            if not queue:
-                return NO_EVENTS
-            entry = queue[0]
-            event = entry[3]
-            if event.cancelled:
+        event = None
+        self.failed_event = None
+        try:
+            while True:
+                if not queue:
+                    return NO_EVENTS
+                entry = queue[0]
+                event = entry[3]
+                if event.cancelled:
+                    pop(queue)
+                    continue
+                if limit_ms is not None and entry[0] > limit_ms:
+                    self.now_ms = max(self.now_ms, limit_ms)
+                    return TIME_LIMIT
                 pop(queue)
-                continue
-            if limit_ms is not None and entry[0] > limit_ms:
-                self.now_ms = max(self.now_ms, limit_ms)
-                return TIME_LIMIT
-            pop(queue)
-            self.now_ms = entry[0]
-            if self.listener is not None:
-                self.listener(event)
-            if event.action is not None:
-                event.action(*event.args)
-            if self._waiting and not event.maintenance:
-                self._release_waiting()
-            if self._break:
-                self._break = False
-                return BREAK
+                self.now_ms = entry[0]
+                if self.listener is not None:
+                    self.listener(event)
+                if event.action is not None:
+                    event.action(*event.args)
+                if self._waiting and not event.maintenance:
+                    self._release_waiting()
+                if self._break:
+                    self._break = False
+                    return BREAK
+        except Exception:
+            # what was running when an action raised, for the fault report (runtime.engine.fault)
+            self.failed_event = event
+            raise
 
     def _release_waiting(self) -> None:
         waiting, self._waiting = self._waiting, []
