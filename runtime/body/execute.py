@@ -66,6 +66,27 @@ class Executor:
         for _ in range(int(round(seconds / PHYSICS_DT))):
             self._step()
 
+    def non_finite_state(self) -> str | None:
+        """None while every object's pose and velocity and every joint's state is finite;
+        otherwise what is not, as the reason of a failed action."""
+        client = self.client
+        for name, body in self.world.objects.items():
+            pos, orn = p.getBasePositionAndOrientation(body, physicsClientId=client)
+            lin, ang = p.getBaseVelocity(body, physicsClientId=client)
+            if not np.all(np.isfinite((*pos, *orn, *lin, *ang))):
+                what = "position" if not np.all(np.isfinite(pos)) else \
+                    "orientation" if not np.all(np.isfinite(orn)) else "velocity"
+                return (f"the physics produced a non-finite state: the {name}'s {what} is "
+                        f"({', '.join(f'{v:.3g}' for v in (pos if what == 'position' else orn if what == 'orientation' else lin))})")
+        robot = self.robot
+        states = p.getJointStates(robot.body, robot.movable, physicsClientId=client)
+        for j, state in zip(robot.movable, states):
+            if not (np.isfinite(state[0]) and np.isfinite(state[1])):
+                joint = next((n for n, i in robot.joint_index.items() if i == j), str(j))
+                return (f"the physics produced a non-finite state: joint {joint} is at {state[0]:.3g} rad, "
+                        f"moving at {state[1]:.3g} rad/s")
+        return None
+
     # -- motion ----------------------------------------------------------------------------
     def move(self, arm: str, segment: Segment, checker: CollisionChecker) -> str | None:
         """Run one segment; what it collided with, if anything."""
@@ -106,10 +127,13 @@ class Executor:
                                         velocityGains=[_KD] * len(joints),
                                         physicsClientId=self.client)
             self._step()
-            if hit is None and k % 8 == 0:
-                for body in watched:
-                    if p.getContactPoints(robot.body, body, physicsClientId=self.client):
-                        hit = checker.name(body)
+            if k % 8 == 0:
+                if hit is None:
+                    for body in watched:
+                        if p.getContactPoints(robot.body, body, physicsClientId=self.client):
+                            hit = checker.name(body)
+                if self.non_finite_state() is not None:
+                    break  # nothing tracks a trajectory in a world of NaN; the caller reports it
         return hit
 
     # -- grasp -----------------------------------------------------------------------------

@@ -185,6 +185,9 @@ class Body:
         return resolve(self.world, request.object, request.target)
 
     def _check_request(self, request: ActionRequest) -> str | None:
+        broken = self.executor.non_finite_state()
+        if broken is not None:  # nothing can be planned in that world any more
+            return broken
         if request.verb not in VERBS:
             return f"unknown action {request.verb!r}"
         if self.spec.object(request.object) is None:
@@ -330,6 +333,9 @@ class Body:
                 done += segment.duration
                 if progress is not None:
                     progress(planned.label, done / total if total else 1.0)
+                broken = executor.non_finite_state()
+                if broken is not None:
+                    return self._failed(request, fields, t0, f"{broken} during {during(planned.label)}")
                 if hit is not None:
                     return self._failed(request, fields, t0,
                                         f"collision with {hit} during {during(planned.label)}")
@@ -344,6 +350,9 @@ class Body:
                     executor.release(grasp)
                     grasp = None
                     executor.settle(SETTLE_S)
+                    broken = executor.non_finite_state()
+                    if broken is not None:
+                        return self._failed(request, fields, t0, f"{broken} after the release")
         finally:
             if grasp is not None:
                 executor.release(grasp)
