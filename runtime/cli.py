@@ -62,6 +62,7 @@ def _parser() -> argparse.ArgumentParser:
     exp.add_argument("--trials", metavar="FILE", help="a protocol file to run instead of the domain's own")
     exp.add_argument("--json", metavar="OUT")
     exp.add_argument("--report", metavar="DIR")
+    exp.add_argument("--resume", action="store_true", help="run only the trials its journal does not hold yet")
     exp.add_argument("--seed", default=None, metavar="N")
     exp.add_argument("--mode", default="kinematic", metavar="kinematic|dynamic")
     return parser

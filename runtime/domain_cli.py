@@ -164,39 +164,79 @@ def run_domain(args: argparse.Namespace) -> int:
 
 
 def experiment(args: argparse.Namespace) -> int:
+    """Both blocks; every finished trial journaled at once (see runtime.experiment.Journal),
+    so that Ctrl-C or a failure loses nothing and `--resume` runs only what is missing."""
+    from runtime.experiment import Journal, JournalError, journal_path, source_hash, write_atomically
+
     tables = open_domain(args)
     if tables is None:
         return 1
     trials = [TrialSpec.from_domain(t) for t in tables["DOMAIN"]["trials"]]
     if not trials:
         return _fail(f"{args.source}: the protocol has no trials")
+    seed, total = args.seed or 0, 2 * len(trials)
+    journal = Journal(journal_path(args.json, args.report, args.source),
+                      {"domain": str(args.source), "source_hash": source_hash(tables, trials), "seed": seed,
+                       "mode": args.mode, "trials": [t.id for t in trials]})
+    resume = getattr(args, "resume", False)
+    if resume and not journal.path.exists():
+        print(f"innerspeech: no journal at {journal.path}; running every trial", file=sys.stderr)
+    try:
+        done = journal.open(resume)
+    except JournalError as error:
+        return _fail(str(error))
+    if done:
+        print(f"resuming from {journal.path}: {len(done)} of {total} trials done", file=sys.stderr, flush=True)
     runner = make_runner(tables, args)
     started = time.perf_counter()
+    finished = [len(done)]
+
+    def record(key, result) -> None:
+        journal.add(key, result)
+        finished[0] += 1
 
     def progress(inner: bool, i: int, n: int, result) -> None:
         block = "with inner speech" if inner else "without inner speech"
-        print(f"[{time.perf_counter() - started:6.1f} s] {block}: trial {result.spec.id} ({i}/{n}) "
-              f"{'success' if result.success else 'failure'}", file=sys.stderr, flush=True)
+        outcome = f"interrupted: {result.error}" if result.interrupted else \
+            "success" if result.success else "failure"
+        print(f"[{time.perf_counter() - started:6.1f} s] {block}: trial {result.spec.id} ({i}/{n}) {outcome}",
+              file=sys.stderr, flush=True)
 
     try:
-        blocks = run_blocks(runner, trials, progress)
+        blocks = run_blocks(runner, trials, progress, done=done, finished=record)
     except DomainError as error:
         return _fail(str(error))
+    except JournalError as error:
+        return _fail(f"{error}; the {finished[0]} trials finished before are in it: rerun with --resume "
+                     f"once it can be written")
+    except KeyboardInterrupt:
+        print(f"\ninnerspeech: interrupted after {finished[0]} of {total} trials; rerun with --resume to finish "
+              f"(journal: {journal.path})", file=sys.stderr)
+        return 130
+    finally:
+        journal.close()
     for block in blocks:
         print(f"{'with' if block.inner_speech else 'without'} inner speech: N {block.n}  Ts {block.ts}  "
               f"RI {block.ri:.3f}  t_d {block.td_mean_ms / 1000:.1f} s  t_e {block.te_mean_ms / 1000:.1f} s  "
               f"tr {block.tr_true}")
+    interrupted = sum(r.interrupted for block in blocks for r in block.results)
+    if interrupted:
+        print(f"{interrupted} trials were interrupted by a fault (\"interrupted\": true in the JSON)")
+    kept = f"; every trial is in the journal {journal.path}: rerun with --resume to write it again"
     if args.json:
-        Path(args.json).write_text(json.dumps(experiment_json(blocks), indent=1) + "\n", encoding="utf-8")
+        try:
+            write_atomically(Path(args.json), json.dumps(experiment_json(blocks), indent=1) + "\n")
+        except OSError as error:
+            return _fail(f"cannot write {args.json}: {error.strerror or error}{kept}")
         print(f"wrote {args.json}")
     if args.report:
         from runtime.report import write_report
 
-        settings = (f"Domain `{args.source}`, {len(trials)} trials per block, seed {args.seed or 0}, "
+        settings = (f"Domain `{args.source}`, {len(trials)} trials per block, seed {seed}, "
                     f"{args.mode} execution.")
-        path = write_report(blocks, tables["DOMAIN"], Path(args.report), settings)
+        try:
+            path = write_report(blocks, tables["DOMAIN"], Path(args.report), settings)
+        except OSError as error:
+            return _fail(f"cannot write the report in {args.report}: {error.strerror or error}{kept}")
         print(f"wrote {path}")
     return 0
-
-
-

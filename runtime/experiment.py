@@ -8,10 +8,15 @@ base-level learning works as in a session: a chain chosen once is more active th
 """
 from __future__ import annotations
 
+import hashlib
+import json
+import os
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
+from runtime.scene_from_domain import DomainError
 from runtime.trial import TrialResult, TrialRunner, TrialSpec
 
 
@@ -51,20 +56,206 @@ class Block:
 
 
 Progress = Callable[[bool, int, int, TrialResult], None]
+# (inner_speech, position of the trial in the protocol, 0-based) -> its result
+Key = tuple[bool, int]
 
 
-def run_blocks(runner: TrialRunner, trials: list[TrialSpec], progress: Progress | None = None) -> list[Block]:
+def run_blocks(runner: TrialRunner, trials: list[TrialSpec], progress: Progress | None = None,
+               done: dict[Key, TrialResult] | None = None,
+               finished: Callable[[Key, TrialResult], None] | None = None) -> list[Block]:
+    """Both blocks. A trial in `done` is taken as it is (a resumed experiment), any other is
+    run and handed to `finished` (the journal) before `progress`. A trial whose body or model
+    fails is recorded as interrupted and the block goes on; a domain error (a layout the body
+    cannot make) stops everything, since every trial would meet it."""
+    done = done or {}
     blocks = []
     for inner_speech in (True, False):
         results = []
         for i, spec in enumerate(trials, 1):
-            result = runner.run(spec, inner_speech)
+            key = (inner_speech, i - 1)
+            result = done.get(key)
+            if result is None:
+                try:
+                    result = runner.run(spec, inner_speech)
+                except DomainError:
+                    raise
+                except Exception as exc:  # the body failed outside the model's run
+                    result = TrialResult.failed(spec, inner_speech, f"{type(exc).__name__}: {exc}")
+                if finished is not None:
+                    finished(key, result)
+                if progress is not None:
+                    progress(inner_speech, i, len(trials), result)
             results.append(result)
-            if progress is not None:
-                progress(inner_speech, i, len(trials), result)
         blocks.append(Block(inner_speech, results))
     return blocks
 
 
 def experiment_json(blocks: list[Block]) -> dict[str, Any]:
     return {"blocks": [b.to_json() for b in blocks]}
+
+
+# ---------------------------------------------------------------------- the journal
+
+JOURNAL_FORMAT = "innerspeech-experiment-journal"
+JOURNAL_VERSION = 1
+
+
+class JournalError(RuntimeError):
+    """The journal cannot be read for this experiment, or cannot be written; the message says why."""
+
+
+def source_hash(tables: dict[str, Any], trials: list[TrialSpec]) -> str:
+    """sha256 of the domain's source files (contents, in order) and of the protocol run."""
+    digest = hashlib.sha256()
+    for source in dict.fromkeys(tables.get("SOURCES", ())):
+        try:
+            digest.update(Path(source).read_bytes())
+        except OSError:
+            digest.update(source.encode())
+        digest.update(b"\0")
+    digest.update(json.dumps([[t.id, t.context, t.say, list(t.replies), t.conflict] for t in trials]).encode())
+    return digest.hexdigest()
+
+
+def journal_path(json_out: str | None, report: str | None, source: str) -> Path:
+    """Where an experiment journals its trials: OUT.trials.jsonl beside --json OUT, else
+    DIR/trials.jsonl in --report DIR, else, in the user's cache ($XDG_CACHE_HOME, ~/.cache),
+    innerspeech/experiments/NAME-HASH.trials.jsonl for the domain directory NAME (HASH: of its
+    absolute path), so that a bare `experiment DIR` leaves nothing where it was run."""
+    if json_out:
+        return Path(json_out + ".trials.jsonl")
+    if report:
+        return Path(report) / "trials.jsonl"
+    domain = Path(source).resolve()
+    cache = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache")
+    key = hashlib.sha256(str(domain).encode()).hexdigest()[:12]
+    return cache / "innerspeech" / "experiments" / f"{domain.name or 'experiment'}-{key}.trials.jsonl"
+
+
+class Journal:
+    """One JSON line per finished trial, written and synced as soon as the trial ends, after a
+    header line naming the configuration:
+
+        {"format": "innerspeech-experiment-journal", "version": 1, "domain": DIR,
+         "source_hash": SHA256, "seed": N, "mode": M, "trials": [ID...]}
+        {"block": "inner-speech"|"no-inner-speech", "index": I, "id": ID, "result": RECORD}
+
+    RECORD is `TrialResult.to_record()`: the trial's JSON entry and what the report needs."""
+
+    def __init__(self, path: Path, header: dict[str, Any]) -> None:
+        self.path = path
+        self.header = {"format": JOURNAL_FORMAT, "version": JOURNAL_VERSION, **header}
+        self._file = None
+
+    def _differences(self, found: dict[str, Any]) -> list[str]:
+        if found.get("format") != JOURNAL_FORMAT or found.get("version") != JOURNAL_VERSION:
+            return [f"it is not an experiment journal of version {JOURNAL_VERSION}"]
+        out = []
+        if found.get("source_hash") != self.header["source_hash"]:
+            out.append("the domain's sources or its protocol differ")
+        for key in ("seed", "mode"):
+            if found.get(key) != self.header[key]:
+                out.append(f"its {key} is {found.get(key)!r}, not {self.header[key]!r}")
+        if found.get("trials") != self.header["trials"] and not out:
+            out.append("its trials differ")
+        return out
+
+    def read(self) -> dict[Key, TrialResult]:
+        """The trials already finished. A last line cut short (the run was killed while writing
+        it) is dropped; a journal of another configuration is refused."""
+        try:
+            data = self.path.read_bytes()
+        except FileNotFoundError:
+            return {}
+        except OSError as exc:
+            raise JournalError(f"cannot read the journal {self.path}: {exc.strerror or exc}") from None
+        # only lines ended by a newline count: a tail without one was cut short while being
+        # written (that trial runs again)
+        complete, newline, _ = data.rpartition(b"\n")
+        lines = complete.split(b"\n") if newline else []
+        if not lines or not lines[0].strip():
+            raise JournalError(f"{self.path} has no header line: rerun without --resume to start over")
+        done: dict[Key, TrialResult] = {}
+        ids = self.header["trials"]
+        for number, raw in enumerate(lines, 1):
+            if not raw.strip():
+                continue
+            try:
+                entry = json.loads(raw)
+                if not isinstance(entry, dict):
+                    raise ValueError("not a JSON object")
+                if number == 1:
+                    differences = self._differences(entry)
+                    if differences:
+                        raise JournalError(f"{self.path} was written by another experiment: "
+                                           f"{'; '.join(differences)}. Rerun without --resume to start over "
+                                           f"(the journal is then replaced)")
+                    continue
+                index, inner = entry["index"], entry["block"] == "inner-speech"
+                if not (isinstance(index, int) and 0 <= index < len(ids)) or entry["id"] != ids[index]:
+                    raise ValueError(f"trial {entry['id']!r} at position {index} is not in this protocol")
+                done[(inner, index)] = TrialResult.from_record(entry["result"])
+            except JournalError:
+                raise
+            except (ValueError, KeyError, TypeError) as exc:
+                raise JournalError(f"{self.path}:{number}: not a journal entry ({exc}); "
+                                   f"rerun without --resume to start over") from None
+        self._keep = len(complete) + 1
+        return done
+
+    def open(self, resume: bool) -> dict[Key, TrialResult]:
+        """Start the journal (resume: go on with the one there); returns the trials done."""
+        done: dict[Key, TrialResult] = {}
+        self._keep = 0
+        if resume:
+            done = self.read()
+        try:
+            if resume and self._keep:
+                self._file = open(self.path, "r+b")
+                self._file.truncate(self._keep)
+                self._file.seek(self._keep)
+            else:
+                self.path.parent.mkdir(parents=True, exist_ok=True)
+                self._file = open(self.path, "wb")
+                self._write(self.header)
+        except OSError as exc:
+            raise JournalError(f"cannot write the journal {self.path}: {exc.strerror or exc}") from None
+        return done
+
+    def add(self, key: Key, result: TrialResult) -> None:
+        inner, index = key
+        try:
+            self._write({"block": "inner-speech" if inner else "no-inner-speech", "index": index,
+                         "id": result.spec.id, "result": result.to_record()})
+        except OSError as exc:
+            raise JournalError(f"cannot write the journal {self.path}: {exc.strerror or exc}") from None
+
+    def _write(self, entry: dict[str, Any]) -> None:
+        self._file.write(json.dumps(entry, separators=(",", ":")).encode() + b"\n")
+        self._file.flush()
+        os.fsync(self._file.fileno())
+
+    def close(self) -> None:
+        if self._file is not None:
+            try:
+                self._file.close()
+            except OSError:
+                pass
+            self._file = None
+
+
+def write_atomically(path: Path, text: str) -> None:
+    """Write `text` to `path` whole or not at all: a full disk leaves the old file as it was."""
+    temporary = path.with_name(f".{path.name}.partial")
+    try:
+        with open(temporary, "w", encoding="utf-8") as file:
+            file.write(text)
+            file.flush()
+            os.fsync(file.fileno())
+        os.replace(temporary, path)
+    except BaseException:
+        try:
+            temporary.unlink()
+        except OSError:
+            pass
+        raise

@@ -18,6 +18,7 @@ from runtime.body.interface import Body, LayoutError
 from runtime.body.robot import RobotState
 from runtime.body.spec import SceneSpec, Target
 from runtime.engine.audio import Audio
+from runtime.engine.fault import fault_of
 from runtime.engine.model import Model
 from runtime.engine.motor import Motor
 from runtime.engine.speech import Speech, Utterance
@@ -68,10 +69,17 @@ class TrialResult:
     actions: list[dict[str, Any]]
     firings: list[tuple[int, str]]
     end_s: float
+    # Set when the trial failed inside the engine or the body: what was running, where, when.
+    error: str | None = None
+    stop: str = ""  # why the model stopped (the trace's closing reason; "" when it failed)
 
     @property
     def success(self) -> bool:
-        return self.verdict.success
+        return self.verdict.success and self.error is None
+
+    @property
+    def interrupted(self) -> bool:
+        return self.error is not None
 
     @property
     def td_ms(self) -> int:
@@ -82,7 +90,34 @@ class TrialResult:
                 "conflict": (self.spec.conflict or "none").lower(), "success": self.success,
                 "td_ms": self.td_ms, "te_ms": self.te_ms, "transparent": self.transparent,
                 "utterances": [line.to_json() for line in self.lines],
-                "actions": self.actions, "task": self.verdict.task, "judgement": self.verdict.reason}
+                "actions": self.actions, "task": self.verdict.task, "judgement": self.verdict.reason,
+                **({"interrupted": True, "error": self.error} if self.error is not None else {})}
+
+    def to_record(self) -> dict[str, Any]:
+        """Everything the result holds, as JSON (an experiment's journal); `from_record` reads it."""
+        return {"spec": {"id": self.spec.id, "context": self.spec.context, "say": self.spec.say,
+                         "replies": list(self.spec.replies), "conflict": self.spec.conflict},
+                "inner_speech": self.inner_speech,
+                "verdict": {"success": self.verdict.success, "task": self.verdict.task, "reason": self.verdict.reason},
+                "conflicts_ms": self.conflicts_ms, "te_ms": self.te_ms, "transparent": self.transparent,
+                "lines": [[line.t, line.speaker, line.kind, line.text, line.duration_s] for line in self.lines],
+                "actions": self.actions, "firings": [list(f) for f in self.firings], "end_s": self.end_s,
+                "error": self.error, "stop": self.stop}
+
+    @classmethod
+    def from_record(cls, record: dict[str, Any]) -> "TrialResult":
+        spec = record["spec"]
+        return cls(TrialSpec(spec["id"], spec["context"], spec["say"], tuple(spec["replies"]), spec["conflict"]),
+                   record["inner_speech"], Verdict(**record["verdict"]), list(record["conflicts_ms"]),
+                   record["te_ms"], record["transparent"], [Line(*line) for line in record["lines"]],
+                   record["actions"], [tuple(f) for f in record["firings"]], record["end_s"],
+                   record["error"], record["stop"])
+
+    @classmethod
+    def failed(cls, spec: TrialSpec, inner_speech: bool, error: str) -> "TrialResult":
+        """A trial that ended before anything could be measured (its body or model failed)."""
+        return cls(spec, inner_speech, Verdict(False, spec.say, f"the trial was interrupted: {error}"), [], 0, False,
+                   [], [], [], 0.0, error)
 
 
 class _Firings:
@@ -219,10 +254,21 @@ class TrialRunner:
 
         speech.add_listener(heard)
         partner.start(audio, 0.0)
-        model.run(TIME_LIMIT_S)
+        error, stop = None, ""
+        try:
+            stop = model.run(TIME_LIMIT_S)
+        except Exception as exc:  # a fault mid-run ends this trial, recorded as interrupted
+            fault = fault_of(exc)
+            error = fault.message if fault is not None else f"{type(exc).__name__}: {exc}"
         lines.sort(key=lambda line: (line.t, line.speaker != "partner"))
-        verdict = judge(self.domain, middleware, table, spec.say, partner.answers_given(), partner.questions > 0,
-                        body, {a.object for a in port.actions if a.executed})
+        try:
+            verdict = judge(self.domain, middleware, table, spec.say, partner.answers_given(), partner.questions > 0,
+                            body, {a.object for a in port.actions if a.executed})
+        except Exception as exc:  # a body left in a state the judge cannot read
+            error = error or f"judging the final state failed: {type(exc).__name__}: {exc}"
+            verdict = Verdict(False, spec.say, "")
+        if error is not None:
+            verdict = Verdict(False, verdict.task, f"the trial was interrupted: {error}")
         end_s = firings.firings[-1][0] / 1000 if firings.firings else 0.0
         motion_s = [a.t for a in port.actions]
         tags = self.domain["tags"]
@@ -231,7 +277,8 @@ class TrialRunner:
             conflicts_ms=_conflicts(firings.firings, set(tags["CONFLICT"]), set(tags["DECISION"])),
             te_ms=round(1000 * (motion_s[0] if motion_s else end_s)),
             transparent=_transparent(firings.firings, set(tags["DECISION"]), lines, motion_s, end_s),
-            lines=lines, actions=[a.to_json() for a in port.actions], firings=firings.firings, end_s=end_s)
+            lines=lines, actions=[a.to_json() for a in port.actions], firings=firings.firings, end_s=end_s,
+            error=error, stop=stop)
 
 
 def _conflicts(firings: list[tuple[int, str]], conflict: set[str], decision: set[str]) -> list[int]:
