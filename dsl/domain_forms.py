@@ -156,7 +156,7 @@ TOPLEVEL_FORMS.update({
                   "(scene :setting SURFACE :diner-yaw rad :anchor-at (x y) :spacing ((rel m) ...) :hand-over (x y z))"),
     "OBJECT": Form(Seq((("name", NAME), ("props", Keywords(_keys(OBJECT_PROPS), required=(":shape", ":size", ":mass", ":on", ":at"))))),
                    lambda f, s: n.ObjectDecl(s, f["name"], _unkey(_props(f["props"]))),
-                   "(object NAME :shape box|cylinder :size (x y z)|(r h) :mass kg :on CONTAINER :at (x y) [:color (r g b)])"),
+                   "(object NAME :shape box|cylinder :size (x y z)|(r h) :mass kg :on CONTAINER|SURFACE :at (x y) [:yaw rad] [:color (r g b)])"),
     "VOCABULARY": Form(Many(VOCAB_GROUP), _vocabulary, "(vocabulary (verbs w (w :act a) ...) (nouns ...) (positions ...) (answers ...))"),
     "STOP-WORDS": Form(Many(NAME), lambda f, s: n.StopWords(s, f), "(stop-words word ...)"),
     "ETIQUETTE": Form(Seq((("anchor", Opt(Seq((("key", Sym(":anchor", names=(":ANCHOR",))), ("anchor", NAME)))) ),

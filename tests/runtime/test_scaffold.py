@@ -67,3 +67,10 @@ def test_an_evaluation_added_to_the_dsl_changes_the_behaviour(domain):
     assert "(thinks) The lid is too fragile to hand over" in after
     assert "ACTION:" not in after and "Done!" not in after
 
+
+
+def test_the_scaffold_probes_clean(domain):
+    """Everything it asks of the body, some arm can do: an author starts from a scene that works."""
+    probed = _cli("probe", str(domain))
+    assert probed.returncode == 0, probed.stdout + probed.stderr
+    assert probed.stdout.splitlines()[-1] == "2 picks and 2 placements: some arm can do each"
