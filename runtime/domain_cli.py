@@ -59,10 +59,12 @@ def domain_options(args: argparse.Namespace, tables: dict[str, Any]) -> int:
 def choose_context(tables: dict[str, Any], requested: str | None) -> str | None:
     """The context asked for (the first one when none is), or None after saying why not."""
     contexts = tables["DOMAIN"]["contexts"]
-    context = (requested or next(iter(contexts), "")).upper()
-    if context not in contexts:
-        _fail(f"--context: must be one of the domain's contexts {', '.join(sorted(contexts)) or '(none)'}, "
-              f"not {requested!r}")
+    if not contexts:
+        _fail("the domain defines no context to run a trial in: a (context ...) form")
+        return None
+    context = (requested or next(iter(contexts))).upper()
+    if context not in contexts:  # only when called without runtime.options.check_domain
+        _fail(f"--context: must be one of the domain's contexts {', '.join(sorted(contexts))}, not {requested!r}")
         return None
     return context
 

@@ -338,6 +338,8 @@ class Rule:
 
 def context(text: str, tables: dict[str, Any]) -> str:
     contexts = sorted(tables["DOMAIN"]["contexts"])
+    if not contexts:
+        raise Invalid(f"the domain defines no context, so none can be chosen (not {shown(text)})")
     if text.upper() not in contexts:
         raise Invalid(f"must be one of the domain's contexts {', '.join(contexts)}, not {shown(text)}")
     return text

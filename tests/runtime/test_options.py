@@ -288,6 +288,16 @@ def test_an_unknown_context_lists_the_domains_before_a_body_is_made(capsys, no_b
             "innerspeech: --context: must be one of the domain's contexts I1, I2, I3, I4, I5, I6, I7, I8, not I9")
 
 
+def test_a_domain_without_contexts_says_so(capsys, no_body, tmp_path):
+    domain = tmp_path / "bare"
+    assert cli(capsys, "new", "bare", "--dir", str(domain))[0] == 0
+    (domain / "protocol.actr").write_text("; no contexts, no trials\n")
+    refused(capsys, ["run", str(domain), "--say", "Pick the lid", "--context", "C1"],
+            "innerspeech: --context: the domain defines no context, so none can be chosen (not C1)")
+    refused(capsys, ["run", str(domain), "--say", "Pick the lid"],
+            "innerspeech: the domain defines no context to run a trial in: a (context ...) form", status=1)
+
+
 def test_argparse_usage_errors_still_exit_2(capsys, no_work):
     code, _, err = cli(capsys, "run", COUNT, "--time")
     assert code == 2 and "argument --time: expected one argument" in err and "Traceback" not in err
