@@ -374,6 +374,7 @@ RULES: tuple[Rule, ...] = (
     _rule("--measured-speech", "measured_speech", RUN_DIR),
     _rule("--trials", "trials", "experiment", existing_file),
     _rule("--report", "report", "experiment", out_dir),
+    _rule("--resume", "resume", "experiment"),  # a flag: the journal it reads is checked by the experiment
     _rule("--mic", "mic", "talk"),
     _rule("--dir", "dir", "new", new_dir),
 )
