@@ -16,7 +16,7 @@ from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
 
 from dsl.errors import Diagnostic, DiagnosticError, Span
-from dsl.source import MAX_DEPTH
+from dsl.source import MAX_DEPTH, MAX_SYNTAX_ERRORS
 from dsl.sexpr import Char, Datum, FunctionRef, Number, Quote, SList, String, Symbol
 
 _TOKEN_NAMES = {
@@ -50,6 +50,18 @@ class _TooDeep(Exception):
     def __init__(self, token: Token):
         super().__init__(token)
         self.token = token
+
+
+class _TooMany(Exception):
+    """Raised by the recovery at the first syntax error past MAX_SYNTAX_ERRORS: a file of junk
+    says so in a screenful, not in a million lines."""
+
+    def __init__(self, error: UnexpectedInput):
+        super().__init__(error)
+        line = getattr(error, "line", 1)
+        column = getattr(error, "column", 1)
+        self.line = line if isinstance(line, int) and line >= 1 else 1
+        self.column = column if isinstance(column, int) and column >= 1 else 1
 
 
 class _Depth:
@@ -179,6 +191,11 @@ class _Recovery:
         self.diagnostics: list[Diagnostic] = []
 
     def __call__(self, error: UnexpectedInput) -> bool:
+        if len(self.diagnostics) >= MAX_SYNTAX_ERRORS:
+            raise _TooMany(error)
+        return self._recover(error)
+
+    def _recover(self, error: UnexpectedInput) -> bool:
         if isinstance(error, UnexpectedCharacters):
             char = error.char
             self.diagnostics.append(Diagnostic(
@@ -249,6 +266,10 @@ def read(text: str, file: str = "<string>") -> list[Datum]:
         tree = _parser().parse(text, on_error=recovery)
     except _TooDeep as error:
         raise DiagnosticError(recovery.diagnostics + [_too_deep(file, error.token)], {file: text}) from None
+    except _TooMany as error:
+        stop = Diagnostic(Span.point(file, error.line, error.column),
+                          f"more than {MAX_SYNTAX_ERRORS} syntax errors: the rest of the file is not read")
+        raise DiagnosticError(recovery.diagnostics + [stop], {file: text}) from None
     except UnexpectedInput as error:
         if not recovery.diagnostics:
             line = getattr(error, "line", 1) or 1

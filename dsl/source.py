@@ -21,6 +21,8 @@ MAX_LINE_CHARS = 10_000
 # Parentheses and quotes open at once. The generated Python module holds an !eval! expression
 # as nested tuples, and Python's own parser gives up near 100 levels: 64 leaves room.
 MAX_DEPTH = 64
+# Syntax errors reported of one file before the reader stops.
+MAX_SYNTAX_ERRORS = 100
 
 UTF8_BOM = b"\xef\xbb\xbf"
 _UTF16_LE, _UTF16_BE = ("UTF-16 (LE)", "utf-16-le"), ("UTF-16 (BE)", "utf-16-be")

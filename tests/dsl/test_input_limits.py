@@ -17,8 +17,8 @@ import dsl.source
 from compiler.build import compile_sources, load_model, source_hash
 from dsl.errors import DiagnosticError
 from dsl.reader import read
-from dsl.source import (MAX_DEPTH, MAX_FILE_BYTES, MAX_FILE_MIB, MAX_LINE_CHARS, decode_source,
-                        read_source)
+from dsl.source import (MAX_DEPTH, MAX_FILE_BYTES, MAX_FILE_MIB, MAX_LINE_CHARS, MAX_SYNTAX_ERRORS,
+                        decode_source, read_source)
 from runtime import cli
 
 DATA = Path(__file__).resolve().parents[1] / "data"
@@ -142,10 +142,11 @@ def test_a_domain_whose_files_have_a_utf8_bom_checks_as_without(tmp_path):
 # ---- the limits -----------------------------------------------------------------------------
 
 def test_the_limits_are_the_documented_numbers():
-    assert (MAX_FILE_MIB, MAX_FILE_BYTES, MAX_LINE_CHARS, MAX_DEPTH) == (64, 64 << 20, 10_000, 64)
+    assert (MAX_FILE_MIB, MAX_FILE_BYTES, MAX_LINE_CHARS, MAX_DEPTH, MAX_SYNTAX_ERRORS) == \
+           (64, 64 << 20, 10_000, 64, 100)
     guide = (Path(__file__).resolve().parents[2] / "docs" / "authoring.md").read_text(encoding="utf-8")
     section = guide[guide.index("## Files the tool reads"):]
-    for number in ("64 MiB", "10,000 characters", "64 parentheses"):
+    for number in ("64 MiB", "10,000 characters", "64 parentheses", "100 syntax errors"):
         assert number in section
 
 
@@ -195,6 +196,15 @@ def test_quotes_close_with_their_datum_and_parentheses_elsewhere_do_not_count():
     text = ("(a " + "'b " * many + ")\n" + '"' + "(" * many + '"\n' + "; " + "(" * many + "\n"
             + "#| " + "(" * many + " |#\n" + "#\\( " * many + "\n" + "'(x) " * many)
     assert read(text)
+
+
+def test_a_file_of_junk_stops_after_the_syntax_error_limit():
+    with pytest.raises(DiagnosticError) as caught:
+        read(("#" * 50 + "\n") * 10_000, "m.lisp")
+    shown = headlines(caught.value)
+    assert len(shown) == MAX_SYNTAX_ERRORS + 1
+    assert shown[-2].startswith("m.lisp:2:50: unexpected character '#'")
+    assert shown[-1] == f"m.lisp:3:1: more than {MAX_SYNTAX_ERRORS} syntax errors: the rest of the file is not read"
 
 
 def test_the_deepest_model_the_reader_accepts_compiles(tmp_path):
