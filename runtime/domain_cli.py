@@ -162,6 +162,8 @@ def run_domain(args: argparse.Namespace) -> int:
         print(f"wrote {args.png}")
     if args.json:
         Path(args.json).write_text(json.dumps(result.to_json(), indent=1) + "\n", encoding="utf-8")
+    if result.interrupted:
+        return _fail(f"the trial was interrupted: {result.error}")
     return 0
 
 

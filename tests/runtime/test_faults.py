@@ -408,3 +408,17 @@ def test_without_json_or_report_the_journal_goes_to_the_cache(tmp_path, monkeypa
     assert journal_path(None, None, str(DOMAIN)) == path != journal_path(None, None, str(DOMAIN / "protocols"))
     assert journal_path(None, str(tmp_path), str(DOMAIN)) == tmp_path / "trials.jsonl"
     assert journal_path("x/out.json", str(tmp_path), str(DOMAIN)) == Path("x/out.json.trials.jsonl")
+
+
+def test_run_dir_of_an_interrupted_trial_exits_1_and_says_why(monkeypatch, capsys):
+    from runtime import cli
+
+    def deaf(self, *args):
+        raise OSError("the partner's microphone is gone")
+    monkeypatch.setattr(Partner, "hear", deaf)
+    status = cli.main(["run", str(DOMAIN), "--context", "I1", "--say", "Give me the napkin", "--mode", "kinematic"])
+    out, err = capsys.readouterr()
+    assert status == 1
+    assert "failure: " in out and "the trial was interrupted: " in out
+    assert err.startswith("innerspeech: the trial was interrupted: ") and "the partner's microphone is gone" in err
+    assert "Traceback" not in err
