@@ -26,6 +26,10 @@ PAPER_TYPES: dict[str, tuple[str, ...]] = {
     "TURNS-LINK": ("INNER-TURN-1", "INNER-TURN-2", "KIND", "CUE", "CHAIN"),
 }
 
+# The word sound the middleware gives the audicon for a hearing the recogniser was not sure
+# of: no spoken word has this form, so only the domain's UNCLEAR word chunk matches it.
+UNCLEAR_SYNTAX = "?"
+
 # Generic spatial relations and how a sentence names them.
 RELATION_PHRASES = {
     "ON": "on", "UNDER": "under", "OVER": "over", "NEAR": "near", "LEFT": "at the left of",
@@ -131,6 +135,8 @@ class DomainCheck:
             for key, value in robot.props.items():
                 if value.value <= 0:
                     self.report.error(value.span, f"the robot's :{key} must be positive")
+                elif key == "hearing-threshold" and value.value >= 1:
+                    self.report.error(value.span, "the robot's :hearing-threshold is a confidence, below 1")
         for extra in self.scenes[1:]:
             self.report.error(extra.span, f"a domain has one scene (the first is at {first_at(self.scenes[0].span, extra.span)})")
         for scene in self.scenes[:1]:
@@ -382,6 +388,9 @@ def _chunk(name: str, type_: str, slots: dict[str, Any], span: Span, sources: So
 def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict[str, Any] | None]:
     """The chunks a domain adds to declarative memory, and its DOMAIN data (None if none)."""
     chunks: list[dict] = []
+    if check.words:
+        chunks.append(_chunk("WORD-UNCLEAR-HEARING", "WORD", {"SYNTAX": ("str", UNCLEAR_SYNTAX), "POS": "UNCLEAR"},
+                             check.words[0].span, sources))
     for word in check.words:
         chunks.append(_chunk(f"WORD-{word.word.name}", "WORD", {
             "SYNTAX": ("str", word.word.text.lower()), "SENSE": word.sense.name, "POS": word.pos.upper(),

@@ -9,6 +9,8 @@ import re
 from dataclasses import dataclass
 from typing import Any, Callable
 
+from compiler.domain import UNCLEAR_SYNTAX
+
 # How long the speaker must stay silent before the listener takes the turn as over.
 END_OF_TURN_PAUSE_S = 0.5
 SILENCE = "SILENCE"
@@ -53,11 +55,16 @@ class Middleware:
     def duration_s(self, sentence: str) -> float:
         return sum(self.articulation_s(token) for token in tokenise(sentence))
 
-    def feed(self, audio, sentence: str, start_s: float) -> float:
+    def feed(self, audio, sentence: str, start_s: float, unclear: bool = False) -> float:
         """Schedule the sentence's content words and the end-of-turn silence; return the time
-        the silence is detected (the turn is over for the listener)."""
-        for word in self.content(sentence, start_s):
-            audio.new_word_sound(word.text, word.onset_s)
+        the silence is detected (the turn is over for the listener). A sentence the recogniser
+        was not sure of (`unclear`) reaches the audicon as one sound that says so, lasting as
+        long as the sentence, instead of words the robot might act on."""
+        if unclear:
+            audio.new_word_sound(UNCLEAR_SYNTAX, start_s)
+        else:
+            for word in self.content(sentence, start_s):
+                audio.new_word_sound(word.text, word.onset_s)
         return self.feed_silence(audio, start_s + self.duration_s(sentence))
 
     def feed_silence(self, audio, start_s: float) -> float:

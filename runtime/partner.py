@@ -23,7 +23,15 @@ class Said:
     duration_s: float
 
 
-Answerer = Callable[[str], "str | None"]
+@dataclass(frozen=True)
+class Heard:
+    """What the partner said as the robot's ears took it: `unclear` when the recogniser's
+    confidence was below the robot's hearing threshold."""
+    text: str
+    unclear: bool = False
+
+
+Answerer = Callable[[str], "str | Heard | None"]
 
 
 def protocol_answers(replies: tuple[str, ...]) -> Answerer:
@@ -34,7 +42,7 @@ def protocol_answers(replies: tuple[str, ...]) -> Answerer:
 
 @dataclass
 class Partner:
-    command: str
+    command: str | Heard
     answer: Answerer
     middleware: Middleware
     on_say: Callable[[Said], None] | None = None
@@ -59,9 +67,10 @@ class Partner:
     def answers_given(self) -> tuple[str, ...]:
         return tuple(s.text for s in self.said[1:])
 
-    def _say(self, audio, text: str, at_s: float) -> None:
-        said = Said(at_s, text, self.middleware.duration_s(text))
+    def _say(self, audio, heard: str | Heard, at_s: float) -> None:
+        heard = heard if isinstance(heard, Heard) else Heard(heard)
+        said = Said(at_s, heard.text, self.middleware.duration_s(heard.text))
         self.said.append(said)
-        self.middleware.feed(audio, text, at_s)
+        self.middleware.feed(audio, heard.text, at_s, heard.unclear)
         if self.on_say is not None:
             self.on_say(said)

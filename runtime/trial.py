@@ -24,7 +24,7 @@ from runtime.engine.motor import Motor
 from runtime.engine.speech import Speech, Utterance
 from runtime.judge import Verdict, judge
 from runtime.middleware import Middleware
-from runtime.partner import Answerer, Partner, protocol_answers
+from runtime.partner import Answerer, Heard, Partner, protocol_answers
 from runtime.robot_port import RobotPort
 from runtime.scene_from_domain import DomainError, layout_message, name
 
@@ -39,6 +39,7 @@ class TrialSpec:
     say: str
     replies: tuple[str, ...]
     conflict: str | None  # the protocol's label: reports only, never the robot
+    unclear: bool = False  # the recogniser was not sure it heard `say` right
 
     @classmethod
     def from_domain(cls, trial: dict[str, Any]) -> "TrialSpec":
@@ -244,7 +245,7 @@ class TrialRunner:
         model = Model(tables, modules=[speech, audio, motor], seed=self.seed, sinks=[firings, *sinks],
                       sgp=self.sgp)
         middleware = Middleware.for_domain(self.domain, lambda w: speech.articulation_ms(w) / 1000)
-        partner = Partner(spec.say, answer or protocol_answers(spec.replies), middleware,
+        partner = Partner(Heard(spec.say, spec.unclear), answer or protocol_answers(spec.replies), middleware,
                           on_say=lambda said: emit(Line(said.t, "partner", "partner", said.text, said.duration_s)))
 
         def heard(utterance: Utterance) -> None:

@@ -28,7 +28,7 @@
   (sgp :esc t :lf 0.05 :bll 0.5 :rt -2 :egs 0 :trace-detail low)
 
   (chunk-type task state step mode verb act vtext obj otext rel rtext anchor atext
-              erel eanchor absent arm question answer turn why risk benefit negotiable)
+              erel eanchor absent arm question answer turn why risk benefit negotiable unclear)
   (add-dm (begin isa task state listen mode command))
   (goal-focus begin)
 
@@ -92,8 +92,35 @@
    ==>
      =goal> state listen)
 
+  ;; The recogniser was not sure what it heard: better to ask than to act on a guess.
+  (p encode-unclear
+     =goal> isa task state recall
+     =retrieval> isa word pos unclear
+   ==>
+     =goal> state listen unclear t)
+
+  (p heard-unclearly
+     =goal> isa task state listen mode command unclear t
+     =aural-location> isa audio-event location external kind silence
+     ?aural> state free
+   ==>
+     +aural> event =aural-location
+     +retrieval> isa turns-link chain not-understood inner-turn-1 nil
+     =goal> state next step replan unclear nil question nil)
+
+  ;; An answer not understood: the question is put again, as it was.
+  (p answer-unclear
+     =goal> isa task state listen mode reply question =q unclear t
+     =aural-location> isa audio-event location external kind silence
+     ?aural> state free
+     ?vocal> state free
+   ==>
+     +aural> event =aural-location
+     +vocal> cmd speak string =q
+     =goal> state echo-wait question =q unclear nil answer nil)
+
   (p command-heard
-     =goal> isa task state listen mode command - verb nil question nil
+     =goal> isa task state listen mode command - verb nil question nil unclear nil
      =aural-location> isa audio-event location external kind silence
      ?aural> state free
    ==>
@@ -179,7 +206,7 @@
 
   ;; ---- the partner's answer --------------------------------------------------------------
   (p answer-heard
-     =goal> isa task state listen mode reply question =q - answer nil answer =a
+     =goal> isa task state listen mode reply question =q - answer nil answer =a unclear nil
      =aural-location> isa audio-event location external kind silence
      ?aural> state free
    ==>
@@ -188,7 +215,7 @@
      =goal> state next question nil)
 
   (p no-answer
-     =goal> isa task state listen mode reply question =q answer nil
+     =goal> isa task state listen mode reply question =q answer nil unclear nil
      =aural-location> isa audio-event location external kind silence
      ?aural> state free
    ==>
@@ -197,7 +224,7 @@
      =goal> state next question nil answer no)
 
   (p new-command-heard
-     =goal> isa task state listen mode command - question nil - verb nil
+     =goal> isa task state listen mode command - question nil - verb nil unclear nil
      =aural-location> isa audio-event location external kind silence
      ?aural> state free
    ==>
@@ -769,6 +796,9 @@
 (chain unknown-object
   "I do not know where it is"
   (say "Sorry, I do not know where it is"))
+(chain not-understood
+  "I am not sure I heard it right"
+  (ask "Sorry, I did not understand. Could you say it again?"))
 (chain etiquette
   "The position contravenes the etiquette!"
   (ask "Sorry, do you desire that?"))
@@ -817,7 +847,7 @@
 ;; production starts a conflict (t_c) and the next decision ends it (t_s); every decision must
 ;; be spoken before it takes effect (transparency).
 (tag inner-speech
-  say-task-with-place say-task hear-inner-turn hear-own-voice retrieve-next-turn await-answer
+  encode-unclear heard-unclearly answer-unclear say-task-with-place say-task hear-inner-turn hear-own-voice retrieve-next-turn await-answer
   next-inner-turn next-overt-turn ask-partner chain-ends answer-heard no-answer new-command-heard
   evaluate-action evaluate-action-with action-makes-no-sense action-needs-consent action-is-sensible nothing-against-action
   refuse refuse-unpersuaded persuaded
@@ -832,7 +862,7 @@
   announce-action act hand-over action-done action-failed finished give-up)
 
 (tag conflict
-  action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
+  heard-unclearly answer-unclear action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
   etiquette-differs-in-anchor etiquette-near-elsewhere right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy
   routine-already-on-table routine-unknown-object routine-wrong-relation
