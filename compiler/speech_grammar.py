@@ -1,22 +1,38 @@
 """The speech grammar of a domain: a JSGF grammar, generated from the domain's vocabulary and
 stop-words, that restricts speech recognition to the commands and answers the domain knows.
 
-The shapes are generic, the same for every domain; only the word lists come from the domain:
+The shapes are generic, the same for every domain; only the word lists come from the domain.
+Stop-words stand only where English commands of these shapes put them:
 
-    command  = [fillers] VERB [fillers] NOUN [relation] [then]
-    relation = [fillers] POSITION [fillers] NOUN
-    then     = fillers VERB [fillers] POSITION [fillers] NOUN      (a second verb on the same object)
-    answer   = ANSWER [fillers]
-    fillers  = STOP-WORD+
+    utterance  = command | answer
+    command    = [opening] action [closing]
+    opening    = (could | can | would) you [please] | please | now
+    action     = giving | placing | acting
+    giving     = GIVE-VERB [me] object [recipient]       (a verb whose act is GIVE)
+    placing    = PLACE-VERB object [relation]            (a verb whose act is PLACE)
+    acting     = VERB object [relation | then]           (every other verb)
+    then       = and PLACE-VERB it relation              ("... and place it REL the NOUN")
+    relation   = POSITION-PHRASE object
+    object     = [article] NOUN                          (nothing between article and noun)
+    article    = the | a | an | some
+    recipient  = (to | for) (me | [the | a | an | my] PERSON)
+    closing    = please | now
+    answer     = ANSWER [i do | please]
 
-A part whose word list is empty in a domain is left out, so a domain without positions still
-gets a grammar of plain commands.
+A position is said with its phrase (compiler.domain.phrase: "at the left of"), or with the
+position word and the phrase's words after it, optional ("at the left of | left [of]").
+PERSON is the domain's stop-words that no shape and no phrase names (a domain's own words for
+who receives: "to my PERSON"). A literal word the domain does not list, as a stop-word or in
+its vocabulary, is not in its grammar; a part that needs it, or a word list the domain leaves
+empty, is left out — so a domain without positions still gets a grammar of plain commands.
 """
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass
 from typing import Any, Iterator, Union
+
+from compiler.domain import phrase
 
 # What a recogniser can return: lower-case words of letters and apostrophes.
 SPOKEN_WORD = re.compile(r"[a-z][a-z']*")
@@ -56,17 +72,31 @@ class Repeat:
 Expr = Union[str, Ref, Seq, Opt, Alt, Repeat]
 
 PUBLIC = "utterance"
-_FILLERS = Opt(Ref("fillers"))
+_ARTICLES = Alt(("the", "a", "an", "some"))
 SHAPES: dict[str, Expr] = {
     PUBLIC: Alt((Ref("command"), Ref("answer"))),
-    "command": Seq((_FILLERS, Ref("verb"), _FILLERS, Ref("noun"), Opt(Ref("relation")), Opt(Ref("then")))),
-    "relation": Seq((_FILLERS, Ref("position"), _FILLERS, Ref("noun"))),
-    "then": Seq((Ref("fillers"), Ref("verb"), _FILLERS, Ref("position"), _FILLERS, Ref("noun"))),
-    "answer": Seq((Ref("reply"), _FILLERS)),
-    "fillers": Repeat(Ref("filler")),
+    "command": Seq((Opt(Ref("opening")), Ref("action"), Opt(Ref("closing")))),
+    "opening": Alt((Seq((Alt(("could", "can", "would")), "you", Opt("please"))), "please", "now")),
+    "action": Alt((Ref("giving"), Ref("placing"), Ref("acting"))),
+    "giving": Seq((Ref("give-verb"), Opt("me"), Ref("object"), Opt(Ref("recipient")))),
+    "placing": Seq((Ref("place-verb"), Ref("object"), Opt(Ref("relation")))),
+    "acting": Seq((Ref("verb"), Ref("object"), Opt(Alt((Ref("relation"), Ref("then")))))),
+    "then": Seq(("and", Ref("place-verb"), "it", Ref("relation"))),
+    "relation": Seq((Ref("position"), Ref("object"))),
+    "object": Seq((Opt(Ref("article")), Ref("noun"))),
+    "article": _ARTICLES,
+    "recipient": Seq((Alt(("to", "for")), Alt(("me", Seq((Opt(Ref("determiner")), Ref("person"))))))),
+    "determiner": Alt(("the", "a", "an", "my")),
+    "closing": Alt(("please", "now")),
+    "answer": Seq((Ref("reply"), Opt(Ref("assent")))),
+    "assent": Alt((Seq(("i", "do")), "please")),
 }
-# Word-list rules and the part of speech (DOMAIN vocabulary "pos") that fills them.
-WORD_RULES = {"verb": "VERB", "noun": "NOUN", "position": "POSITION", "reply": "ANSWER"}
+# Word-list rules: the part of speech (DOMAIN vocabulary "pos") that fills them and, for verbs,
+# which acts (None: every act no other verb rule takes).
+WORD_RULES: dict[str, tuple[str, tuple[str, ...] | None]] = {
+    "give-verb": ("VERB", ("GIVE",)), "place-verb": ("VERB", ("PLACE",)), "verb": ("VERB", None),
+    "noun": ("NOUN", None), "reply": ("ANSWER", None)}
+POSITION_RULE, PERSON_RULE = "position", "person"
 
 
 @dataclass(frozen=True)
@@ -98,19 +128,50 @@ def _word(symbol: str) -> str:
     return word
 
 
-def _word_lists(domain: dict[str, Any]) -> dict[str, tuple[str, ...]]:
-    vocabulary = domain.get("vocabulary") or {}
-    lists = {rule: tuple(sorted({_word(w) for w, entry in vocabulary.items() if entry["pos"] == pos}))
-             for rule, pos in WORD_RULES.items()}
-    lists["filler"] = tuple(sorted({_word(w) for w in domain.get("stop_words") or ()}))
+def _literals(expr: Expr) -> set[str]:
+    return {node for node in _nodes(expr) if isinstance(node, str)}
+
+
+def _position_phrase(word: str, sense: str) -> Expr:
+    """How a command says a position: its whole phrase, or the position word and what follows
+    it in the phrase, optional ("at the left of | left [of]")."""
+    words = phrase(sense).lower().split()
+    core = sense.lower()
+    if core not in words or words == [core]:
+        return word
+    i = words.index(core)
+    before, after = tuple(words[:i]), tuple(words[i + 1:])
+    short = Seq((word, Opt(Seq(after)))) if after else word
+    return Alt((Seq((*before, word, *after)), short)) if before else short
+
+
+def _word_lists(domain: dict[str, Any]) -> dict[str, Expr]:
+    vocabulary = {_word(w): entry for w, entry in (domain.get("vocabulary") or {}).items()}
+    named_acts = {act for pos, acts in WORD_RULES.values() if acts for act in acts}
+    lists: dict[str, Expr] = {}
+    for rule, (pos, acts) in WORD_RULES.items():
+        lists[rule] = Alt(tuple(sorted(
+            w for w, entry in vocabulary.items() if entry["pos"] == pos
+            and (entry.get("act") in acts if acts else entry.get("act") not in named_acts))))
+    lists[POSITION_RULE] = Alt(tuple(_position_phrase(w, entry["sense"])
+                                     for w, entry in sorted(vocabulary.items()) if entry["pos"] == "POSITION"))
+    named = set(vocabulary) | {w for expr in [*SHAPES.values(), lists[POSITION_RULE]] for w in _literals(expr)}
+    lists[PERSON_RULE] = Alt(tuple(sorted({_word(w) for w in domain.get("stop_words") or ()} - named)))
     return lists
 
 
-class _Pruner:
-    """Drops every part that needs an empty word list; None stands for a part that cannot match."""
+def _spoken(domain: dict[str, Any]) -> frozenset[str]:
+    """The words a domain lists: its vocabulary and its stop-words; no other word is heard."""
+    return frozenset(_word(w) for w in [*(domain.get("vocabulary") or {}), *(domain.get("stop_words") or ())])
 
-    def __init__(self, rules: dict[str, Expr]):
+
+class _Pruner:
+    """Drops every part that needs a word the domain lacks or an empty word list; None stands
+    for a part that cannot match."""
+
+    def __init__(self, rules: dict[str, Expr], words: frozenset[str]):
         self.rules = rules
+        self.words = words
         self.done: dict[str, Expr | None] = {}
 
     def rule(self, name: str) -> Expr | None:
@@ -120,7 +181,7 @@ class _Pruner:
 
     def expr(self, expr: Expr) -> Expr | None:
         if isinstance(expr, str):
-            return expr
+            return expr if expr in self.words else None
         if isinstance(expr, Ref):
             return expr if self.rule(expr.rule) is not None else None
         if isinstance(expr, Opt):
@@ -156,8 +217,8 @@ def _render(expr: Expr, nested: bool = False) -> str:
 def speech_grammar(domain: dict[str, Any], name: str = "domain") -> SpeechGrammar:
     """The JSGF grammar for a compiled domain (a tables' DOMAIN dict)."""
     rules: dict[str, Expr] = dict(SHAPES)
-    rules.update({rule: Alt(words) for rule, words in _word_lists(domain).items()})
-    pruner = _Pruner(rules)
+    rules.update(_word_lists(domain))
+    pruner = _Pruner(rules, _spoken(domain))
     if pruner.rule(PUBLIC) is None:
         raise ValueError("the domain has no words to hear: its vocabulary needs verbs and nouns, or answers")
     reachable = _reachable(pruner)

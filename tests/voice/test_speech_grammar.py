@@ -62,12 +62,14 @@ def test_a_domain_without_positions_has_no_relations():
     assert accepts(grammar.rules, ["lift", "the", "box"])
 
 
-def test_a_domain_without_stop_words_has_no_fillers():
+def test_a_domain_without_stop_words_has_no_function_words():
     grammar = speech_grammar({"vocabulary": _words("VERB", "lift") | _words("NOUN", "box") | _words("POSITION", "on"),
                               "stop_words": ()})
-    assert "fillers" not in grammar.rules and "then" not in grammar.rules
-    assert grammar.text.splitlines()[4] == "<command> = <verb> <noun> [<relation>];"
+    assert not {"opening", "closing", "article", "then"} & set(grammar.rules)
+    assert "<acting> = <verb> <object> [<relation>];" in grammar.text.splitlines()
+    assert "<object> = <noun>;" in grammar.text.splitlines()
     assert accepts(grammar.rules, ["lift", "box", "on", "box"])
+    assert not accepts(grammar.rules, ["lift", "the", "box"])
 
 
 def test_answers_alone_make_a_grammar():
