@@ -4,27 +4,30 @@ stop-words, that restricts speech recognition to the commands and answers the do
 The shapes are generic, the same for every domain; only the word lists come from the domain.
 Stop-words stand only where English commands of these shapes put them:
 
-    utterance  = command | answer
+    utterance  = command | answer                       (an answer may be a whole command)
     command    = [opening] action [closing]
     opening    = (could | can | would) you [please] | please | now
     action     = giving | placing | acting
-    giving     = GIVE-VERB [me] object [recipient]       (a verb whose act is GIVE)
-    placing    = PLACE-VERB object [relation]            (a verb whose act is PLACE)
-    acting     = VERB object [relation | then]           (every other verb)
-    then       = and PLACE-VERB it relation              ("... and place it REL the NOUN")
+    giving     = GIVE-VERB [me] object [recipient]      (a verb whose act is GIVE)
+    placing    = PLACE-VERB object [relation]           (a verb whose act is PLACE)
+    acting     = VERB object [relation | then]          (every other verb)
+    then       = and PLACE-VERB it relation             ("... and place it REL the NOUN")
     relation   = POSITION-PHRASE object
-    object     = [article] NOUN                          (nothing between article and noun)
-    article    = the | a | an | some
-    recipient  = (to | for) (me | [the | a | an | my] PERSON)
+    object     = the NOUN                               (nothing between article and noun)
+    recipient  = (to | for) (me | [the | my] PERSON)
     closing    = please | now
     answer     = ANSWER [i do | please]
 
-A position is said with its phrase (compiler.domain.phrase: "at the left of"), or with the
-position word and the phrase's words after it, optional ("at the left of | left [of]").
-PERSON is the domain's stop-words that no shape and no phrase names (a domain's own words for
-who receives: "to my PERSON"). A literal word the domain does not list, as a stop-word or in
-its vocabulary, is not in its grammar; a part that needs it, or a word list the domain leaves
-empty, is left out — so a domain without positions still gets a grammar of plain commands.
+The article is "the", and required where the domain lists it: the objects a partner names
+are in the scene, the robot drops articles anyway, and an optional article or a choice of
+"a" and "the" gave the recogniser words to insert or swap ("please move NOUN" for "place the
+NOUN": with three espeak-ng voices other than the robot's, 37 of the table-setting protocol's
+60 sentences were heard exactly with an optional article of three, 53 with "the"). A position is said with its phrase (compiler.domain.phrase: "at the left of"); shorter
+forms ("left of") let "at the right of" be heard as "top of". PERSON is the domain's
+stop-words that no shape and no phrase names (its own words for who receives: "to my
+PERSON"). A literal word the domain does not list, as a stop-word or in its vocabulary, is not
+in its grammar; a part that needs it, or a word list the domain leaves empty, is left out — so
+a domain without positions still gets a grammar of plain commands.
 """
 from __future__ import annotations
 
@@ -69,10 +72,16 @@ class Repeat:
     item: "Expr"
 
 
-Expr = Union[str, Ref, Seq, Opt, Alt, Repeat]
+@dataclass(frozen=True)
+class IfListed:
+    """The item where the domain has its words, nothing where it lacks them: a word English
+    wants there but a domain may leave out (pruning replaces it by the item or by nothing)."""
+    item: "Expr"
+
+
+Expr = Union[str, Ref, Seq, Opt, Alt, Repeat, IfListed]
 
 PUBLIC = "utterance"
-_ARTICLES = Alt(("the", "a", "an", "some"))
 SHAPES: dict[str, Expr] = {
     PUBLIC: Alt((Ref("command"), Ref("answer"))),
     "command": Seq((Opt(Ref("opening")), Ref("action"), Opt(Ref("closing")))),
@@ -83,10 +92,9 @@ SHAPES: dict[str, Expr] = {
     "acting": Seq((Ref("verb"), Ref("object"), Opt(Alt((Ref("relation"), Ref("then")))))),
     "then": Seq(("and", Ref("place-verb"), "it", Ref("relation"))),
     "relation": Seq((Ref("position"), Ref("object"))),
-    "object": Seq((Opt(Ref("article")), Ref("noun"))),
-    "article": _ARTICLES,
+    "object": Seq((IfListed("the"), Ref("noun"))),
     "recipient": Seq((Alt(("to", "for")), Alt(("me", Seq((Opt(Ref("determiner")), Ref("person"))))))),
-    "determiner": Alt(("the", "a", "an", "my")),
+    "determiner": Alt(("the", "my")),
     "closing": Alt(("please", "now")),
     "answer": Seq((Ref("reply"), Opt(Ref("assent")))),
     "assent": Alt((Seq(("i", "do")), "please")),
@@ -97,6 +105,10 @@ WORD_RULES: dict[str, tuple[str, tuple[str, ...] | None]] = {
     "give-verb": ("VERB", ("GIVE",)), "place-verb": ("VERB", ("PLACE",)), "verb": ("VERB", None),
     "noun": ("NOUN", None), "reply": ("ANSWER", None)}
 POSITION_RULE, PERSON_RULE = "position", "person"
+# Articles a partner may say that the shapes leave to "the": objects in the scene are definite,
+# the robot drops every article, and a choice of article the recogniser can confuse costs
+# words ("give me a NOUN" is heard as "give me the NOUN"). Never a PERSON either.
+OTHER_ARTICLES = ("a", "an", "some")
 
 
 @dataclass(frozen=True)
@@ -117,7 +129,7 @@ def _nodes(expr: Expr | None) -> Iterator[Expr]:
     if isinstance(expr, (Seq, Alt)):
         for item in expr.items:
             yield from _nodes(item)
-    elif isinstance(expr, (Opt, Repeat)):
+    elif isinstance(expr, (Opt, Repeat, IfListed)):
         yield from _nodes(expr.item)
 
 
@@ -133,16 +145,14 @@ def _literals(expr: Expr) -> set[str]:
 
 
 def _position_phrase(word: str, sense: str) -> Expr:
-    """How a command says a position: its whole phrase, or the position word and what follows
-    it in the phrase, optional ("at the left of | left [of]")."""
+    """How a command says a position: its sense's phrase with the position word in it ("at the
+    left of"), less the phrase's words the domain does not list; the word alone when the
+    phrase does not name the sense."""
     words = phrase(sense).lower().split()
     core = sense.lower()
-    if core not in words or words == [core]:
+    if core not in words:
         return word
-    i = words.index(core)
-    before, after = tuple(words[:i]), tuple(words[i + 1:])
-    short = Seq((word, Opt(Seq(after)))) if after else word
-    return Alt((Seq((*before, word, *after)), short)) if before else short
+    return Seq(tuple(word if w == core else IfListed(w) for w in words)) if len(words) > 1 else word
 
 
 def _word_lists(domain: dict[str, Any]) -> dict[str, Expr]:
@@ -155,7 +165,8 @@ def _word_lists(domain: dict[str, Any]) -> dict[str, Expr]:
             and (entry.get("act") in acts if acts else entry.get("act") not in named_acts))))
     lists[POSITION_RULE] = Alt(tuple(_position_phrase(w, entry["sense"])
                                      for w, entry in sorted(vocabulary.items()) if entry["pos"] == "POSITION"))
-    named = set(vocabulary) | {w for expr in [*SHAPES.values(), lists[POSITION_RULE]] for w in _literals(expr)}
+    named = set(vocabulary) | set(OTHER_ARTICLES) | {w for expr in [*SHAPES.values(), lists[POSITION_RULE]]
+                                                     for w in _literals(expr)}
     lists[PERSON_RULE] = Alt(tuple(sorted({_word(w) for w in domain.get("stop_words") or ()} - named)))
     return lists
 
@@ -187,6 +198,9 @@ class _Pruner:
         if isinstance(expr, Opt):
             item = self.expr(expr.item)
             return Opt(item) if item is not None else Seq(())
+        if isinstance(expr, IfListed):
+            item = self.expr(expr.item)
+            return item if item is not None else Seq(())
         if isinstance(expr, Repeat):
             item = self.expr(expr.item)
             return Repeat(item) if item is not None else None

@@ -32,14 +32,9 @@ def _said(domain: dict) -> list[list[str]]:
 
 def _article_nouns(domain: dict) -> list[tuple[list[str], int]]:
     """Each protocol sentence with the index of a noun that follows an article."""
-    grammar = speech_grammar(domain)
-    articles, nouns = set(_words_of(grammar, "article")), set(_pos(domain, "NOUN"))
+    articles, nouns = {"the", "a", "an", "my", "some"}, set(_pos(domain, "NOUN"))
     return [(words, i) for words in _said(domain) for i in range(1, len(words))
             if words[i] in nouns and words[i - 1] in articles]
-
-
-def _words_of(grammar, rule: str) -> tuple[str, ...]:
-    return tuple(w for w in grammar.words if accepts({**grammar.rules, "utterance": grammar.rules[rule]}, [w]))
 
 
 def test_every_protocol_sentence_is_in_the_grammar(domain):
@@ -99,13 +94,11 @@ def table() -> dict:
     "could you please give me the napkin",
     "can you pick the knife please",
     "would you place the fork near the glass",
-    "please pick a spoon",
+    "please pick the spoon",
     "pick the knife and place it on the plate",
     "take the fork and put it at the left of the plate",
-    "place the napkin left of the fork",
     "place the glass on top of the knife",
     "give the spoon to me",
-    "give me knife",
     "yes i do",
     "no",
     "yes please",
@@ -126,6 +119,9 @@ def test_commands_and_answers_of_the_shapes_are_heard(table, text):
     "pick the knife and",
     "place the napkin at the of the fork",
     "place the napkin at left the fork",
+    "place the napkin left of the fork",   # a position is said with its whole phrase
+    "give me knife",                       # the article is required where the domain has it
+    "give me a knife",                     # and it is "the": "a" and "the" were confused
     "yes the",
     "i do",
     "please",
@@ -161,9 +157,12 @@ def test_a_stop_word_no_shape_names_is_who_receives():
     assert not accepts(rules, "serve the child".split())
 
 
-def test_a_position_whose_phrase_words_are_missing_is_its_word_alone():
-    plain = _domain(("the",), verbs=(("put", "PLACE"),), nouns=(("box", None),), positions=(("left", None), ("on", None)))
-    grammar = speech_grammar(plain)
-    assert accepts(grammar.rules, "put the box left the box".split())
-    assert not accepts(grammar.rules, "put the box at the left of the box".split())
-    assert set(grammar.words) == {"put", "box", "left", "on", "the"}
+def test_a_position_s_phrase_keeps_the_words_the_domain_lists():
+    def grammar(*stop_words):
+        return speech_grammar(_domain(stop_words, verbs=(("put", "PLACE"),), nouns=(("box", None),),
+                                      positions=(("left", None), ("on", None))))
+    full, bare = grammar("the", "at", "of"), grammar()
+    assert accepts(full.rules, "put the box at the left of the box".split())
+    assert not accepts(full.rules, "put the box left the box".split())
+    assert accepts(bare.rules, "put box left box".split()) and accepts(bare.rules, "put box on box".split())
+    assert set(bare.words) == {"put", "box", "left", "on"}

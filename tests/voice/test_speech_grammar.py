@@ -51,8 +51,10 @@ def test_other_word_strings_are_not(domain, text):
 
 
 def test_the_words_are_the_vocabulary_and_the_stop_words(domain):
+    # All but "a": the article of the shapes is "the" (an "a" heard instead costs a word, and
+    # the robot drops both).
     expected = {w.lower() for w in domain["vocabulary"]} | {w.lower() for w in domain["stop_words"]}
-    assert set(speech_grammar(domain).words) == expected
+    assert set(speech_grammar(domain).words) == expected - {"a"}
 
 
 def test_a_domain_without_positions_has_no_relations():
