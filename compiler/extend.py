@@ -34,8 +34,9 @@ def library_dirs() -> list[Path]:
 
 
 def library_files() -> list[Path]:
-    """Every library model, so that a cache key can cover whichever one a model extends."""
-    return sorted(p for d in library_dirs() if d.is_dir() for p in d.glob("*.lisp"))
+    """Every library model, folder by folder in the search order (so the first of a name is
+    the one used), so that a cache key can cover whichever one a model extends."""
+    return [p for d in library_dirs() if d.is_dir() for p in sorted(d.glob("*.lisp"))]
 
 
 def find_library(name: str) -> Path | None:
