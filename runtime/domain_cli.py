@@ -13,6 +13,7 @@ from compiler.build import load_model
 from dsl.errors import DiagnosticError
 from runtime.experiment import experiment_json, run_blocks
 from runtime.options import OptionError, check_domain
+from runtime.partner import Heard
 from runtime.scene_from_domain import DomainError, scene_spec
 from runtime.trial import Line, TrialRunner, TrialSpec
 
@@ -111,20 +112,29 @@ def _voiced(show, args: argparse.Namespace):
     return show_and_say
 
 
-def _heard(args: argparse.Namespace, tables: dict[str, Any]) -> str | None:
-    """The partner's command: --say, or what the recogniser hears in --hear."""
+def heard(tables: dict[str, Any], text: str, confidence: float) -> Heard:
+    """A hearing as the robot takes it: unclear below the domain's (robot :hearing-threshold)."""
+    from runtime.voice.stt import DEFAULT_CONFIDENCE_THRESHOLD
+
+    threshold = tables["DOMAIN"]["robot"].get("hearing-threshold", DEFAULT_CONFIDENCE_THRESHOLD)
+    return Heard(text, confidence < threshold)
+
+
+def _heard(args: argparse.Namespace, tables: dict[str, Any]) -> Heard | None:
+    """The partner's command: --say, or what the recogniser hears in --hear (and how sure)."""
     if args.say:
-        return args.say
+        return Heard(args.say)
     from runtime.voice import VoiceError
-    from runtime.voice.hear import hear
+    from runtime.voice.hear import domain_grammar
+    from runtime.voice.stt import hear_file
 
     try:
-        said = hear(args.hear, tables)
+        hearing = hear_file(args.hear, domain_grammar(tables))
     except VoiceError as error:
         _fail(str(error))
         return None
-    print(f"heard in {args.hear}: {said!r}")
-    return said or None
+    print(f"heard in {args.hear}: {hearing.text!r} (confidence {hearing.confidence:.2f})")
+    return heard(tables, hearing.text, hearing.confidence) if hearing.text else None
 
 
 def run_domain(args: argparse.Namespace) -> int:
@@ -138,7 +148,7 @@ def run_domain(args: argparse.Namespace) -> int:
     command = _heard(args, tables) if context else None
     if command is None:
         return 1
-    spec = TrialSpec(0, context, command, tuple(args.reply), None)
+    spec = TrialSpec(0, context, command.text, tuple(args.reply), None, command.unclear)
     runner = make_runner(tables, args, live=_voiced(printer(sys.stdout.isatty()), args), live_action=show_action)
     body = runner.new_body()
     if args.gif:

@@ -8,7 +8,8 @@ import argparse
 import sys
 from typing import Any, Callable
 
-from runtime.domain_cli import choose_context, domain_options, make_runner, open_domain, printer, show_action
+from runtime.domain_cli import choose_context, domain_options, heard, make_runner, open_domain, printer, show_action
+from runtime.partner import Heard
 from runtime.scene_from_domain import DomainError, name
 from runtime.trial import TrialSpec
 
@@ -23,7 +24,7 @@ def _typed(prompt: str) -> str | None:
     return line.strip() or None
 
 
-def _listener(args: argparse.Namespace) -> Callable[[str], str | None] | None:
+def _listener(args: argparse.Namespace, tables: dict[str, Any]) -> Callable[[str], str | Heard | None] | None:
     """Typing, or with --mic the microphone; None (after saying why) when there is none."""
     if not args.mic:
         return _typed
@@ -34,12 +35,13 @@ def _listener(args: argparse.Namespace) -> Callable[[str], str | None] | None:
         print("innerspeech: no microphone here (no ALSA capture device): drop --mic and type", file=sys.stderr)
         return None
 
-    def spoken(prompt: str) -> str | None:
+    def spoken(prompt: str) -> Heard | None:
         try:
-            return listen(args.source, prompt)
+            hearing = listen(args.source, prompt)
         except VoiceError as error:
             print(f"\ninnerspeech: {error}", file=sys.stderr)
             return None
+        return None if hearing is None else heard(tables, hearing.text, hearing.confidence)
     return spoken
 
 
@@ -64,7 +66,7 @@ def talk(args: argparse.Namespace) -> int:
     if context is None:
         return 1
     domain = tables["DOMAIN"]
-    hear = _listener(args)
+    hear = _listener(args, tables)
     if hear is None:
         return 1
     try:
@@ -77,11 +79,12 @@ def talk(args: argparse.Namespace) -> int:
         runner = make_runner(tables, args, live=printer(sys.stdout.isatty()), live_action=show_action,
                              live_progress=_progress)
 
-        def answer(question: str) -> str | None:
+        def answer(question: str) -> str | Heard | None:
             return hear(PROMPT)
 
-        result = runner.run(TrialSpec(0, context, command, (), None), inner_speech=not args.no_inner_speech,
-                            answer=answer)
+        first = command if isinstance(command, Heard) else Heard(command)
+        result = runner.run(TrialSpec(0, context, first.text, (), None, first.unclear),
+                            inner_speech=not args.no_inner_speech, answer=answer)
     except KeyboardInterrupt:
         print("\nsession ended")
         return 0

@@ -9,7 +9,8 @@ from pathlib import Path
 
 from compiler.build import load_model
 from runtime.voice import VoiceError
-from runtime.voice.hear import hear
+from runtime.voice.hear import domain_grammar
+from runtime.voice.stt import Hearing, hear_file
 
 # How long one turn of the partner may last.
 TURN_S = 5
@@ -20,8 +21,8 @@ def capture_devices() -> list[Path]:
     return sorted(snd.glob("pcmC*D*c")) if snd.is_dir() else []
 
 
-def listen(domain_dir: str, prompt: str) -> str | None:
-    """Record one turn after printing `prompt`; the words heard, or None for silence."""
+def listen(domain_dir: str, prompt: str) -> Hearing | None:
+    """Record one turn after printing `prompt`; what was heard and how sure, or None for silence."""
     if shutil.which("arecord") is None or not capture_devices():
         raise VoiceError("no microphone here (no ALSA capture device, or arecord is missing): type instead")
     print(f"{prompt}(speaking, {TURN_S} s) ", end="", flush=True)
@@ -31,6 +32,6 @@ def listen(domain_dir: str, prompt: str) -> str | None:
                               capture_output=True, check=False)
         if done.returncode != 0:
             raise VoiceError(f"arecord failed: {done.stderr.decode(errors='replace').strip()}")
-        words = hear(wav, load_model(domain_dir))
-    print(words)
-    return words or None
+        hearing = hear_file(wav, domain_grammar(load_model(domain_dir)))
+    print(f"{hearing.text} (confidence {hearing.confidence:.2f})")
+    return hearing if hearing.text else None
