@@ -1,5 +1,5 @@
 """A WAV file of what the partner says → the text the middleware takes, heard within the
-grammar the compiler generates from the domain's vocabulary."""
+grammar the compiler generates from the domain's vocabulary, with the recogniser's confidence."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -7,7 +7,7 @@ from typing import Any
 
 from compiler.speech_grammar import speech_grammar
 from runtime.voice import VoiceError
-from runtime.voice.stt import transcribe
+from runtime.voice.stt import Hearing, hear_file
 
 
 def domain_grammar(tables: dict[str, Any]) -> str:
@@ -21,8 +21,14 @@ def domain_grammar(tables: dict[str, Any]) -> str:
         raise VoiceError(str(error)) from None
 
 
-def hear(wav_path: str | Path, tables: dict[str, Any]) -> str:
-    """What the partner said in `wav_path`, as lower-case words."""
+def hear_with_confidence(wav_path: str | Path, tables: dict[str, Any]) -> Hearing:
+    """What the partner said in `wav_path`, as lower-case words, and how sure the recogniser is
+    (compare with stt.DEFAULT_CONFIDENCE_THRESHOLD, or the domain's own threshold)."""
     if not Path(wav_path).is_file():
         raise VoiceError(f"{wav_path}: no such file")
-    return transcribe(wav_path, domain_grammar(tables))
+    return hear_file(wav_path, domain_grammar(tables))
+
+
+def hear(wav_path: str | Path, tables: dict[str, Any]) -> str:
+    """What the partner said in `wav_path`, as lower-case words."""
+    return hear_with_confidence(wav_path, tables).text

@@ -1,10 +1,14 @@
 """Speech in: pocketsphinx decodes a WAV file, restricted to a JSGF grammar, with the en-us
-acoustic model and dictionary its wheel ships (never a download)."""
+acoustic model and dictionary its wheel ships (never a download). Each hearing carries a
+confidence, so that a caller can ask the speaker to repeat rather than act on a guess."""
 from __future__ import annotations
 
+import math
 import re
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+from typing import Any, Mapping
 
 from compiler.speech_grammar import SPOKEN_WORD
 from runtime.voice import VoiceError
@@ -12,29 +16,100 @@ from runtime.voice.audio import Audio, read_wav, resampled
 from runtime.voice.noise import with_white_noise
 
 RATE = 16000  # the acoustic model's sample rate
-# Settings chosen with bench/voice.py. Whole files are decoded, so cepstral means come from the
-# whole utterance (batch) rather than from a running estimate seeded with a microphone's prior.
-# The lattice rescoring of `bestpath` cost ten times the search and bought no accuracy; only the
-# first pronunciation of each word is used, since the alternatives made short function words
-# confusable in noise; a lower word insertion penalty (0.65 → 0.2) keeps those words from being
-# dropped.
-DECODER_OPTIONS = {"cmn": "batch", "bestpath": False, "fsgusealtpron": False, "wip": 0.2, "loglevel": "FATAL"}
+# Settings chosen with bench/voice.py on the development voices only (runtime/voice/voices.py),
+# by word error rate over every domain's protocol, clean and at 20 dB SNR; then measured once on
+# the held-out voices (BENCHMARKS.md, Voice). One option at a time from the previous settings:
+# * pip 2.5 (phone insertion "penalty" above 1, a bonus per phone): the largest effect — at 1 and 2
+#   the article "the" was heard as the one-phone "a" (and "no" gained "i do" less often at 2.5);
+#   half the development voices went 7.2% → 1.7% WER clean. 3 was as good, 4-10 worse.
+# * topn 8 Gaussians per senone (4): 7.2% → 6.6%, with pip 2.5: a few tenths; 16 no better, slower.
+# * wip 0.05 (0.2; pocketsphinx's 0.65 worse): 1.7% → 1.4% clean, 1.7% at 20 dB.
+# * kept: fsgusealtpron off (on: +0.2%), bestpath off (lattice rescoring cost ten times the
+#   search), default beams (1e-80 wider: -0.1% clean, +0.2% noisy, +15% time; 1e-30 narrower:
+#   +1.7%), lw 6.5 (3 and 10 both worse), silprob and fillprob (no effect), fsgusefiller on (off:
+#   25% WER, breaths and pauses have nowhere to go).
+# * no effect or not settable: cmn and remove_noise come from the acoustic model's feat.params
+#   (batch CMN, spectral noise removal), which overrides them, so live CMN with a -cmninit
+#   warm-up cannot be chosen for whole files (it would matter only for streaming). pocketsphinx
+#   5 has no -vtln search, only a fixed frequency warp (warp_type inverse_linear, warp_params):
+#   1.1 and 1.15 were within noise of none, 0.9 worse, so none is used. MLLR needs a transform
+#   estimated with sphinxtrain from a speaker's adaptation data: not done.
+DECODER_OPTIONS: dict[str, Any] = {"cmn": "batch", "bestpath": False, "fsgusealtpron": False, "pip": 2.5, "topn": 8, "wip": 0.05}
 # Synthetic or studio audio has digital silence, which the model (trained on recorded speech)
 # never saw; a noise floor 25 dB below the speech keeps those frames in its range, and leaves
 # audio that is noisier already almost as it is.
 FLOOR_SNR_DB = 25.0
 FLOOR_SEED = 0
 
+# Confidence (Recogniser.hear): the grammar path's acoustic score against a free phone loop's over
+# the same frames (a log-likelihood ratio per frame, `Decoding.llr`), through a logistic whose
+# midpoint and scale were fitted (classes weighted equally) on the development voices' hearings
+# of every domain's protocol, clean and at 20 dB, and of sentences outside each grammar. Of the
+# measures tried there it separated right from wrong hearings best (area under the ROC 0.86 for
+# protocol sentences misheard, 0.97 for speech outside the grammar; the per-frame score deficit
+# without the phone loop 0.85 and 0.96; the worst or median word's ratio 0.74-0.87). The phone
+# loop doubles the decode time (still ~0.05x real time), and runs only when a confidence is asked.
+CONFIDENCE_MIDPOINT = -21.6
+CONFIDENCE_SCALE = 2.0
+# Below this a hearing should be doubted (the robot asks again). On the development voices it
+# doubts 5.7% of the right hearings and catches half (50%) of the protocol sentences misheard and
+# 87% of the hearings of speech outside the grammar. On the held-out voices it doubts 23% of the
+# right hearings, catches 65% of the misheard and 93% of the outside (BENCHMARKS.md, Voice).
+DEFAULT_CONFIDENCE_THRESHOLD = 0.35
+
+
+@dataclass(frozen=True)
+class Hearing:
+    """What was heard, as lower-case words, and how sure the recogniser is of it (0..1)."""
+    text: str
+    confidence: float
+
+
+@dataclass(frozen=True)
+class Decoding:
+    """One decode's raw result: the words, the utterance's length in frames, the grammar path's
+    score and (when asked for) the free phone loop's, both in pocketsphinx's log units relative
+    to the best-scoring state of each frame."""
+    text: str
+    frames: int
+    log_score: float
+    phone_log_score: float | None = None
+
+    @property
+    def deficit(self) -> float:
+        """How far below the best state per frame the grammar's path stayed (per frame)."""
+        return -self.log_score / self.frames if self.frames else math.inf
+
+    @property
+    def llr(self) -> float | None:
+        """The grammar path's score over the phone loop's, per frame: high when the words fit the
+        sound, far lower when the grammar forced its words onto other speech or noise."""
+        if self.phone_log_score is None or not self.frames or not self.text:
+            return None
+        return (self.log_score - self.phone_log_score) / self.frames
+
+
+def confidence(decoding: Decoding) -> float:
+    """0..1 from the log-likelihood ratio; nothing heard (no path through the grammar) is 0."""
+    llr = decoding.llr
+    if llr is None or not math.isfinite(llr):
+        return 0.0
+    return 1.0 / (1.0 + math.exp(-(llr - CONFIDENCE_MIDPOINT) / CONFIDENCE_SCALE))
+
 
 class Recogniser:
-    """One pocketsphinx decoder bound to one grammar."""
+    """One pocketsphinx decoder bound to one grammar, with a free phone loop to compare against."""
 
-    def __init__(self, grammar_text: str):
+    def __init__(self, grammar_text: str, options: Mapping[str, Any] | None = None,
+                 floor_snr_db: float | None = FLOOR_SNR_DB):
         try:
-            from pocketsphinx import Config, Decoder
+            from pocketsphinx import Config, Decoder, get_model_path
         except ImportError:
             raise VoiceError("pocketsphinx is not installed: `make` installs the project's dependencies") from None
-        self.decoder = Decoder(Config(lm=None, **DECODER_OPTIONS))
+        settings = {**DECODER_OPTIONS, **(options or {}), "loglevel": "FATAL"}
+        self.floor_snr_db = floor_snr_db
+        self.decoder = Decoder(Config(lm=None, **settings))
+        self.logmath = self.decoder.get_logmath()
         missing = [w for w in _grammar_words(grammar_text) if self.decoder.lookup_word(w) is None]
         if missing:
             raise VoiceError(f"words missing from the recogniser's dictionary: {', '.join(missing)}")
@@ -42,17 +117,45 @@ class Recogniser:
             self.decoder.add_jsgf_string("grammar", grammar_text)
         except (RuntimeError, ValueError) as error:
             raise VoiceError(f"the recogniser rejected the grammar: {error}") from None
+        self.decoder.add_allphone_file("phones", str(Path(get_model_path()) / "en-us-phone.lm.bin"))
         self.decoder.activate_search("grammar")
 
-    def decode(self, audio: Audio) -> str:
-        if not len(audio.samples):
-            return ""
-        speech = with_white_noise(resampled(audio, RATE), FLOOR_SNR_DB, FLOOR_SEED)
+    def _run(self, pcm: bytes, search: str) -> tuple[str | None, float]:
+        if self.decoder.current_search() != search:
+            self.decoder.activate_search(search)
+        # The acoustic model's feat.params turns on spectral noise removal, whose noise estimate
+        # would otherwise carry over from one utterance to the next (and make a hearing depend on
+        # the ones before it): every search starts from a fresh one.
+        self.decoder.reinit_feat()
         self.decoder.start_utt()
-        self.decoder.process_raw(speech.pcm16(), full_utt=True)
+        self.decoder.process_raw(pcm, full_utt=True)
         self.decoder.end_utt()
         hyp = self.decoder.hyp()
-        return hyp.hypstr.lower() if hyp is not None else ""
+        if hyp is None or hyp.score <= 0:
+            return None, -math.inf
+        return hyp.hypstr, float(self.logmath.log(hyp.score))
+
+    def search(self, audio: Audio, phone_loop: bool = True) -> Decoding:
+        if not len(audio.samples):
+            return Decoding("", 0, -math.inf)
+        speech = resampled(audio, RATE)
+        if self.floor_snr_db is not None:
+            speech = with_white_noise(speech, self.floor_snr_db, FLOOR_SEED)
+        pcm = speech.pcm16()
+        text, log_score = self._run(pcm, "grammar")
+        frames = self.decoder.n_frames()
+        if text is None:
+            return Decoding("", frames, -math.inf)
+        return Decoding(text.lower(), frames, log_score, self._run(pcm, "phones")[1] if phone_loop else None)
+
+    def hear(self, audio: Audio) -> Hearing:
+        """What was said in `audio`, with the recogniser's confidence in it."""
+        decoding = self.search(audio)
+        return Hearing(decoding.text, confidence(decoding))
+
+    def decode(self, audio: Audio) -> str:
+        """The words alone (no phone loop: half the time)."""
+        return self.search(audio, phone_loop=False).text
 
 
 def _grammar_words(grammar_text: str) -> list[str]:
@@ -69,3 +172,8 @@ def recogniser(grammar_text: str) -> Recogniser:
 def transcribe(wav_path: str | Path, grammar_text: str) -> str:
     """The words pocketsphinx hears in a WAV file, in lower case, within the grammar."""
     return recogniser(grammar_text).decode(read_wav(wav_path))
+
+
+def hear_file(wav_path: str | Path, grammar_text: str) -> Hearing:
+    """What pocketsphinx hears in a WAV file within the grammar, with its confidence."""
+    return recogniser(grammar_text).hear(read_wav(wav_path))
