@@ -13,6 +13,9 @@ ROOT = Path(__file__).resolve().parents[1]
 CODE = [p for package in ("dsl", "compiler", "runtime") for p in sorted((ROOT / package).rglob("*"))
         if p.suffix in (".py", ".lark", ".j2")]
 DOMAINS = sorted(p for p in (ROOT / "domains").iterdir() if p.is_dir())
+# The recogniser's own model files are named by its makers ("en-us-phone.lm.bin"): a name,
+# not domain knowledge, whatever a domain calls its objects.
+EXTERNAL_FILE = re.compile(r"[\w.-]+\.(?:lm\.bin|dict)\b")
 
 
 def _domain_words(domain_dir: Path) -> set[str]:
@@ -41,7 +44,7 @@ def test_no_domain_word_in_code(domain_dir):
     pattern = re.compile(r"\b(" + "|".join(sorted(map(re.escape, words))) + r")\b", re.IGNORECASE)
     found = [f"{path.relative_to(ROOT)}:{i}: {m.group(0)}"
              for path in CODE for i, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
-             for m in [pattern.search(line)] if m]
+             for m in [pattern.search(EXTERNAL_FILE.sub("", line))] if m]
     assert found == []
 
 

@@ -19,8 +19,8 @@ RATE = 16000  # the acoustic model's sample rate
 # Settings chosen with bench/voice.py on the development voices only (runtime/voice/voices.py),
 # by word error rate over every domain's protocol, clean and at 20 dB SNR; then measured once on
 # the held-out voices (BENCHMARKS.md, Voice). One option at a time from the previous settings:
-# * pip 2.5 (phone insertion "penalty" above 1, a bonus per phone): the largest effect — at 1 and 2
-#   the article "the" was heard as the one-phone "a" (and "no" gained "i do" less often at 2.5);
+# * pip 2.5 (phoneme insertion "penalty" above 1, a bonus per phoneme): the largest effect — at 1 and 2
+#   the article "the" was heard as the one-phoneme "a" (and "no" gained "i do" less often at 2.5);
 #   half the development voices went 7.2% → 1.7% WER clean. 3 was as good, 4-10 worse.
 # * topn 8 Gaussians per senone (4): 7.2% → 6.6%, with pip 2.5: a few tenths; 16 no better, slower.
 # * wip 0.05 (0.2; pocketsphinx's 0.65 worse): 1.7% → 1.4% clean, 1.7% at 20 dB.
@@ -41,13 +41,13 @@ DECODER_OPTIONS: dict[str, Any] = {"cmn": "batch", "bestpath": False, "fsgusealt
 FLOOR_SNR_DB = 25.0
 FLOOR_SEED = 0
 
-# Confidence (Recogniser.hear): the grammar path's acoustic score against a free phone loop's over
+# Confidence (Recogniser.hear): the grammar path's acoustic score against a free phoneme loop's over
 # the same frames (a log-likelihood ratio per frame, `Decoding.llr`), through a logistic whose
 # midpoint and scale were fitted (classes weighted equally) on the development voices' hearings
 # of every domain's protocol, clean and at 20 dB, and of sentences outside each grammar. Of the
 # measures tried there it separated right from wrong hearings best (area under the ROC 0.86 for
 # protocol sentences misheard, 0.97 for speech outside the grammar; the per-frame score deficit
-# without the phone loop 0.85 and 0.96; the worst or median word's ratio 0.74-0.87). The phone
+# without the phoneme loop 0.85 and 0.96; the worst or median word's ratio 0.74-0.87). The phoneme
 # loop doubles the decode time (still ~0.05x real time), and runs only when a confidence is asked.
 CONFIDENCE_MIDPOINT = -21.6
 CONFIDENCE_SCALE = 2.0
@@ -68,7 +68,7 @@ class Hearing:
 @dataclass(frozen=True)
 class Decoding:
     """One decode's raw result: the words, the utterance's length in frames, the grammar path's
-    score and (when asked for) the free phone loop's, both in pocketsphinx's log units relative
+    score and (when asked for) the free phoneme loop's, both in pocketsphinx's log units relative
     to the best-scoring state of each frame."""
     text: str
     frames: int
@@ -82,7 +82,7 @@ class Decoding:
 
     @property
     def llr(self) -> float | None:
-        """The grammar path's score over the phone loop's, per frame: high when the words fit the
+        """The grammar path's score over the phoneme loop's, per frame: high when the words fit the
         sound, far lower when the grammar forced its words onto other speech or noise."""
         if self.phone_log_score is None or not self.frames or not self.text:
             return None
@@ -98,7 +98,7 @@ def confidence(decoding: Decoding) -> float:
 
 
 class Recogniser:
-    """One pocketsphinx decoder bound to one grammar, with a free phone loop to compare against."""
+    """One pocketsphinx decoder bound to one grammar, with a free phoneme loop to compare against."""
 
     def __init__(self, grammar_text: str, options: Mapping[str, Any] | None = None,
                  floor_snr_db: float | None = FLOOR_SNR_DB):
@@ -117,7 +117,7 @@ class Recogniser:
             self.decoder.add_jsgf_string("grammar", grammar_text)
         except (RuntimeError, ValueError) as error:
             raise VoiceError(f"the recogniser rejected the grammar: {error}") from None
-        self.decoder.add_allphone_file("phones", str(Path(get_model_path()) / "en-us-phone.lm.bin"))
+        self.decoder.add_allphone_file("phonemes", str(Path(get_model_path()) / "en-us-phone.lm.bin"))
         self.decoder.activate_search("grammar")
 
     def _run(self, pcm: bytes, search: str) -> tuple[str | None, float]:
@@ -146,7 +146,7 @@ class Recogniser:
         frames = self.decoder.n_frames()
         if text is None:
             return Decoding("", frames, -math.inf)
-        return Decoding(text.lower(), frames, log_score, self._run(pcm, "phones")[1] if phone_loop else None)
+        return Decoding(text.lower(), frames, log_score, self._run(pcm, "phonemes")[1] if phone_loop else None)
 
     def hear(self, audio: Audio) -> Hearing:
         """What was said in `audio`, with the recogniser's confidence in it."""
@@ -154,7 +154,7 @@ class Recogniser:
         return Hearing(decoding.text, confidence(decoding))
 
     def decode(self, audio: Audio) -> str:
-        """The words alone (no phone loop: half the time)."""
+        """The words alone (no phoneme loop: half the time)."""
         return self.search(audio, phone_loop=False).text
 
 

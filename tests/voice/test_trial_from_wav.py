@@ -34,3 +34,17 @@ def test_trial16_from_a_wav_file(tmp_path):
     assert len(files) == len(spoken)
     assert [f.stem.rsplit("-", 1)[1] for f in files] == [u["kind"] for u in spoken]
     assert {"inner", "overt"} <= {u["kind"] for u in spoken}
+
+
+@pytest.mark.voice
+def test_a_hearing_in_doubt_makes_the_robot_ask_again(tmp_path):
+    """Speech outside the grammar is forced onto some command by the recogniser, with a low
+    confidence: the robot does not act on it, it asks the partner to say it again."""
+    wav = write_wav(tmp_path / "mumble.wav", synthesize("The weather was lovely in the mountains yesterday", OVERT))
+    done = subprocess.run(
+        [sys.executable, "-m", "runtime.cli", "run", "domains/table_setting", "--hear", str(wav), "--context", "I1",
+         "--reply", "Give me the napkin", "--mode", "kinematic"], cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert "(thinks) I am not sure I heard it right" in done.stdout
+    assert "Sorry, I did not understand. Could you say it again?" in done.stdout
+    assert "success: give napkin" in done.stdout
