@@ -161,7 +161,16 @@ def load_model(target: str | Path, trials: str | Path | None = None) -> dict[str
 
 
 def write_atomic(path: Path, text: str) -> None:
+    """Write `text` to `path` whole or not at all: a full disk or a crash leaves the old file
+    as it was, and no partial file behind."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(f".{os.getpid()}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "w", encoding="utf-8") as file:
+            file.write(text)
+            file.flush()
+            os.fsync(file.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise

@@ -26,7 +26,7 @@ STATE_ANSWERS: dict[str, tuple[str, str]] = {
 }
 
 
-def _constant(test: n.SlotTest) -> str | None:
+def constant(test: n.SlotTest) -> str | None:
     value = test.value
     if isinstance(value, Symbol) and not value.is_variable:
         return value.name
@@ -37,10 +37,10 @@ def _can_match(test: n.BufferTest, slots: dict[str, str]) -> bool:
     """Whether a buffer test's constant =/- tests on these slots admit these values."""
     for slot_test in test.tests:
         want = slots.get(slot_test.slot.name)
-        constant = _constant(slot_test)
-        if want is None or constant is None:
+        value = constant(slot_test)
+        if want is None or value is None:
             continue
-        if slot_test.op == "=" and constant != want or slot_test.op == "-" and constant == want:
+        if slot_test.op == "=" and value != want or slot_test.op == "-" and value == want:
             return False
     return True
 
@@ -50,7 +50,7 @@ def _lhs(check: "DomainCheck", buffer: str) -> list[tuple[n.Production, n.Buffer
             if isinstance(t, n.BufferTest) and t.buffer.name == buffer]
 
 
-def _requests(check: "DomainCheck", buffer: str, isa: str) -> list[n.Request]:
+def requests(check: "DomainCheck", buffer: str, isa: str) -> list[n.Request]:
     return [a for p in check.productions for a in p.rhs
             if isinstance(a, n.Request) and a.buffer.name == buffer and a.isa is not None and a.isa.name == isa]
 
@@ -74,7 +74,7 @@ def _states(check: "DomainCheck") -> None:
 def _evaluations(check: "DomainCheck") -> None:
     if not check.evaluations or not check.productions:
         return
-    if not _requests(check, "RETRIEVAL", "INNER-EVAL"):
+    if not requests(check, "RETRIEVAL", "INNER-EVAL"):
         for ev in check.evaluations:
             check.report.error(ev.span, "no production of the model retrieves evaluations "
                                         "(+retrieval> isa inner-eval): this one is never weighed")
@@ -95,7 +95,7 @@ def _places(check: "DomainCheck") -> None:
     for production in check.productions:
         for section in production.lhs + production.rhs:
             for test in getattr(section, "tests", []):
-                place = _constant(test) if test.slot.name == "PLACE" else None
+                place = constant(test) if test.slot.name == "PLACE" else None
                 if place is not None and place != "NIL" and place not in places:
                     check.report.error(test.value.span, f"production {production.name.text} names the place "
                                                         f"{test.value.text}, which the scene does not have "

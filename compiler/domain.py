@@ -9,7 +9,7 @@ from dsl import nodes as n
 from dsl.errors import Span
 from dsl.sexpr import Number, String, Symbol
 from compiler.check import Report
-from compiler.contract import check_contract
+from compiler.contract import check_contract, constant, requests
 from compiler.scene_check import check_scene
 from compiler.tables import Sources
 from compiler.values import encode
@@ -231,12 +231,10 @@ class DomainCheck:
     def started(self) -> dict[str, Span]:
         """Chains that productions start by name (+retrieval> isa turns-link chain NAME)."""
         out: dict[str, Span] = {}
-        for production in self.productions:
-            for action in production.rhs:
-                if isinstance(action, n.Request) and action.isa is not None and action.isa.name == "TURNS-LINK":
-                    for test in action.tests:
-                        if test.slot.name == "CHAIN" and isinstance(test.value, Symbol) and not test.value.is_variable:
-                            out.setdefault(test.value.name, test.value.span)
+        for request in requests(self, "RETRIEVAL", "TURNS-LINK"):
+            for test in request.tests:
+                if test.slot.name == "CHAIN" and constant(test) is not None:
+                    out.setdefault(constant(test), test.value.span)
         return out
 
     def spoken(self) -> set[str]:

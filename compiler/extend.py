@@ -54,12 +54,11 @@ def _parsed(path: str, stamp: float) -> n.ModelFile:
     return model_file
 
 
-def _library(name: n.Symbol | str, span: Span, report: Report) -> n.ModelFile | None:
-    text = name.text if isinstance(name, n.Symbol) else name.lower()
-    path = find_library(text)
+def _library(name: n.Symbol, report: Report) -> n.ModelFile | None:
+    path = find_library(name.text)
     if path is None:
         known = ", ".join(p.stem for p in library_files()) or "none"
-        report.error(span, f"no library model {text} (known: {known})")
+        report.error(name.span, f"no library model {name.text} (known: {known})")
         return None
     try:
         stamp = path.stat().st_mtime
@@ -101,8 +100,8 @@ def _has_scene(files: list[n.ModelFile]) -> bool:
     return any(isinstance(item, n.Scene) for f in files for item in f.items)
 
 
-def _implicit_model(files: list[n.ModelFile], name: str) -> n.Model:
-    span = Span.point(files[0].path, 1, 1)
+def _implicit_model(path: str, name: str) -> n.Model:
+    span = Span.point(path, 1, 1)
     return n.Model(span, n.Symbol(name.upper(), name.lower(), span), [], n.Symbol(DEFAULT_LIBRARY, DEFAULT_LIBRARY.lower(), span))
 
 
@@ -112,12 +111,13 @@ def resolve(files: list[n.ModelFile], report: Report, name: str) -> list[n.Model
     made for a domain that has none."""
     models = _models(files)
     if not models and _has_scene(files):
-        files = files + [n.ModelFile(Span.point(files[0].path, 1, 1), files[0].path, [_implicit_model(files, name)])]
+        first = files[0]
+        files = [replace(first, items=first.items + [_implicit_model(first.path, name)]), *files[1:]]
         models = _models(files)
     own = next((m for m in models if m.extends is not None), None)
     if own is None:
         return files
-    library_file = _library(own.extends, own.extends.span, report)
+    library_file = _library(own.extends, report)
     if library_file is None:
         return files
     library_model = next((m for m in _models([library_file])), None)

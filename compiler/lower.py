@@ -15,7 +15,7 @@ from compiler.tables import Sources, model_tables
 
 
 def lower_files(files: list[n.ModelFile], check: DomainCheck) -> dict[str, Any]:
-    sources = Sources(list(dict.fromkeys(f.path for f in files)))
+    sources = Sources([f.path for f in files])
     models = [item for f in files for item in f.items if isinstance(item, n.Model)]
     if models:
         tables = model_tables(models[0], sources)

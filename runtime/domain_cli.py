@@ -9,7 +9,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from compiler.build import load_model
+from compiler.build import load_model, write_atomic
 from dsl.errors import DiagnosticError
 from runtime.experiment import experiment_json, run_blocks
 from runtime.options import OptionError, check_domain
@@ -27,11 +27,10 @@ def _fail(message: str) -> int:
 
 
 def _load(args: argparse.Namespace) -> dict[str, Any]:
+    """A domain has a scene; one without a model of its own runs on the shared one."""
     tables = load_model(args.source, getattr(args, "trials", None))
     if not tables.get("DOMAIN") or not tables["DOMAIN"].get("scene"):
         raise DomainError(f"{args.source}: not a domain (no scene, objects and protocol forms)")
-    if tables.get("MODEL_NAME") is None:
-        raise DomainError(f"{args.source}: the domain has no (define-model ...)")
     return tables
 
 
@@ -180,7 +179,7 @@ def run_domain(args: argparse.Namespace) -> int:
 def experiment(args: argparse.Namespace) -> int:
     """Both blocks; every finished trial journaled at once (see runtime.experiment.Journal),
     so that Ctrl-C or a failure loses nothing and `--resume` runs only what is missing."""
-    from runtime.experiment import Journal, JournalError, journal_path, source_hash, write_atomically
+    from runtime.experiment import Journal, JournalError, journal_path
 
     tables = open_domain(args)
     if tables is None:
@@ -190,7 +189,7 @@ def experiment(args: argparse.Namespace) -> int:
         return _fail(f"{args.source}: the protocol has no trials")
     seed, total = args.seed or 0, 2 * len(trials)
     journal = Journal(journal_path(args.json, args.report, args.source),
-                      {"domain": str(args.source), "source_hash": source_hash(tables, trials), "seed": seed,
+                      {"domain": str(args.source), "source_hash": tables["SOURCE_HASH"], "seed": seed,
                        "mode": args.mode, "trials": [t.id for t in trials]})
     resume = getattr(args, "resume", False)
     if resume and not journal.path.exists():
@@ -239,7 +238,7 @@ def experiment(args: argparse.Namespace) -> int:
     kept = f"; every trial is in the journal {journal.path}: rerun with --resume to write it again"
     if args.json:
         try:
-            write_atomically(Path(args.json), json.dumps(experiment_json(blocks), indent=1) + "\n")
+            write_atomic(Path(args.json), json.dumps(experiment_json(blocks), indent=1) + "\n")
         except OSError as error:
             return _fail(f"cannot write {args.json}: {error.strerror or error}{kept}")
         print(f"wrote {args.json}")

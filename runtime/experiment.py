@@ -104,19 +104,6 @@ class JournalError(RuntimeError):
     """The journal cannot be read for this experiment, or cannot be written; the message says why."""
 
 
-def source_hash(tables: dict[str, Any], trials: list[TrialSpec]) -> str:
-    """sha256 of the domain's source files (contents, in order) and of the protocol run."""
-    digest = hashlib.sha256()
-    for source in dict.fromkeys(tables.get("SOURCES", ())):
-        try:
-            digest.update(Path(source).read_bytes())
-        except OSError:
-            digest.update(source.encode())
-        digest.update(b"\0")
-    digest.update(json.dumps([[t.id, t.context, t.say, list(t.replies), t.conflict] for t in trials]).encode())
-    return digest.hexdigest()
-
-
 def journal_path(json_out: str | None, report: str | None, source: str) -> Path:
     """Where an experiment journals its trials: OUT.trials.jsonl beside --json OUT, else
     DIR/trials.jsonl in --report DIR, else, in the user's cache ($XDG_CACHE_HOME, ~/.cache),
@@ -242,20 +229,3 @@ class Journal:
             except OSError:
                 pass
             self._file = None
-
-
-def write_atomically(path: Path, text: str) -> None:
-    """Write `text` to `path` whole or not at all: a full disk leaves the old file as it was."""
-    temporary = path.with_name(f".{path.name}.partial")
-    try:
-        with open(temporary, "w", encoding="utf-8") as file:
-            file.write(text)
-            file.flush()
-            os.fsync(file.fileno())
-        os.replace(temporary, path)
-    except BaseException:
-        try:
-            temporary.unlink()
-        except OSError:
-            pass
-        raise

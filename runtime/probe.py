@@ -2,8 +2,8 @@
 
 Each object is picked from where it starts and handed over, and each object is set at its
 place in the layout with the rest of the setting laid out around it (the object itself, and
-what the layout places relative to it, waiting at their starts), once per arm, in physics; the planner answers without moving
-anything. Every line starts at the DSL form it is about: the object's form for a pick, its
+what the layout places relative to it, waiting at their starts), once per arm, in physics;
+the planner answers without moving anything. Every line starts at the DSL form it is about: the object's form for a pick, its
 placement rule for a placement. Productions play no part: only the scene and the rules."""
 from __future__ import annotations
 
@@ -12,11 +12,10 @@ import sys
 from dataclasses import dataclass
 from typing import Any
 
-from compiler.build import load_model
-from dsl.errors import DiagnosticError
 from runtime.body.interface import ActionRequest, Body, LayoutError
 from runtime.body.kinematics import ARMS
 from runtime.body.spec import SceneSpec, Target
+from runtime.domain_cli import open_domain
 from runtime.scene_from_domain import DomainError, layout_message, object_source, place_source, scene_spec
 
 
@@ -146,15 +145,12 @@ def probe(domain: dict[str, Any], mode: str = "kinematic") -> Probe:
 
 
 def main(args: argparse.Namespace) -> int:
-    try:
-        domain = load_model(args.source).get("DOMAIN")
-        if not domain:
-            raise DomainError(f"{args.source}: not a domain (no scene, objects and placement rules)")
-        result = probe(domain, args.mode)
-    except DiagnosticError as error:
-        print(error.render(), file=sys.stderr)
+    tables = open_domain(args)
+    if tables is None:
         return 1
-    except (DomainError, FileNotFoundError) as error:
+    try:
+        result = probe(tables["DOMAIN"], args.mode)
+    except DomainError as error:  # a layout the schema cannot reach
         print(f"innerspeech: {error}", file=sys.stderr)
         return 1
     for line in result.lines():

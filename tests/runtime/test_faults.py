@@ -359,13 +359,11 @@ def test_an_unwritable_journal_stops_before_any_trial(protocol, capsys, monkeypa
 
 def test_a_full_disk_for_the_json_keeps_the_journal_and_resume_writes_it(protocol, full_run, tmp_path, capsys,
                                                                         monkeypatch):
-    import runtime.experiment as experiment
-
     out = tmp_path / "exp.json"
 
     def full(path, text):
         raise OSError(errno.ENOSPC, "No space left on device")
-    monkeypatch.setattr(experiment, "write_atomically", full)
+    monkeypatch.setattr(domain_cli, "write_atomic", full)
     assert domain_cli.experiment(_args(trials=str(protocol), json=str(out))) == 1
     err = capsys.readouterr().err
     assert f"innerspeech: cannot write {out}: No space left on device; every trial is in the journal " \
