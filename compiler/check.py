@@ -8,7 +8,7 @@ from dsl import nodes as n
 from dsl.errors import Diagnostic, Span
 from dsl.sexpr import Datum, FunctionRef, Quote, SList, Symbol, describe
 from compiler import builtins
-from compiler.lisp_subset import GLOBAL_DEFINERS, SAFE_FORMS, is_global_name
+from ruletables.lisp_forms import GLOBAL_DEFINERS, SAFE_FORMS, is_global_name
 
 
 @dataclass

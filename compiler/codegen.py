@@ -15,10 +15,7 @@ from typing import Any
 import jinja2
 
 from compiler.version import COMPILER_VERSION
-
-# The names a module defines, in the order they are written.
-TABLE_NAMES = ("FORMAT", "COMPILER_VERSION", "SOURCE_HASH", "SOURCES", "MODEL_NAME", "CHUNK_TYPES",
-               "PRODUCTIONS", "COMMANDS", "INDEX", "SOURCE_MAP", "DOMAIN")
+from ruletables.schema import TABLE_NAMES
 
 
 class UnsafeValue(TypeError):

@@ -12,6 +12,7 @@ from compiler import extend
 from compiler.check import Report, check_files
 from compiler.domain import PAPER_TYPES, DomainCheck, lower_domain
 from compiler.tables import Sources, model_tables
+from ruletables import FORMAT
 
 
 def lower_files(files: list[n.ModelFile], check: DomainCheck) -> dict[str, Any]:
@@ -20,15 +21,12 @@ def lower_files(files: list[n.ModelFile], check: DomainCheck) -> dict[str, Any]:
     if models:
         tables = model_tables(models[0], sources)
     else:  # a protocol or domain file on its own: data, no model to run
-        tables = {"FORMAT": 1, "MODEL_NAME": None, "CHUNK_TYPES": {}, "PRODUCTIONS": (), "COMMANDS": (),
-                  "INDEX": {"by_buffer_type": {}, "by_constant": {}, "buffers": {}}, "SOURCE_MAP": {}}
+        tables = {"FORMAT": FORMAT, "MODEL_NAME": None, "CHUNK_TYPES": {}, "PRODUCTIONS": (), "COMMANDS": ()}
     chunks, domain = lower_domain(check, sources)
     if chunks:
         for name, slots in PAPER_TYPES.items():
             tables["CHUNK_TYPES"].setdefault(name, {"slots": slots, "defaults": (), "parent": None, "loc": None})
         tables["COMMANDS"] = (("add-dm", tuple(chunks), chunks[0]["loc"]),) + tables["COMMANDS"]
-        for chunk in chunks:
-            tables["SOURCE_MAP"][f"chunk:{chunk['name']}"] = chunk["loc"]
     tables["SOURCES"] = tuple(sources.files)
     tables["DOMAIN"] = domain
     return tables

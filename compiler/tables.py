@@ -8,8 +8,8 @@ from typing import Any
 from dsl import nodes as n
 from dsl.errors import Span
 from compiler.values import encode, symbol_value
+from ruletables import FORMAT
 
-FORMAT = 1
 
 
 @dataclass
@@ -134,34 +134,11 @@ def chunk_names(model: n.Model) -> dict[int, str]:
     return names
 
 
-def build_index(productions: tuple[dict, ...]) -> dict:
-    by_type: dict[tuple, list[int]] = defaultdict(list)
-    by_constant: dict[tuple, list[int]] = defaultdict(list)
-    buffers: dict[str, list[int]] = defaultdict(list)
-    for i, p in enumerate(productions):
-        for cond in p["lhs"]:
-            if cond["kind"] != "match":
-                continue
-            buffer = cond["buffer"]
-            if i not in buffers[buffer]:
-                buffers[buffer].append(i)
-            if cond["isa"] is not None and i not in by_type[(buffer, cond["isa"])]:
-                by_type[(buffer, cond["isa"])].append(i)
-            for op, slot, value in cond["tests"]:
-                constant = not (isinstance(value, tuple) and value[0] == "var")
-                key = (buffer, slot, value)
-                if op == "=" and constant and i not in by_constant[key]:
-                    by_constant[key].append(i)
-    freeze = lambda d: {k: tuple(v) for k, v in sorted(d.items(), key=lambda kv: repr(kv[0]))}
-    return {"by_buffer_type": freeze(by_type), "by_constant": freeze(by_constant), "buffers": freeze(buffers)}
-
-
 def model_tables(model: n.Model, sources: Sources) -> dict[str, Any]:
     names = chunk_names(model)
     chunk_types = {}
     productions = []
     commands = []
-    source_map: dict[str, tuple[int, int]] = {}
     for item in model.items:
         if isinstance(item, n.ChunkType):
             chunk_types[item.name.name] = {"slots": tuple(s.name.name for s in item.slots),
@@ -169,19 +146,11 @@ def model_tables(model: n.Model, sources: Sources) -> dict[str, Any]:
                                                              if s.default is not None),
                                            "parent": item.parent.name if item.parent else None,
                                            "loc": sources.loc(item.span)}
-            source_map[f"chunk-type:{item.name.name}"] = sources.loc(item.span)
         elif isinstance(item, n.Production):
-            table = production_table(item, sources)
-            productions.append(table)
-            source_map[f"production:{table['name']}"] = table["loc"]
+            productions.append(production_table(item, sources))
         else:
             command = _command(item, sources, names)
             if command is not None:
                 commands.append(command)
-                if command[0] in ("add-dm", "define-chunks"):
-                    for chunk in command[1]:
-                        source_map[f"chunk:{chunk['name']}"] = chunk["loc"]
-    productions_t = tuple(productions)
     return {"FORMAT": FORMAT, "MODEL_NAME": model.name.name, "CHUNK_TYPES": chunk_types,
-            "PRODUCTIONS": productions_t, "COMMANDS": tuple(commands), "INDEX": build_index(productions_t),
-            "SOURCE_MAP": source_map}
+            "PRODUCTIONS": tuple(productions), "COMMANDS": tuple(commands)}

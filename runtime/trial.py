@@ -13,7 +13,6 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from compiler.tables import build_index
 from runtime.body.interface import Body, LayoutError
 from runtime.body.robot import RobotState
 from runtime.body.spec import SceneSpec, Target
@@ -146,7 +145,7 @@ def block_tables(tables: dict[str, Any], inner_speech: bool) -> dict[str, Any]:
     commands = tuple(
         (cmd, tuple((prod, params) for prod, params in args if prod in kept), loc) if cmd == "spp" else (cmd, args, loc)
         for cmd, args, loc in tables["COMMANDS"])
-    return {**tables, "PRODUCTIONS": productions, "INDEX": build_index(productions), "COMMANDS": commands}
+    return {**tables, "PRODUCTIONS": productions, "COMMANDS": commands}
 
 
 def context_facts(domain: dict[str, Any], context: dict[str, Any]) -> tuple[dict, ...]:

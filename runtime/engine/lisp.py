@@ -5,7 +5,7 @@ Expressions and values use the rule-table encoding of docs/tables.md: symbols ar
 strings `("str", s)`, lists `("list", items)`, quotes, `#'f` and characters. A value produced
 here has the same shape as a literal in the tables, so chunk slots can hold either.
 
-Only the forms of `compiler.lisp_subset.SAFE_FORMS` exist; the compiler rejects any other, and
+Only the forms of `ruletables.lisp_forms.SAFE_FORMS` exist; the compiler rejects any other, and
 this module refuses them again at run time so a hand-built table cannot smuggle one in. Nothing
 is ever handed to Python's `eval`/`exec`.
 """
@@ -18,9 +18,8 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from compiler.lisp_subset import SAFE_FORMS, is_global_name
-
-TAGS = frozenset({"str", "var", "list", "quote", "fn", "char"})
+from ruletables.codec import is_tagged, lisp_string, make_list
+from ruletables.lisp_forms import SAFE_FORMS, is_global_name
 
 
 class LispError(RuntimeError):
@@ -49,25 +48,6 @@ class Env:
 
 
 # --------------------------------------------------------------------------------- values
-
-
-def is_tagged(value: Any, tag: str | None = None) -> bool:
-    """True for a tagged value; tags are lower case so no upper-case symbol list is mistaken."""
-    return (
-        isinstance(value, tuple)
-        and len(value) == 2
-        and value[0] in TAGS
-        and (tag is None or value[0] == tag)
-    )
-
-
-def lisp_string(text: str) -> tuple[str, str]:
-    return ("str", text)
-
-
-def make_list(items: list[Any] | tuple[Any, ...]) -> Any:
-    """Lisp has no empty list distinct from NIL."""
-    return ("list", tuple(items)) if items else None
 
 
 def list_items(value: Any, form: str) -> tuple[Any, ...]:
@@ -505,7 +485,7 @@ _FUNCTIONS: dict[str, Callable[[str, list[Any], Env], Any]] = {
     "RANDOM": _random,
 }
 
-# The subset is declared once, in the compiler; every name there must be implemented here.
+# The subset is declared once, with the table format; every name there must be implemented here.
 assert set(_SPECIAL_FORMS) | set(_FUNCTIONS) == set(SAFE_FORMS), "interpreter and subset disagree"
 
 

@@ -24,8 +24,8 @@ from runtime.engine.params import Parameters, ParameterError
 from runtime.engine.procedural import Procedural
 from runtime.engine.scheduler import BREAK, Event, Scheduler, seconds_to_ms
 from runtime.engine.trace import Trace, TraceSink
+from ruletables import FORMAT
 
-SUPPORTED_FORMAT = 1
 
 
 class ModelError(RuntimeError):
@@ -35,9 +35,8 @@ class ModelError(RuntimeError):
 class Model:
     def __init__(self, tables: dict[str, Any], *, modules: Iterable[Module] | None = None, seed: int = 0,
                  sinks: Iterable[TraceSink] = (), sgp: Iterable[tuple[str, Any]] = ()) -> None:
-        if tables.get("FORMAT") != SUPPORTED_FORMAT:
-            raise ModelError(f"rule tables of format {tables.get('FORMAT')!r}; this runtime reads format "
-                             f"{SUPPORTED_FORMAT}")
+        if tables.get("FORMAT") != FORMAT:
+            raise ModelError(f"rule tables of format {tables.get('FORMAT')!r}; this runtime reads format {FORMAT}")
         self.tables = tables
         self.name: str = tables["MODEL_NAME"]
         self.sources: tuple[str, ...] = tuple(tables.get("SOURCES", ()))

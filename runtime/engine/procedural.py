@@ -4,9 +4,9 @@ Each production of the tables is compiled once into plain lists the matcher walk
 interpreting the table again: per tested buffer its constant tests and first bindings, then
 the tests that compare against bound variables, the queries, and the LHS `!eval!`/`!bind!`.
 
-Conflict resolution does not try every production: a production with a constant `=` test (the
-INDEX's `by_constant`) is filed under its first one, (buffer, slot) → value → productions, so
-one dict lookup per (buffer, slot) finds the only productions that can match the chunk there.
+Conflict resolution does not try every production: a production with a constant `=` test is
+filed under its first one, (buffer, slot) → value → productions, so one dict lookup per
+(buffer, slot) finds the only productions that can match the chunk there.
 
 The cycle, with ACT-R's events and priorities:
 conflict resolution (MIN) → PRODUCTION-SELECTED (MAX) and its BUFFER-READ-ACTION /

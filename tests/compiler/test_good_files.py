@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+import ruletables
 from compiler import build, codegen
 from compiler.build import compile_sources, load_model
 
@@ -40,7 +41,7 @@ def test_checks_clean(compiled):
 
 
 def test_module_level_names(tables):
-    assert tables["FORMAT"] == 1
+    assert tables["FORMAT"] == ruletables.FORMAT
     assert tables["MODEL_NAME"] == "ALL-FEATURES"
     assert tables["SOURCES"] == (str(GOOD),)
     assert tables["DOMAIN"] is None
@@ -128,16 +129,13 @@ def test_buffer_variable_request_chunk_clear_overwrite_stop(tables):
     )
 
 
-def test_index_and_source_map(tables):
-    assert tables["INDEX"] == {
-        "by_buffer_type": {("GOAL", "BIG-COUNTER"): (0, 1), ("RETRIEVAL", "PAIR"): (1,)},
-        "by_constant": {("GOAL", "STEP", "COUNTING"): (1,)},
-        "buffers": {"GOAL": (0, 1), "RETRIEVAL": (1,)},
-    }
-    assert tables["SOURCE_MAP"]["production:COUNT-UP"] == (0, 23)
-    assert tables["SOURCE_MAP"]["production:FOUND"] == (0, 37)
-    assert tables["SOURCE_MAP"]["chunk:GOAL"] == (0, 17)
-    assert tables["SOURCE_MAP"]["chunk-type:BIG-COUNTER"] == (0, 10)
+def test_every_item_carries_its_source_line(tables):
+    by_name = {p["name"]: p["loc"] for p in tables["PRODUCTIONS"]}
+    assert by_name["COUNT-UP"] == (0, 23)
+    assert by_name["FOUND"] == (0, 37)
+    chunks = {c["name"]: c["loc"] for cmd in command(tables, "add-dm") for c in cmd[1]}
+    assert chunks["GOAL"] == (0, 17)
+    assert tables["CHUNK_TYPES"]["BIG-COUNTER"]["loc"] == (0, 10)
 
 
 def test_output_is_deterministic(compiled):

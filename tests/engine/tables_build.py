@@ -7,6 +7,8 @@ from __future__ import annotations
 
 from typing import Any
 
+from ruletables import FORMAT
+
 OPS = ("=", "-", "<", ">", "<=", ">=")
 
 
@@ -82,9 +84,9 @@ def tables(name: str, types: dict[str, tuple[str, ...]], commands: list[tuple], 
            source: str = "test.lisp") -> dict:
     chunk_types = {t.upper(): {"slots": tuple(s.upper() for s in slots), "parent": None, "loc": (0, 1)}
                    for t, slots in types.items()}
-    return {"FORMAT": 1, "COMPILER_VERSION": "test", "SOURCE_HASH": "", "SOURCES": (source,),
+    return {"FORMAT": FORMAT, "COMPILER_VERSION": "test", "SOURCE_HASH": "", "SOURCES": (source,),
             "MODEL_NAME": name.upper(), "CHUNK_TYPES": chunk_types, "PRODUCTIONS": tuple(productions),
-            "COMMANDS": tuple(commands), "INDEX": {}, "SOURCE_MAP": {}, "DOMAIN": None}
+            "COMMANDS": tuple(commands), "DOMAIN": None}
 
 
 def sgp(*pairs: tuple[str, Any]) -> tuple:

@@ -5,7 +5,7 @@ import random
 
 import pytest
 
-from compiler.lisp_subset import SAFE_FORMS
+from ruletables.lisp_forms import SAFE_FORMS
 from runtime.engine.lisp import Env, LispError, evaluate, lisp_princ, lisp_repr, output_text
 
 
