@@ -265,17 +265,17 @@ def read(text: str, file: str = "<string>") -> list[Datum]:
     try:
         tree = _parser().parse(text, on_error=recovery)
     except _TooDeep as error:
-        raise DiagnosticError(recovery.diagnostics + [_too_deep(file, error.token)], {file: text}) from None
+        raise DiagnosticError(recovery.diagnostics + [_too_deep(file, error.token)], {file: text}) from error
     except _TooMany as error:
         stop = Diagnostic(Span.point(file, error.line, error.column),
                           f"more than {MAX_SYNTAX_ERRORS} syntax errors: the rest of the file is not read")
-        raise DiagnosticError(recovery.diagnostics + [stop], {file: text}) from None
+        raise DiagnosticError(recovery.diagnostics + [stop], {file: text}) from error
     except UnexpectedInput as error:
         if not recovery.diagnostics:
             line = getattr(error, "line", 1) or 1
             column = getattr(error, "column", 1) or 1
             recovery.diagnostics.append(Diagnostic(Span.point(file, line, column), "syntax error"))
-        raise DiagnosticError(recovery.diagnostics, {file: text}) from None
+        raise DiagnosticError(recovery.diagnostics, {file: text}) from error
     finally:
         _depth.reset(depth)
     if recovery.diagnostics:
@@ -285,7 +285,7 @@ def read(text: str, file: str = "<string>") -> list[Datum]:
         data = builder.transform(tree)
     except VisitError as error:  # a bad literal the grammar let through, e.g. a huge exponent
         raise DiagnosticError([Diagnostic(Span.point(file, 1, 1), f"cannot read: {error.orig_exc}")],
-                              {file: text}) from None
+                              {file: text}) from error
     if builder.diagnostics:
         raise DiagnosticError(builder.diagnostics, {file: text})
     return data

@@ -17,11 +17,8 @@ from typing import TextIO
 import runtime.engine.audio  # noqa: F401  (registers the aural module)
 import runtime.engine.speech  # noqa: F401  (registers the vocal module)
 from runtime.engine.fault import fault_of
-from runtime.engine.lisp import LispError
-from runtime.engine.model import Model, ModelError
-from runtime.engine.module import ModuleError
-from runtime.engine.params import ParameterError
-from runtime.engine.procedural import ProductionError
+from runtime.engine.errors import EngineError
+from runtime.engine.model import Model
 from runtime.engine.trace import ActrTextSink, JsonLinesSink
 from runtime.options import UsageError, parse_sgp, parse_word  # the rules check them before main runs
 
@@ -69,7 +66,7 @@ def main(args: argparse.Namespace, out: TextIO | None = None) -> int:
         if fault is not None:  # mid-run: what was running, where and when
             print(f"innerspeech: {fault.message}", file=sys.stderr)
             return 1
-        if isinstance(exc, (ModelError, ProductionError, ModuleError, ParameterError, LispError)):
+        if isinstance(exc, EngineError):
             return _fail(str(exc))
         raise
     return 0

@@ -15,13 +15,10 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from runtime.engine.chunks import Chunk, ChunkStore
+from runtime.engine.errors import BufferConfigError
 
 if TYPE_CHECKING:
     from runtime.engine.module import Module
-
-
-class BufferError(RuntimeError):
-    pass
 
 
 @dataclass(eq=False)
@@ -45,14 +42,14 @@ class BufferSet:
 
     def add(self, buffer: Buffer) -> None:
         if buffer.name in self.buffers:
-            raise BufferError(f"two modules define the buffer {buffer.name}")
+            raise BufferConfigError(f"two modules define the buffer {buffer.name}")
         self.buffers[buffer.name] = buffer
 
     def __getitem__(self, name: str) -> Buffer:
         try:
             return self.buffers[name]
-        except KeyError:
-            raise BufferError(f"no buffer named {name}") from None
+        except KeyError as exc:
+            raise BufferConfigError(f"no buffer named {name}") from exc
 
     def __contains__(self, name: str) -> bool:
         return name in self.buffers
@@ -97,7 +94,7 @@ class BufferSet:
     def modify(self, name: str, slots: Iterable[tuple[str, Any]]) -> None:
         chunk = self[name].chunk
         if chunk is None:
-            raise BufferError(f"={name.lower()}> modifies the empty {name} buffer")
+            raise BufferConfigError(f"={name.lower()}> modifies the empty {name} buffer")
         for slot, value in slots:
             chunk.slots[slot] = value
         chunk.modified()
@@ -116,7 +113,7 @@ class BufferSet:
                 return buffer.chunk is not None and not buffer.requested
             if value == "FAILURE":
                 return buffer.failure
-            raise BufferError(f"?{name.lower()}> buffer {value}: buffer is full, empty, requested, "
+            raise BufferConfigError(f"?{name.lower()}> buffer {value}: buffer is full, empty, requested, "
                               f"unrequested or failure")
         return buffer.module.query(name, query, value)
 

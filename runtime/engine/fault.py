@@ -20,14 +20,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from runtime.engine.errors import EngineError
 from runtime.engine.module import Request
+from runtime.engine.procedural import Production
 from runtime.engine.scheduler import Event
 
 if TYPE_CHECKING:
     from runtime.engine.model import Model
 
-# Error types whose message is meant for the author as it is; any other type is named.
-_OWN = ("ModelError", "ProductionError", "ModuleError", "ParameterError", "LispError")
 
 
 @dataclass(frozen=True)
@@ -64,7 +64,7 @@ def _detail(exc: BaseException, production: Any) -> str:
         prefix = f"{production.where}: production {production.name}: "
         if text.startswith(prefix):
             text = text[len(prefix):]
-    if type(exc).__name__ not in _OWN:
+    if not isinstance(exc, EngineError):  # the engine's own messages are meant for the author as they are
         text = f"{type(exc).__name__}: {text}" if text else type(exc).__name__
     return text or type(exc).__name__
 
@@ -74,17 +74,17 @@ def describe(model: Model, exc: BaseException, event: Event | None) -> RunFault:
     production = None
     direct = False
     named = getattr(exc, "production", None)
-    if isinstance(named, str) and named in procedural._by_name:
-        production, direct = procedural._by_name[named], True
+    if isinstance(named, str) and procedural.find(named) is not None:
+        production, direct = procedural.find(named), True
     args = event.args if event is not None else ()
     if production is None:
-        found = next((a for a in args if type(a).__name__ == "Production"), None)
+        found = next((a for a in args if isinstance(a, Production)), None)
         if found is not None:
             production, direct = found, True
     if production is None:
         request = next((a for a in args if isinstance(a, Request)), None)
-        if request is not None and request.production in procedural._by_name:
-            production, direct = procedural._by_name[request.production], True
+        if request is not None and request.production is not None and procedural.find(request.production):
+            production, direct = procedural.find(request.production), True
     if production is None and event is not None and event.module == procedural.name \
             and (event.details or "").startswith("CLEAR-BUFFER") and procedural.last_fired is not None:
         # the clears and harvests a firing schedules belong to it

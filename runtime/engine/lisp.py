@@ -18,16 +18,9 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from runtime.engine.errors import LispError
 from ruletables.codec import is_tagged, lisp_string, make_list
 from ruletables.lisp_forms import SAFE_FORMS, is_global_name
-
-
-class LispError(RuntimeError):
-    """A form failed at run time; `form` names the operator (or `None` for a bad atom)."""
-
-    def __init__(self, message: str, form: str | None = None) -> None:
-        super().__init__(message)
-        self.form = form
 
 
 class RandomSource(Protocol):

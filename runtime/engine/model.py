@@ -17,19 +17,16 @@ from typing import Any
 from runtime.engine.buffers import Buffer, BufferSet
 from runtime.engine.chunks import Chunk, ChunkStore
 from runtime.engine.declarative import Declarative
+from runtime.engine.errors import ModelError, ModuleError, ParameterError
 from runtime.engine.goal import Goal
 from runtime.engine.imaginal import Imaginal
-from runtime.engine.module import Module, ModuleError, registered_modules
-from runtime.engine.params import Parameters, ParameterError
+from runtime.engine.module import Module, registered_modules
+from runtime.engine.params import Parameters
 from runtime.engine.procedural import Procedural
 from runtime.engine.scheduler import BREAK, Event, Scheduler, seconds_to_ms
 from runtime.engine.trace import Trace, TraceSink
 from ruletables import FORMAT
 
-
-
-class ModelError(RuntimeError):
-    """The tables cannot be run (bad command, unknown chunk …); the message names file:line."""
 
 
 class Model:
@@ -77,8 +74,8 @@ class Model:
     def module(self, name: str) -> Module:
         try:
             return self.modules[name]
-        except KeyError:
-            raise ModelError(f"no module named {name}") from None
+        except KeyError as exc:
+            raise ModelError(f"no module named {name}") from exc
 
     def find(self, capability: str) -> Module | None:
         """The first module offering a method named `capability` (e.g. "new_word_sound")."""
@@ -121,7 +118,7 @@ class Model:
         try:
             self.params.set(name, value)
         except ParameterError as exc:
-            raise ModelError(f"{self.where(loc)}: sgp: {exc}" if loc else f"sgp: {exc}") from None
+            raise ModelError(f"{self.where(loc)}: sgp: {exc}" if loc else f"sgp: {exc}") from exc
         self._sync_trace()
 
     def _sync_trace(self) -> None:
@@ -153,7 +150,7 @@ class Model:
             else:
                 raise ModelError(f"unknown model command {name}")
         except (ModuleError, ValueError) as exc:
-            raise ModelError(f"{self.where(loc)}: {name}: {exc}") from None
+            raise ModelError(f"{self.where(loc)}: {name}: {exc}") from exc
 
     def _define(self, spec: dict) -> Chunk:
         slots = self.type_defaults(spec["type"])

@@ -34,15 +34,12 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, ClassVar
 
 from runtime.engine.chunks import Chunk
+from runtime.engine.errors import ModuleError
 from runtime.engine.params import Parameter
 from runtime.engine.scheduler import Event, seconds_to_ms
 
 if TYPE_CHECKING:
     from runtime.engine.model import Model
-
-
-class ModuleError(RuntimeError):
-    """A module was used in a way it does not support (unknown query, bad request …)."""
 
 
 @dataclass(frozen=True)

@@ -11,8 +11,7 @@ from dataclasses import dataclass
 from typing import Any
 
 
-class ParameterError(ValueError):
-    pass
+from runtime.engine.errors import ParameterError
 
 
 def _is_number(v: Any) -> bool:

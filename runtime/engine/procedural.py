@@ -27,27 +27,19 @@ from typing import Any
 from runtime.engine import lisp
 from runtime.engine.buffers import Buffer, harvested
 from runtime.engine.declarative import compare, logistic_noise
-from runtime.engine.module import Module, ModuleError, Request
+from runtime.engine.errors import LispError, ModuleError, ProductionError
+from runtime.engine.module import Module, Request
 from runtime.engine.scheduler import MAX, MIN, seconds_to_ms
 
 Bindings = dict[str, Any]
 
 
-class ProductionError(RuntimeError):
-    """A production failed at run time; the message starts with its DSL `file:line`.
-    `production` names it when it is known (a fault report then says what failed alone)."""
-
-    def __init__(self, message: str, production: str | None = None) -> None:
-        super().__init__(message)
-        self.production = production
-
-
 def _bound(p: Production, b: Bindings, var: str) -> Any:
     try:
         return b[var]
-    except KeyError:
+    except KeyError as exc:
         raise ProductionError(f"{p.where}: production {p.name}: variable ={var.lower()} is not bound",
-                              p.name) from None
+                              p.name) from exc
 
 
 def _negated(value: Any) -> Any:
@@ -229,11 +221,14 @@ class Procedural(Module):
             p.action_time = None
             p.fixed = False
 
+    def find(self, name: str) -> Production | None:
+        return self._by_name.get(name)
+
     def production(self, name: str) -> Production:
         try:
             return self._by_name[name]
-        except KeyError:
-            raise ModuleError(f"no production named {name}") from None
+        except KeyError as exc:
+            raise ModuleError(f"no production named {name}") from exc
 
     def spp(self, name: str, params: tuple[tuple[str, Any], ...]) -> None:
         p = self.production(name)
@@ -293,8 +288,8 @@ class Procedural(Module):
     def _evaluate(self, p: Production, expr: Any, b: Bindings) -> Any:
         try:
             return lisp.evaluate(expr, lisp.Env(b, self.model.globals, self.rng))
-        except lisp.LispError as exc:
-            raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from None
+        except LispError as exc:
+            raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from exc
 
     def candidates(self) -> list[Production]:
         """The productions that can match the buffers now, in source order."""
@@ -461,8 +456,8 @@ class Procedural(Module):
     def _output_text(self, p: Production, args: tuple, b: Bindings) -> str:
         try:
             return lisp.output_text(args, b)
-        except lisp.LispError as exc:
-            raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from None
+        except LispError as exc:
+            raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from exc
 
     def _modify(self, p: Production, buffer: str, slots: tuple) -> None:
         if self.model.buffers[buffer].chunk is None:
@@ -486,7 +481,7 @@ class Procedural(Module):
         try:
             self.model.buffers[request.buffer].module.request(request)
         except ModuleError as exc:
-            raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from None
+            raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from exc
 
     # ------------------------------------------------------------------ utility learning
 
