@@ -17,11 +17,11 @@ from dataclasses import dataclass
 from typing import Any
 
 from runtime.engine.chunks import Chunk
-from runtime.engine.declarative import compare
 from runtime.engine.lisp import is_number
 from runtime.engine.module import BufferSpec, Module, ModuleError, Request, register_module
 from runtime.engine.params import Parameter, non_negative, t_or_nil
 from runtime.engine.scheduler import MAX, MIN, Event, seconds_to_ms
+from runtime.engine.slotmath import compare
 
 EXTERNAL, INTERNAL, SELF = "EXTERNAL", "INTERNAL", "SELF"
 WORD = "WORD"
@@ -148,9 +148,8 @@ class Audio(Module):
         evt = SoundEvent(onset_ms, duration_ms, delay_ms, recode_ms, content, kind, location.upper(), event, sound,
                          pitch)
         self.audicon.append(evt)
-        scheduler = self.model.scheduler
-        scheduler.schedule_at(evt.detect_ms, self._stuff, module=self.name, output=None)
-        scheduler.schedule_at(onset_ms, None, module=self.name, details="new-sound", output="medium")
+        self.schedule_at_ms(evt.detect_ms, self._stuff, output=None)
+        self.schedule_at_ms(onset_ms, None, details="new-sound", output="medium")
         return evt
 
     # ------------------------------------------------------------------ the audicon

@@ -29,17 +29,12 @@ from runtime.engine.chunks import Chunk, MergeKey, is_chunk_value
 from runtime.engine.module import BufferSpec, Module, ModuleError, Request
 from runtime.engine.params import Parameter, anything
 from runtime.engine.scheduler import MAX, Event, seconds_to_ms
+from runtime.engine.slotmath import compare, logistic_noise
 
 MIN_AGE_S = 0.05
 NO_REFERENCES = -999999.0  # ACT-R's base level of a chunk without references
 _EMPTY: list[Chunk] = []
 _ANY = object()  # no :recently-retrieved in the request
-
-
-def logistic_noise(rng, s: float) -> float:
-    """s·ln((1−p)/p), p uniform but kept inside [0.0001, 0.9999] as ACT-R's act-r-noise does."""
-    p = min(max(rng.random(), 0.0001), 0.9999)
-    return s * math.log((1.0 - p) / p)
 
 
 def base_level_learned(n: float, life_s: float, ages_s: list[float], d: float, ol: Any) -> float:
@@ -55,24 +50,6 @@ def base_level_learned(n: float, life_s: float, ages_s: list[float], d: float, o
         total += (n - ol) * (max(life_s, 0.0) ** (1 - d) - max(oldest, 0.0) ** (1 - d)) / (
             max(life_s - oldest, MIN_AGE_S) * (1 - d))
     return math.log(total)
-
-
-def compare(op: str, have: Any, want: Any) -> bool:
-    if op == "=":
-        return have == want
-    if op == "-":
-        return have != want
-    if not (isinstance(have, (int, float)) and isinstance(want, (int, float))) or isinstance(have, bool):
-        return False
-    if op == "<":
-        return have < want
-    if op == ">":
-        return have > want
-    if op == "<=":
-        return have <= want
-    if op == ">=":
-        return have >= want
-    raise ModuleError(f"unknown slot test {op}")
 
 
 @dataclass(frozen=True, slots=True)
@@ -406,17 +383,16 @@ class Declarative(Module):
         self.error = False
         self.model.buffers["RETRIEVAL"].failure = False
         # at -2000, after every other action of this moment, so the sources have settled
-        self._pending = self.model.scheduler.schedule(0, self._start, request, module=self.name,
-                                                      details="start-retrieval", priority=-2000, output="medium")
+        self._pending = self.schedule_ms(0, self._start, request, details="start-retrieval", priority=-2000,
+                                         output="medium")
 
     def _start(self, request: Request) -> None:
         found = self.retrieve(request)
-        sched = self.model.scheduler.schedule
         if found.chunk is None:
-            self._pending = sched(found.latency_ms, self._failed, module=self.name, details="RETRIEVAL-FAILURE")
+            self._pending = self.schedule_ms(found.latency_ms, self._failed, details="RETRIEVAL-FAILURE")
         else:
-            self._pending = sched(found.latency_ms, self._retrieved, found.chunk, module=self.name,
-                                  details=f"RETRIEVED-CHUNK {found.chunk.name}", output="medium")
+            self._pending = self.schedule_ms(found.latency_ms, self._retrieved, found.chunk,
+                                             details=f"RETRIEVED-CHUNK {found.chunk.name}", output="medium")
 
     def _retrieved(self, chunk: Chunk) -> None:
         self._pending = None
@@ -426,8 +402,8 @@ class Declarative(Module):
         recent[chunk.name] = self.now_ms
         if len(recent) > self.model.params.values[":DECLARATIVE-NUM-FINSTS"]:
             del recent[next(iter(recent))]
-        self.model.scheduler.schedule(0, self.model.buffers.set_chunk, "RETRIEVAL", chunk, True, module=self.name,
-                                      details=f"SET-BUFFER-CHUNK RETRIEVAL {chunk.name}", priority=MAX)
+        self.schedule_ms(0, self.model.buffers.set_chunk, "RETRIEVAL", chunk, True,
+                         details=f"SET-BUFFER-CHUNK RETRIEVAL {chunk.name}", priority=MAX)
 
     def _failed(self) -> None:
         self._pending = None

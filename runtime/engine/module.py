@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 from runtime.engine.chunks import Chunk
 from runtime.engine.errors import ModuleError
 from runtime.engine.params import Parameter
-from runtime.engine.scheduler import Event, seconds_to_ms
+from runtime.engine.scheduler import Event, Waiting, seconds_to_ms
 
 if TYPE_CHECKING:
     from runtime.engine.model import Model
@@ -78,18 +78,16 @@ class Request:
         return default
 
 
-STATE_VALUES = ("FREE", "BUSY", "ERROR")
-
-
 class Module:
     """Subclass and set `name`, `buffers`, `parameters`; override `request`, `query`, `reset`."""
 
     name: ClassVar[str] = ""
     buffers: ClassVar[tuple[BufferSpec, ...]] = ()
     parameters: ClassVar[tuple[Parameter, ...]] = ()
+    # the model that took the module; set once by `attach`, before any other method runs
+    model: Model
 
     def __init__(self) -> None:
-        self.model: Model | None = None
         self.busy = False
         self.error = False
 
@@ -160,11 +158,28 @@ class Module:
 
     def schedule_ms(self, delay_ms: int, action: Callable[..., Any] | None, *args: Any,
                     details: str | None = None, priority: float = 0, output: str | None = "low",
-                    maintenance: bool = False) -> Event:
+                    maintenance: bool = False, module: str | None = None) -> Event:
+        """`schedule` in whole milliseconds. `module` replaces this module's name in the trace's
+        module column where ACT-R prints another (a device's events)."""
         if delay_ms < 0:
             raise ModuleError(f"the {self.name} module scheduled {details or action} {-delay_ms} ms in the past")
-        return self.model.scheduler.schedule(delay_ms, action, *args, module=self.name, details=details,
+        return self.model.scheduler.schedule(delay_ms, action, *args, module=module or self.name, details=details,
                                              priority=priority, output=output, maintenance=maintenance)
+
+    def schedule_at_ms(self, time_ms: int, action: Callable[..., Any] | None, *args: Any,
+                       details: str | None = None, priority: float = 0, output: str | None = "low") -> Event:
+        """Schedule at an absolute model time (a sound that starts at its onset)."""
+        if time_ms < self.now_ms:
+            raise ModuleError(f"the {self.name} module scheduled {details or action} at {time_ms} ms, "
+                              f"before now ({self.now_ms} ms)")
+        return self.model.scheduler.schedule_at(time_ms, action, *args, module=self.name, details=details,
+                                                priority=priority, output=output)
+
+    def schedule_after_change(self, action: Callable[..., Any], *args: Any, details: str | None = None,
+                              output: str | None = "low", maintenance: bool = False) -> Waiting:
+        """Run `action` at the first moment anything changes (how conflict resolution waits)."""
+        return self.model.scheduler.schedule_after_change(action, *args, module=self.name, details=details,
+                                                          output=output, maintenance=maintenance)
 
     def set_buffer_chunk(self, buffer: str, chunk: Chunk, delay_s: float = 0.0, requested: bool = True,
                          priority: float = 0) -> Event:

@@ -26,10 +26,11 @@ from typing import Any
 
 from runtime.engine import lisp
 from runtime.engine.buffers import Buffer, harvested
-from runtime.engine.declarative import compare, logistic_noise
 from runtime.engine.errors import LispError, ModuleError, ProductionError
 from runtime.engine.module import Module, Request
 from runtime.engine.scheduler import MAX, MIN, seconds_to_ms
+from runtime.engine.slotmath import compare, logistic_noise
+from ruletables.codec import is_var
 
 Bindings = dict[str, Any]
 
@@ -49,7 +50,7 @@ def _negated(value: Any) -> Any:
 
 def _split1(value: Any) -> tuple[Any, str | None]:
     """(constant, None) or (None, variable name)."""
-    return (None, value[1]) if _is_var(value) else (value, None)
+    return (None, value[1]) if is_var(value) else (value, None)
 
 
 def _split(pairs) -> tuple[tuple[str, Any, str | None], ...]:
@@ -65,10 +66,6 @@ _CODE = ("eval", "bind", "output")
 
 def _order(p: Production) -> int:
     return p.order
-
-
-def _is_var(value: Any) -> bool:
-    return isinstance(value, tuple) and len(value) == 2 and value[0] == "var"
 
 
 @dataclass(eq=False)
@@ -162,7 +159,7 @@ class Procedural(Module):
                 m = _BufferMatch(buffer, name, [], [], [])
                 bound.add(name)
                 for op, slot, value in cond["tests"]:
-                    if not _is_var(value):
+                    if not is_var(value):
                         (m.equal.append((slot, value)) if op == "=" else m.other.append((op, slot, value)))
                     elif op == "=" and value[1] not in bound:
                         bound.add(value[1])
@@ -333,9 +330,8 @@ class Procedural(Module):
             return
         chosen, bindings = best[self.rng.randrange(len(best))] if len(best) > 1 else best[0]
         if self.model.trace.active("high"):
-            self.model.scheduler.schedule(0, self._selected, chosen, bindings, module=self.name,
-                                          details=f"PRODUCTION-SELECTED {chosen.name}", priority=MAX,
-                                          output="high", maintenance=True)
+            self.schedule_ms(0, self._selected, chosen, bindings, details=f"PRODUCTION-SELECTED {chosen.name}",
+                             priority=MAX, output="high", maintenance=True)
         else:
             # conflict resolution is the last event of its time step and the selection would be
             # the next, so untraced it can happen right here
@@ -354,16 +350,15 @@ class Procedural(Module):
             self._wait()
 
     def _wait(self) -> None:
-        self._waiting = self.model.scheduler.schedule_after_change(
-            self.conflict_resolution, module=self.name, details="CONFLICT-RESOLUTION", output="medium",
-            maintenance=True)
+        self._waiting = self.schedule_after_change(self.conflict_resolution, details="CONFLICT-RESOLUTION",
+                                                   output="medium", maintenance=True)
 
     def _selected(self, p: Production, b: Bindings) -> None:
         self.busy = True
-        sched = self.model.scheduler.schedule
+        sched = self.schedule_ms
         if self._lhs_trace and self.model.trace.active("high"):
             for what, buffer in p.reads:
-                sched(0, None, module=self.name, details=f"{what} {buffer}", output="high", maintenance=True)
+                sched(0, None, details=f"{what} {buffer}", output="high", maintenance=True)
         delay = p.action_time if p.action_time is not None else self.model.params.values[":DAT"]
         sched(seconds_to_ms(delay), self._fired, p, b, self.now_ms, module=self.name,
               details=f"PRODUCTION-FIRED {p.name}")
@@ -371,7 +366,7 @@ class Procedural(Module):
     # ------------------------------------------------------------------ firing
 
     def _value(self, p: Production, value: Any, b: Bindings) -> Any:
-        if _is_var(value):
+        if is_var(value):
             return _bound(p, b, value[1])
         return value
 
@@ -383,15 +378,14 @@ class Procedural(Module):
         return [self._compile_action(p, action) for action in code + buffer_actions]
 
     def _compile_action(self, p: Production, action: dict) -> Callable[[Bindings], None]:
-        sched = self.model.scheduler.schedule
+        sched = self.schedule_ms
         buffers = self.model.buffers
-        me = self.name
         kind = action["kind"]
         buffer = action.get("buffer")
         if kind == "modify":
             items = _split(action["slots"])
             details = f"MOD-BUFFER-CHUNK {buffer}"
-            return lambda b: sched(0, self._modify, p, buffer, _resolve(p, items, b), module=me, details=details,
+            return lambda b: sched(0, self._modify, p, buffer, _resolve(p, items, b), details=details,
                                    priority=100, output=self._rhs_high)
         if kind == "request":
             tests = tuple((op, slot, *_split1(v)) for op, slot, v in action["tests"] if not slot.startswith(":"))
@@ -404,7 +398,7 @@ class Procedural(Module):
                 values = tuple((op, slot, value if var is None else _bound(p, b, var))
                                for op, slot, value, var in tests)
                 req = Request(buffer, isa, values, dict(_resolve(p, params, b)) if params else {}, production=p.name)
-                sched(0, self._module_request, p, req, module=me, details=details, priority=50,
+                sched(0, self._module_request, p, req, details=details, priority=50,
                       output=self._rhs_high)
             return request
         if kind == "request-chunk":
@@ -415,11 +409,11 @@ class Procedural(Module):
                                    module=me, details=details, priority=50, output=self._rhs_high)
         if kind == "clear":
             details = f"CLEAR-BUFFER {buffer}"
-            return lambda b: sched(0, buffers.clear, buffer, module=me, details=details, priority=10,
+            return lambda b: sched(0, buffers.clear, buffer, details=details, priority=10,
                                    output=self._rhs_medium)
         if kind == "overwrite":
             details = f"OVERWRITE-BUFFER-CHUNK {buffer}"
-            return lambda b: sched(0, self._overwrite, p, action, dict(b), module=me, details=details, priority=90,
+            return lambda b: sched(0, self._overwrite, p, action, dict(b), details=details, priority=90,
                                    output=self._rhs_high)
         if kind == "output":
             args = action["args"]
@@ -442,14 +436,14 @@ class Procedural(Module):
         self.last_fired = p
         for step in p.steps:
             step(b)
-        sched = self.model.scheduler.schedule
+        sched = self.schedule_ms
         clear = self.model.buffers.clear
         # strict harvesting first, then the clears every request implies, as ACT-R orders them
         for name in (*p.harvest, *p.requested):
-            sched(0, clear, name, module=self.name, details=f"CLEAR-BUFFER {name}", priority=10,
+            sched(0, clear, name, details=f"CLEAR-BUFFER {name}", priority=10,
                   output=self._rhs_medium)
         self._learn(p, selected_ms)
-        self._due = sched(0, self.conflict_resolution, module=self.name, details="CONFLICT-RESOLUTION",
+        self._due = sched(0, self.conflict_resolution, details="CONFLICT-RESOLUTION",
                           priority=MIN, output="medium", maintenance=True)
         self.busy = False
 

@@ -50,7 +50,7 @@ class Event:
 
 
 @dataclass(eq=False, slots=True)
-class _Waiting:
+class Waiting:
     module: str
     details: str | None
     action: Callable[..., Any] | None
@@ -73,7 +73,7 @@ class Scheduler:
     listener: EventListener | None = None
     now_ms: int = 0
     _queue: list[tuple[int, float, int, Event]] = field(default_factory=list)
-    _waiting: list[_Waiting] = field(default_factory=list)
+    _waiting: list[Waiting] = field(default_factory=list)
     _seq: int = 0
     _break: bool = False
     failed_event: Event | None = None  # the event whose action raised, after a failed run
@@ -106,8 +106,8 @@ class Scheduler:
 
     def schedule_after_change(self, action: Callable[..., Any] | None, *args: Any, module: str,
                               details: str | None = None, output: str | None = "low",
-                              maintenance: bool = False) -> _Waiting:
-        waiting = _Waiting(module, details, action, args, output, maintenance)
+                              maintenance: bool = False) -> Waiting:
+        waiting = Waiting(module, details, action, args, output, maintenance)
         self._waiting.append(waiting)
         return waiting
 

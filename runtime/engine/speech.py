@@ -211,8 +211,8 @@ class Speech(Module):
             if audio is not None:
                 audio.new_word_sound(movement.text, start_s, SELF)
             if self.microphone:
-                self.model.scheduler.schedule(movement.exec_ms, None, module="MICROPHONE",
-                                              details=f"output-speech {self.model.name} {movement.text}")
+                self.schedule_ms(movement.exec_ms, None, module="MICROPHONE",
+                                 details=f"output-speech {self.model.name} {movement.text}")
             else:
                 self.schedule_ms(movement.exec_ms, None, details=f"SPEAK {movement.text}", output="medium")
         elif audio is not None:

@@ -313,7 +313,7 @@ def test_noise_probability_is_clamped():
         def random(self):
             return self.p
 
-    from runtime.engine.declarative import logistic_noise
+    from runtime.engine.slotmath import logistic_noise
     assert logistic_noise(Extreme(0.0), 1.0) == pytest.approx(math.log(0.9999 / 0.0001))
     assert logistic_noise(Extreme(1.0), 1.0) == pytest.approx(math.log(0.0001 / 0.9999))
 
