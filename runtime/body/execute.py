@@ -137,7 +137,7 @@ class Executor:
         return hit
 
     # -- grasp -----------------------------------------------------------------------------
-    def grasp(self, arm: str, carried: Carried, grasp_point) -> tuple[Grasp | None, str | None]:
+    def grasp(self, arm: str, carried: Carried, grasp_point) -> tuple[Grasp, None] | tuple[None, str]:
         gap = float(np.linalg.norm(self.robot.tool_point(arm) - np.array(grasp_point)))
         if gap > GRASP_TOLERANCE:
             return None, f"the {arm} hand stopped {gap * 1000:.1f} mm from the grasp point"

@@ -7,7 +7,8 @@ from __future__ import annotations
 import json
 import time
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
+from typing import TypedDict, Unpack
 
 import numpy as np
 import pybullet as p
@@ -15,7 +16,7 @@ import pybullet as p
 from . import render
 from .client import connect
 from .collision import CollisionChecker
-from .execute import KINEMATIC_STRIDE, PHYSICS_DT, SETTLE_S, Executor
+from .execute import KINEMATIC_STRIDE, PHYSICS_DT, SETTLE_S, Executor, Grasp
 from .kinematics import ACCELERATION_LIMIT, ARMS, Pepper
 from .motion import GIVE, GRASP, RELEASE, Failure, MotionPlanner, Plan, during
 from .relations import resolve
@@ -79,6 +80,26 @@ class ActionRecord:
         return json.dumps(self.to_json(), sort_keys=False)
 
 
+class _Outcome(TypedDict, total=False):
+    """An ActionRecord's fields other than its duration and those its request gives."""
+    arm: str | None
+    planned: bool
+    executed: bool
+    planning_ms: float
+    max_vel_ratio: float
+    max_acc_ratio: float
+    placement_error_m: float | None
+    handed_over: bool
+    reason: str | None
+
+
+def _holding(grasp: Grasp | None) -> Grasp:
+    """The grasp a plan lets go of: the segment that grasps always comes before."""
+    if grasp is None:
+        raise ValueError("the plan lets go of an object it has not grasped")
+    return grasp
+
+
 Progress = Callable[[str, float], None]
 
 
@@ -111,11 +132,13 @@ class Body:
         self.state = RobotState(state)
         self.mode = mode
         self.seed = seed
-        self.client = connect()
-        p.setGravity(0, 0, -9.81, physicsClientId=self.client)
-        p.setTimeStep(PHYSICS_DT, physicsClientId=self.client)
-        self.robot = Pepper(self.client, reduced=model == "reduced")
-        self.world = build_world(self.client, scene)
+        client = connect()
+        # None once closed.
+        self.client: int | None = client
+        p.setGravity(0, 0, -9.81, physicsClientId=client)
+        p.setTimeStep(PHYSICS_DT, physicsClientId=client)
+        self.robot = Pepper(client, reduced=model == "reduced")
+        self.world = build_world(client, scene)
         self.handed_over: set[str] = set()
         self.last_stats: ExecutionStats | None = None
         self._recorder: render.Recorder | None = None
@@ -147,10 +170,10 @@ class Body:
         for k, name in enumerate(ordered):
             self.world.place_object(name, (50.0 + k, 50.0, 0.5), 0.0)
         for name in ordered:
-            pos, reason = resolve(self.world, name, targets[name])
-            if pos is None:
-                raise LayoutError(name, reason)
-            self.world.place_object(name, pos, self.spec.object(name).yaw)
+            place = resolve(self.world, name, targets[name])
+            if place[0] is None:
+                raise LayoutError(name, place[1])
+            self.world.place_object(name, place[0], self.spec.known_object(name).yaw)
         self.executor.settle(0.25)
 
     def put(self, name: str, support: str, xy: tuple[float, float], yaw: float = 0.0) -> None:
@@ -201,7 +224,7 @@ class Body:
 
     def hand_refusal(self, name: str) -> tuple[str, str] | None:
         """("too-big" or "too-heavy", why) when the hand cannot hold the object at all."""
-        obj, hand = self.spec.object(name), self.spec.hand
+        obj, hand = self.spec.known_object(name), self.spec.hand
         width = min(obj.size[:2]) if obj.shape == "box" else 2 * obj.size[0]
         if hand.grip_width is not None and width > hand.grip_width:
             return "too-big", (f"the {name} is too big for the hand: {width * 100:.0f} cm across, "
@@ -211,7 +234,7 @@ class Body:
                                  f"the hand holds {hand.payload:.2f} kg")
         return None
 
-    def _plan(self, arm: str, request: ActionRequest, target) -> tuple[Plan | None, str | None]:
+    def _plan(self, arm: str, request: ActionRequest, target) -> tuple[Plan, None] | tuple[None, str]:
         """Plan with one arm, leaving the world exactly as it was."""
         saved = {n: self.world.object_pose(n) for n in self.world.objects}
         q0 = {a: self.robot.config(a) for a in ARMS}
@@ -269,13 +292,14 @@ class Body:
         return self.state.risk(arm)
 
     # -- execution -------------------------------------------------------------------------
-    def _record(self, request: ActionRequest, **fields) -> ActionRecord:
-        base = dict(t=request.t, verb=request.verb, object=request.object, arm=request.arm,
-                    target=request.target.describe() if request.target else None, planned=False,
-                    executed=False, duration_s=0.0, planning_ms=0.0, max_vel_ratio=0.0,
-                    max_acc_ratio=0.0, placement_error_m=None, handed_over=False, reason=None)
-        base.update(fields)
-        return ActionRecord(**base)
+    def _record(self, request: ActionRequest, duration_s: float = 0.0,
+                **fields: Unpack[_Outcome]) -> ActionRecord:
+        base = ActionRecord(t=request.t, verb=request.verb, object=request.object, arm=request.arm,
+                            target=request.target.describe() if request.target else None,
+                            planned=False, executed=False, duration_s=duration_s, planning_ms=0.0,
+                            max_vel_ratio=0.0, max_acc_ratio=0.0, placement_error_m=None,
+                            handed_over=False, reason=None)
+        return replace(base, **fields)
 
     def execute(self, request: ActionRequest, progress: Progress | None = None) -> ActionRecord:
         """Plan and run the request; the record says what happened. Never raises for a
@@ -293,12 +317,12 @@ class Body:
             a for a in self.state.arm_order() if self.state.refusal(a) is None]
         reasons = []
         for arm in arms:
-            plan, why = self._plan(arm, request, target)
-            if plan is None:
-                reasons.append(why)
+            attempt = self._plan(arm, request, target)
+            if attempt[0] is None:
+                reasons.append(attempt[1])
                 continue
             planning_ms = (time.perf_counter() - start) * 1000.0
-            return self._run(request, arm, plan, target, planning_ms, progress)
+            return self._run(request, arm, attempt[0], target, planning_ms, progress)
         return self._record(request, arm=request.arm, planning_ms=(time.perf_counter() - start) * 1000.0,
                             reason="; ".join(reasons))
 
@@ -313,15 +337,15 @@ class Body:
         body = world.objects[request.object]
         nominal_vel = self.robot.velocity_limit[arm]
         acc = ACCELERATION_LIMIT
-        timed = [planned.timed for planned in plan.segments]
+        timed = [planned.trajectory() for planned in plan.segments]
         ratios = [s.ratios(nominal_vel, acc) for s in timed]
-        fields = dict(arm=arm, planned=True, executed=True, planning_ms=planning_ms,
-                      max_vel_ratio=max(r[0] for r in ratios),
-                      max_acc_ratio=max(r[1] for r in ratios), reason=self.state.risk(arm))
+        fields = _Outcome(arm=arm, planned=True, executed=True, planning_ms=planning_ms,
+                          max_vel_ratio=max(r[0] for r in ratios),
+                          max_acc_ratio=max(r[1] for r in ratios), reason=self.state.risk(arm))
         t0 = executor.sim_time
         wall0, cpu0 = time.perf_counter(), time.process_time()
         executor.set_collisions(body, False)
-        grasp = None
+        grasp: Grasp | None = None
         total = sum(s.duration for s in timed)
         done = 0.0
         try:
@@ -340,14 +364,15 @@ class Body:
                     return self._failed(request, fields, t0,
                                         f"collision with {hit} during {during(planned.label)}")
                 if planned.then == GRASP:
-                    grasp, why = executor.grasp(arm, plan.carried, plan.grasp_point)
-                    if grasp is None:
-                        return self._failed(request, fields, t0, why)
+                    grasped = executor.grasp(arm, plan.holding(), plan.grasp_point)
+                    if grasped[0] is None:
+                        return self._failed(request, fields, t0, grasped[1])
+                    grasp = grasped[0]
                 elif planned.then == GIVE:
-                    fields.update(self._hand_over(request.object, grasp, target))
+                    fields.update(self._hand_over(request.object, _holding(grasp), target))
                     grasp = None
                 elif planned.then == RELEASE:
-                    executor.release(grasp)
+                    executor.release(_holding(grasp))
                     grasp = None
                     executor.settle(SETTLE_S)
                     broken = executor.non_finite_state()
@@ -361,7 +386,7 @@ class Body:
             joint_ratios = np.max([np.max(np.abs(s.qd), axis=0) for s in timed], axis=0) / nominal_vel
             self.last_stats = ExecutionStats([s.label for s in plan.segments],
                                              [s.label for s in plan.segments if s.replanned],
-                                             [s.timed.planning_ms for s in plan.segments],
+                                             [s.planning_ms for s in timed],
                                              time.perf_counter() - wall0,
                                              time.process_time() - cpu0, executor.sim_time - t0,
                                              joint_ratios.tolist())
@@ -371,29 +396,29 @@ class Body:
             fields["placement_error_m"] = float(np.linalg.norm(np.array(pos) - np.array(target)))
         return self._record(request, duration_s=executor.sim_time - t0, **fields)
 
-    def _failed(self, request, fields, t0, reason: str) -> ActionRecord:
-        fields = dict(fields, executed=False, reason=reason)
-        return self._record(request, duration_s=self.executor.sim_time - t0, **fields)
+    def _failed(self, request: ActionRequest, fields: _Outcome, t0: float, reason: str) -> ActionRecord:
+        failed: _Outcome = {**fields, "executed": False, "reason": reason}
+        return self._record(request, duration_s=self.executor.sim_time - t0, **failed)
 
-    def _hand_over(self, name: str, grasp, point) -> dict:
+    def _hand_over(self, name: str, grasp: Grasp, point) -> _Outcome:
         """The partner takes the object if it is held within tolerance of the hand-over
         point; otherwise the hand lets it go there and the record says how far off it was."""
         pos = self.world.object_position(name)
         error = float(np.linalg.norm(np.array(pos) - np.array(point)))
         self.executor.release(grasp)
         if error > self.spec.handover_tolerance:
-            return dict(placement_error_m=error, handed_over=False, executed=False,
-                        reason=f"the {name} stopped {error * 100:.1f} cm from the hand-over point")
+            return _Outcome(placement_error_m=error, handed_over=False, executed=False,
+                            reason=f"the {name} stopped {error * 100:.1f} cm from the hand-over point")
         self.world.remove_object(name)
         self.handed_over.add(name)
-        return dict(placement_error_m=error, handed_over=True)
+        return _Outcome(placement_error_m=error, handed_over=True)
 
     # -- pictures --------------------------------------------------------------------------
     def snapshot_png(self, path: str) -> None:
-        render.save_png(self.client, self.spec, path)
+        render.save_png(self.world.client, self.spec, path)
 
     def start_recording(self, fps: float = 10.0) -> None:
-        self._recorder = render.Recorder(self.client, self.spec, fps)
+        self._recorder = render.Recorder(self.world.client, self.spec, fps)
 
     def record_gif(self, path: str) -> int:
         """Write the frames recorded since start_recording; returns their number."""

@@ -9,6 +9,7 @@ import numpy as np
 import pybullet as p
 
 from .client import connect
+from .merge import attribute, sub_element
 from .urdf import installed_mesh_dir, pepper_models, source_urdf
 
 ARMS = ("right", "left")
@@ -55,8 +56,9 @@ def _tool_offsets() -> dict[str, tuple[float, float, float]]:
     robot = ET.fromstring(source_urdf())
     offsets = {}
     for arm, joint_name in _GRIPPER_JOINT.items():
-        joint = robot.find(f"joint[@name='{joint_name}']")
-        offsets[arm] = tuple(float(v) for v in joint.find("origin").get("xyz").split())
+        origin = sub_element(robot, f"joint[@name='{joint_name}']/origin")
+        x, y, z = (float(v) for v in attribute(origin, "xyz").split())
+        offsets[arm] = (x, y, z)
     return offsets
 
 
@@ -192,6 +194,8 @@ class Pepper:
     def seeds(self, arm: str, goal: IKGoal, per_lean: int = 3) -> list[np.ndarray]:
         """The samples nearest the goal, a few for each lean and none too like another: near
         seeds that share a basin would all end in the same local minimum."""
+        if self._seeds is None:
+            raise RuntimeError("a robot built with sample=False has no IK seeds")
         qs, points, rots = self._seeds[arm]
         hand_point = np.array(goal.point) - np.array(self.tool[arm])
         reach = points + rots @ hand_point - np.array(goal.target)

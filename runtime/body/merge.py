@@ -12,6 +12,22 @@ import xml.etree.ElementTree as ET
 import numpy as np
 
 
+def sub_element(elem: ET.Element, path: str) -> ET.Element:
+    """The element at `path` under `elem`, one the URDF format requires."""
+    found = elem.find(path)
+    if found is None:
+        raise ValueError(f"URDF <{elem.tag} name={elem.get('name')!r}> has no <{path}>")
+    return found
+
+
+def attribute(elem: ET.Element, key: str) -> str:
+    """An attribute the URDF format requires."""
+    value = elem.get(key)
+    if value is None:
+        raise ValueError(f"URDF <{elem.tag} name={elem.get('name')!r}> has no {key!r}")
+    return value
+
+
 def _rpy_matrix(rpy) -> np.ndarray:
     r, p, y = rpy
     rx = np.array([[1, 0, 0], [0, np.cos(r), -np.sin(r)], [0, np.sin(r), np.cos(r)]])
@@ -55,7 +71,7 @@ def _inertial(link: ET.Element, rot: np.ndarray, xyz: np.ndarray):
     inertial = link.find("inertial")
     if inertial is None:
         return 0.0, np.zeros(3), np.zeros((3, 3))
-    mass = float(inertial.find("mass").get("value"))
+    mass = float(attribute(sub_element(inertial, "mass"), "value"))
     r_com, t_com = _origin(inertial)
     values = dict(zip(_INERTIA_KEYS, (0.0,) * 6))
     node = inertial.find("inertia")
@@ -82,7 +98,7 @@ def _write_inertial(link: ET.Element, parts) -> None:
         link.remove(old)
     inertial = ET.SubElement(link, "inertial")
     ET.SubElement(inertial, "mass", value=repr(float(mass)))
-    ET.SubElement(inertial, "inertia", **{
+    ET.SubElement(inertial, "inertia", {
         k: repr(float(tensor[i, j])) for k, (i, j) in zip(
             _INERTIA_KEYS, ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)))})
     _set_origin(inertial, np.eye(3), com)
@@ -90,13 +106,13 @@ def _write_inertial(link: ET.Element, parts) -> None:
 
 def merge_fixed_links(robot: ET.Element) -> None:
     """Fold every link hanging from a fixed joint into its parent, in place."""
-    links = {link.get("name"): link for link in robot.findall("link")}
+    links = {attribute(link, "name"): link for link in robot.findall("link")}
     while True:
         fixed = next((j for j in robot.findall("joint") if j.get("type") == "fixed"), None)
         if fixed is None:
             return
-        parent = links[fixed.find("parent").get("link")]
-        child = links.pop(fixed.find("child").get("link"))
+        parent = links[attribute(sub_element(fixed, "parent"), "link")]
+        child = links.pop(attribute(sub_element(fixed, "child"), "link"))
         rot, xyz = _origin(fixed)
         _write_inertial(parent, [_inertial(parent, np.eye(3), np.zeros(3)),
                                  _inertial(child, rot, xyz)])
@@ -106,9 +122,10 @@ def merge_fixed_links(robot: ET.Element) -> None:
                 _set_origin(geom, rot @ r, rot @ t + xyz)
                 parent.append(geom)
         for joint in robot.findall("joint"):
-            if joint.find("parent").get("link") == child.get("name"):
+            joint_parent = sub_element(joint, "parent")
+            if attribute(joint_parent, "link") == attribute(child, "name"):
                 r, t = _origin(joint)
                 _set_origin(joint, rot @ r, rot @ t + xyz)
-                joint.find("parent").set("link", parent.get("name"))
+                joint_parent.set("link", attribute(parent, "name"))
         robot.remove(fixed)
         robot.remove(child)

@@ -67,6 +67,12 @@ class PlannedSegment:
     then: str | None = None
     timed: Segment | None = None
 
+    def trajectory(self) -> Segment:
+        """The timed trajectory, which `time_plan` gives every segment of a plan it accepts."""
+        if self.timed is None:
+            raise ValueError(f"{during(self.label)} has not been timed")
+        return self.timed
+
 
 @dataclass
 class Plan:
@@ -77,6 +83,12 @@ class Plan:
     # The carried object's own up axis in the hand frame: keeping it vertical keeps the
     # object upright whatever the hand's orientation.
     up_in_hand: tuple[float, float, float] = (0.0, 0.0, 1.0)
+
+    def holding(self) -> Carried:
+        """The carried object, which the plan has once its pick is planned."""
+        if self.carried is None:
+            raise ValueError("the plan holds nothing before its pick is planned")
+        return self.carried
 
 
 class Failure(Exception):
@@ -92,8 +104,8 @@ class MotionPlanner:
         self.robot = robot
         self.world = world
         self.seed = seed
-        # Why `grasps` yielded nothing, if it did not.
-        self.grasp_problem: str | None = None
+        # Why `grasps` yielded nothing, once it has run and if it did not.
+        self.grasp_problem = ""
 
     def _checker(self, ignored=(), carried: Carried | None = None, placed=None) -> CollisionChecker:
         return CollisionChecker(self.robot, self.world, set(ignored), carried, placed or {})
@@ -174,19 +186,19 @@ class MotionPlanner:
     def _above(self, arm: str, point, hand_point, axis, max_tilt, checker, near, task: str):
         """The pose straight above `point` to come down from, and its configuration; lower
         approach heights are tried where the full one leaves the workspace."""
-        failure = None
+        failures = []
         for height in (APPROACH_HEIGHT, APPROACH_HEIGHT / 2):
             above = (point[0], point[1], point[2] + height)
             try:
                 return above, self._ik(arm, IKGoal(hand_point, above, axis, max_tilt), checker,
                                        near, task)
             except Failure as exc:
-                failure = exc
-        raise failure
+                failures.append(exc)
+        raise failures[-1]
 
     def _grasp_point(self, obj: str) -> tuple[float, float, float]:
         pos, _ = self.world.object_pose(obj)
-        top = pos[2] + self.world.spec.object(obj).height / 2
+        top = pos[2] + self.world.spec.known_object(obj).height / 2
         return (pos[0], pos[1], top + GRASP_GAP)
 
     def grasps(self, arm: str, obj: str, target=None) -> Iterator[tuple[np.ndarray, np.ndarray | None]]:
@@ -196,7 +208,7 @@ class MotionPlanner:
         attitude turned about the vertical: world up must read the same in the hand frame.
         Both are solved for each of a few such hand attitudes, the most upright first."""
         robot = self.robot
-        spec = self.world.spec.object(obj)
+        spec = self.world.spec.known_object(obj)
         grasp = self._grasp_point(obj)
         body = self.world.objects[obj]
         touching = self._checker(ignored=[body], placed={body: self.world.object_pose(obj)})
@@ -255,7 +267,7 @@ class MotionPlanner:
 
     def place(self, arm: str, obj: str, target, q_from, plan: Plan, seed=None) -> np.ndarray:
         """Transit above the target centre and descend to just over it."""
-        carried = plan.carried
+        carried = plan.holding()
         carrying = self._checker(carried=carried)
         up = plan.up_in_hand
         release = (target[0], target[1], target[2] + PLACE_GAP)
@@ -273,8 +285,9 @@ class MotionPlanner:
 
     def hand_over(self, arm: str, obj: str, point, q_from, plan: Plan) -> np.ndarray:
         """Transit so that the object's centre is at the partner's hand-over point."""
-        carrying = self._checker(carried=plan.carried)
-        q_give = self._ik(arm, IKGoal(plan.carried.position, point, plan.up_in_hand,
+        carried = plan.holding()
+        carrying = self._checker(carried=carried)
+        q_give = self._ik(arm, IKGoal(carried.position, point, plan.up_in_hand,
                                       HANDOVER_MAX_TILT),
                           carrying, q_from, f"bring the {obj} to the hand-over point")
         transit = self._path(arm, "transit", q_from, q_give, carrying, True, self.seed + 1)

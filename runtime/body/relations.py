@@ -23,6 +23,9 @@ _NEAR_DIRECTIONS = tuple(_PLANAR.values()) + tuple(
 # Vertical slack (metres) when telling whether one object rests on another or on a surface.
 _REST_TOLERANCE = 0.01
 
+# A place, or None and the reason there is none.
+Placement = tuple[Vec3, None] | tuple[None, str]
+
 
 def canonical(relation: str) -> str:
     return _ALIASES.get(relation, relation)
@@ -47,13 +50,13 @@ def on_setting(world: World, name: str) -> bool:
             and pos[2] - spec.height / 2 >= surface.height - _REST_TOLERANCE)
 
 
-def reference(world: World, name: str) -> tuple[Vec3 | None, str | None]:
+def reference(world: World, name: str) -> Placement:
     """Where an anchor counts as standing: where it is when it is on the setting surface (or
     the layout does not place it), else where the layout puts it."""
     return _reference(world, name, frozenset())
 
 
-def _reference(world: World, name: str, chain: frozenset[str]) -> tuple[Vec3 | None, str | None]:
+def _reference(world: World, name: str, chain: frozenset[str]) -> Placement:
     if world.spec.object(name) is None:
         return None, f"the {name} is not in the scene"
     target = world.spec.layout.get(name)
@@ -69,12 +72,12 @@ def _stacked(world: World, anchor: str, at: Vec3) -> set[str]:
     """The anchor and the objects piled with it, on it or under it, however high the pile;
     the anchor counts as standing at `at`."""
     def rests(a: str, pa: Vec3, b: str, pb: Vec3) -> bool:
-        sa, sb = world.spec.object(a), world.spec.object(b)
+        sa, sb = world.spec.known_object(a), world.spec.known_object(b)
         overlap = math.hypot(pa[0] - pb[0], pa[1] - pb[1]) < sa.footprint_radius + sb.footprint_radius
         return overlap and abs(pa[2] - pb[2]) >= (sa.height + sb.height) / 2 - _REST_TOLERANCE
 
-    positions = {o.name: world.object_position(o.name) for o in world.spec.objects if o.name != anchor}
-    positions = {n: p for n, p in positions.items() if p is not None}
+    found = {o.name: world.object_position(o.name) for o in world.spec.objects if o.name != anchor}
+    positions = {n: p for n, p in found.items() if p is not None}
     pile, frontier = {anchor: at}, [anchor]
     while frontier:
         member = frontier.pop()
@@ -87,7 +90,7 @@ def _stacked(world: World, anchor: str, at: Vec3) -> set[str]:
 
 def _free(world: World, obj: str, ignored: set[str], xy: tuple[float, float]) -> bool:
     """No object but `obj` and the `ignored` ones overlaps the object's footprint at xy."""
-    spec = world.spec.object(obj)
+    spec = world.spec.known_object(obj)
     for other in world.spec.objects:
         pos = world.object_position(other.name)
         if other.name == obj or other.name in ignored or pos is None:
@@ -97,24 +100,26 @@ def _free(world: World, obj: str, ignored: set[str], xy: tuple[float, float]) ->
     return True
 
 
-def resolve(world: World, obj: str, target: Target) -> tuple[Vec3 | None, str | None]:
+def resolve(world: World, obj: str, target: Target) -> Placement:
     """The object's target centre, or None and the reason it has none."""
     return _resolve(world, obj, target, frozenset())
 
 
-def _resolve(world: World, obj: str, target: Target, chain: frozenset[str]) -> tuple[Vec3 | None, str | None]:
-    spec = world.spec.object(obj)
+def _resolve(world: World, obj: str, target: Target, chain: frozenset[str]) -> Placement:
     if target.pose is not None:
-        return tuple(target.pose), None
+        # Whatever sequence the pose was given as, the result is a tuple.
+        x, y, z = target.pose
+        return (x, y, z), None
     if target.relation is None or target.anchor is None:
         return None, "the target names neither a pose nor a relation and anchor"
     relation = canonical(target.relation)
     if relation not in RELATIONS:
         return None, f"unknown relation {target.relation!r}"
-    anchor, why = _reference(world, target.anchor, chain)
-    if anchor is None:
-        return None, why
-    anchor_spec = world.spec.object(target.anchor)
+    standing = _reference(world, target.anchor, chain)
+    if standing[0] is None:
+        return standing
+    anchor = standing[0]
+    spec, anchor_spec = world.spec.known_object(obj), world.spec.known_object(target.anchor)
     if relation == "on":
         return (anchor[0], anchor[1], anchor[2] + anchor_spec.height / 2 + spec.height / 2), None
     distance = world.spec.spacing.get(relation)

@@ -48,7 +48,7 @@ class Recorder:
         self.client, self.spec, self.period = client, spec, 1.0 / fps
         self.width, self.height = width, height
         self.frames: list[Image.Image] = []
-        self._next = None
+        self._next: float | None = None
 
     def offer(self, sim_time: float) -> None:
         if self._next is None or sim_time >= self._next:

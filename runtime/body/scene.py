@@ -121,8 +121,8 @@ def _container(client: int, c: ContainerSpec, floor_z: float) -> int:
 
 def _object(client: int, o: ObjectSpec) -> int:
     if o.shape == "box":
-        half = tuple(v / 2 for v in o.size)
-        col, vis = _box(client, half, o.colour)
+        x, y, z = o.size
+        col, vis = _box(client, (x / 2, y / 2, z / 2), o.colour)
     else:
         radius, height = o.size
         col = p.createCollisionShape(p.GEOM_CYLINDER, radius=radius, height=height,

@@ -78,7 +78,8 @@ class Target:
         """The place as words of a sentence: "at the left of the box", "on the box"."""
         if self.pose is not None:
             return "at (" + " ".join(f"{v:.3f}" for v in self.pose) + ")"
-        phrase = _PHRASES.get(self.relation, f"{self.relation} the {{}}")
+        relation = self.relation
+        phrase = _PHRASES[relation] if relation in _PHRASES else f"{relation} the {{}}"
         return phrase.format(self.anchor)
 
 
@@ -114,6 +115,13 @@ class SceneSpec:
 
     def object(self, name: str) -> ObjectSpec | None:
         return next((o for o in self.objects if o.name == name), None)
+
+    def known_object(self, name: str) -> ObjectSpec:
+        """The object of that name, for a caller that has already made sure it is in the scene."""
+        spec = self.object(name)
+        if spec is None:
+            raise KeyError(f"no object {name!r} in the scene")
+        return spec
 
     def surface(self, name: str) -> SurfaceSpec | None:
         return next((s for s in self.surfaces if s.name == name), None)
