@@ -2,7 +2,9 @@
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 from dsl import nodes as n
 from dsl.errors import Diagnostic, Span
@@ -212,108 +214,163 @@ def check_lisp(expr: Datum, report: Report, context: str) -> None:
         return
 
 
+@dataclass
+class _Production:
+    """What the checks of one production's items share as they go through it in order."""
+
+    p: n.Production
+    scope: _Scope
+    report: Report
+    variables: _Vars = field(default_factory=_Vars)
+    tested: set[str] = field(default_factory=set)
+    # variables in -, <, >, queries: ACT-R needs them bound by an = test
+    tested_only: list[Symbol] = field(default_factory=list)
+    # what the right-hand side may use: the left-hand side's bindings, then its own !bind!s
+    bound: dict[str, Span] = field(default_factory=dict)
+
+    def use_all(self, datum: Datum, where: str) -> None:
+        for var in _variables_in(datum):
+            if var.name not in self.bound:
+                self.report.error(var.span, f"variable {var.text} in {where} is never bound on the left-hand side")
+            self.variables.use(var)
+
+    def rebind(self, var: Symbol) -> None:
+        if var.name in self.bound:
+            self.report.error(var.span, f"!bind! rebinds {var.text}, already bound")
+        self.bound[var.name] = var.span
+        self.variables.bind(var)
+
+
+def _check_buffer_test(cond: n.BufferTest, c: _Production) -> None:
+    if not _check_buffer(cond.buffer, c.report):
+        return
+    if cond.buffer.name in c.tested:
+        c.report.error(cond.buffer.span, f"production {c.p.name.text} tests ={cond.buffer.text}> twice")
+    c.tested.add(cond.buffer.name)
+    c.variables.bound.setdefault("=" + cond.buffer.name, cond.buffer.span)
+    type_slots = _check_type(cond.isa, c.scope, c.report)
+    _check_slots([(t.slot, t.value) for t in cond.tests], type_slots, _owner(cond.isa), c.report,
+                 "as a test of an extended slot")
+    for test in cond.tests:
+        for var in _variables_in(test.value):
+            if test.op == "=" and var.name not in c.variables.bound:
+                c.variables.bind(var)
+            else:
+                c.variables.use(var)
+                c.tested_only.append(var)
+
+
+def _check_buffer_query(cond: n.BufferQuery, c: _Production) -> None:
+    if _check_buffer(cond.buffer, c.report):
+        _check_query(cond, c.report)
+    for test in cond.tests:
+        for var in _variables_in(test.value):
+            c.variables.use(var)
+            c.tested_only.append(var)
+
+
+def _check_lhs_code(cond: n.EvalForm | n.BindForm, c: _Production) -> None:
+    context = cond.marker
+    check_lisp(cond.expr, c.report, context)
+    for var in _variables_in(cond.expr):
+        if var.name not in c.variables.bound:
+            c.report.error(var.span, f"variable {var.text} is used in {context} before it is bound")
+        c.variables.use(var)
+    if isinstance(cond, n.BindForm):
+        if cond.var.name in c.variables.bound:
+            c.report.error(cond.var.span, f"!bind! rebinds {cond.var.text}, already bound")
+        c.variables.bind(cond.var)
+
+
+def _buffer_action(action: n.Modify | n.Request | n.Clear | n.Overwrite, c: _Production) -> str | None:
+    """The action's `+buffer>` text, or None when the buffer does not exist (already reported)."""
+    return f"{action.marker}{action.buffer.text}>" if _check_buffer(action.buffer, c.report) else None
+
+
+def _check_modify(action: n.Modify, c: _Production) -> None:
+    where = _buffer_action(action, c)
+    if where is None:
+        return
+    if "=" + action.buffer.name not in c.variables.bound:
+        c.report.error(action.buffer.span, f"={action.buffer.text}> modifies a buffer the left-hand side does not test")
+    for slot in action.slots:
+        c.use_all(slot.value, where)
+
+
+def _check_request(action: n.Request, c: _Production) -> None:
+    where = _buffer_action(action, c)
+    if where is None:
+        return
+    for output in action.outputs:
+        c.use_all(output.value, "!output!")
+    if action.chunk is not None:
+        c.use_all(action.chunk, where)
+        return
+    type_slots = _check_type(action.isa, c.scope, c.report)
+    if type_slots is None and action.isa is None:
+        type_slots = builtins.REQUEST_SLOTS.get(action.buffer.name)
+    owner = _owner(action.isa) if action.isa else f"a +{action.buffer.text}> request"
+    _check_slots([(t.slot, t.value) for t in action.tests], type_slots, owner, c.report, "in a request")
+    for test in action.tests:
+        if test.slot.name.startswith(":") and test.slot.name not in builtins.REQUEST_PARAMETERS.get(action.buffer.name, ()):
+            c.report.error(test.slot.span, f"{where} takes no request parameter {test.slot.text}")
+        c.use_all(test.value, where)
+
+
+def _check_clear(action: n.Clear, c: _Production) -> None:
+    _buffer_action(action, c)
+
+
+def _check_overwrite(action: n.Overwrite, c: _Production) -> None:
+    where = _buffer_action(action, c)
+    if where is None:
+        return
+    for slot in action.slots:
+        c.use_all(slot.value, where)
+    if action.chunk is not None:
+        c.use_all(action.chunk, where)
+
+
+def _check_output(action: n.Output, c: _Production) -> None:
+    c.use_all(action.value, "!output!")
+
+
+def _check_rhs_code(action: n.EvalForm | n.BindForm, c: _Production) -> None:
+    check_lisp(action.expr, c.report, action.marker)
+    c.use_all(action.expr, action.marker)
+    if isinstance(action, n.BindForm):
+        c.rebind(action.var)
+
+
+def _check_stop(action: n.Stop, c: _Production) -> None:
+    """!stop! uses nothing and needs nothing."""
+
+
+# The checks of each production item, by node type: a new kind of item is one entry here
+# (tests/dsl/test_dispatch.py holds every stage to the node list of dsl.nodes).
+CONDITION_CHECKS: dict[type[n.Node], Callable[[Any, _Production], None]] = {
+    n.BufferTest: _check_buffer_test, n.BufferQuery: _check_buffer_query,
+    n.EvalForm: _check_lhs_code, n.BindForm: _check_lhs_code,
+}
+ACTION_CHECKS: dict[type[n.Node], Callable[[Any, _Production], None]] = {
+    n.Modify: _check_modify, n.Request: _check_request, n.Clear: _check_clear, n.Overwrite: _check_overwrite,
+    n.Output: _check_output, n.EvalForm: _check_rhs_code, n.BindForm: _check_rhs_code, n.Stop: _check_stop,
+}
+
+
 def _check_production(p: n.Production, scope: _Scope, report: Report) -> None:
-    variables = _Vars()
-    tested: set[str] = set()
-    tested_only: list[Symbol] = []  # variables in -, <, >, queries: ACT-R needs them bound by an = test
-    name = p.name.text
+    c = _Production(p, scope, report)
     for cond in p.lhs:
-        if isinstance(cond, n.BufferTest):
-            if not _check_buffer(cond.buffer, report):
-                continue
-            if cond.buffer.name in tested:
-                report.error(cond.buffer.span, f"production {name} tests ={cond.buffer.text}> twice")
-            tested.add(cond.buffer.name)
-            variables.bound.setdefault("=" + cond.buffer.name, cond.buffer.span)
-            type_slots = _check_type(cond.isa, scope, report)
-            _check_slots([(t.slot, t.value) for t in cond.tests], type_slots, _owner(cond.isa), report,
-                         "as a test of an extended slot")
-            for test in cond.tests:
-                for var in _variables_in(test.value):
-                    if test.op == "=" and var.name not in variables.bound:
-                        variables.bind(var)
-                    else:
-                        variables.use(var)
-                        tested_only.append(var)
-        elif isinstance(cond, n.BufferQuery):
-            if _check_buffer(cond.buffer, report):
-                _check_query(cond, report)
-            for test in cond.tests:
-                for var in _variables_in(test.value):
-                    variables.use(var)
-                    tested_only.append(var)
-        elif isinstance(cond, (n.EvalForm, n.BindForm)):
-            context = "!eval!" if isinstance(cond, n.EvalForm) else "!bind!"
-            check_lisp(cond.expr, report, context)
-            for var in _variables_in(cond.expr):
-                if var.name not in variables.bound:
-                    report.error(var.span, f"variable {var.text} is used in {context} before it is bound")
-                variables.use(var)
-            if isinstance(cond, n.BindForm):
-                if cond.var.name in variables.bound:
-                    report.error(cond.var.span, f"!bind! rebinds {cond.var.text}, already bound")
-                variables.bind(cond.var)
-    for var in tested_only:
-        if var.name not in variables.bound:
+        CONDITION_CHECKS[type(cond)](cond, c)
+    for var in c.tested_only:
+        if var.name not in c.variables.bound:
             report.error(var.span, f"variable {var.text} is only tested, never bound by an = test on the left-hand side")
-    rhs_bound = dict(variables.bound)
+    c.bound = dict(c.variables.bound)
     for action in p.rhs:
-        _check_action(action, p, scope, variables, rhs_bound, report)
-    for var, span in variables.bound.items():
-        if variables.uses[var] == 1 and var[1:] not in builtins.BUFFERS:
-            report.warn(span, f"variable {var.lower()} is bound once and never used in production {name}")
-
-
-def _use_all(datum: Datum, variables: _Vars, bound: dict[str, Span], report: Report, where: str) -> None:
-    for var in _variables_in(datum):
-        if var.name not in bound:
-            report.error(var.span, f"variable {var.text} in {where} is never bound on the left-hand side")
-        variables.use(var)
-
-
-def _check_action(action: n.Node, p: n.Production, scope: _Scope, variables: _Vars,
-                  bound: dict[str, Span], report: Report) -> None:
-    if isinstance(action, (n.Modify, n.Request, n.Clear, n.Overwrite)):
-        if not _check_buffer(action.buffer, report):
-            return
-        marker = {n.Modify: "=", n.Request: "+", n.Clear: "-", n.Overwrite: "@"}[type(action)]
-        where = f"{marker}{action.buffer.text}>"
-        if isinstance(action, n.Modify):
-            if "=" + action.buffer.name not in variables.bound:
-                report.error(action.buffer.span, f"={action.buffer.text}> modifies a buffer the left-hand side does not test")
-            for slot in action.slots:
-                _use_all(slot.value, variables, bound, report, where)
-        elif isinstance(action, n.Request):
-            for output in action.outputs:
-                _use_all(output.value, variables, bound, report, "!output!")
-            if action.chunk is not None:
-                _use_all(action.chunk, variables, bound, report, where)
-                return
-            type_slots = _check_type(action.isa, scope, report)
-            if type_slots is None and action.isa is None:
-                type_slots = builtins.REQUEST_SLOTS.get(action.buffer.name)
-            owner = _owner(action.isa) if action.isa else f"a +{action.buffer.text}> request"
-            _check_slots([(t.slot, t.value) for t in action.tests], type_slots, owner, report, "in a request")
-            for test in action.tests:
-                if test.slot.name.startswith(":") and test.slot.name not in builtins.REQUEST_PARAMETERS.get(action.buffer.name, ()):
-                    report.error(test.slot.span, f"{where} takes no request parameter {test.slot.text}")
-                _use_all(test.value, variables, bound, report, where)
-        elif isinstance(action, n.Overwrite):
-            for slot in action.slots:
-                _use_all(slot.value, variables, bound, report, where)
-            if action.chunk is not None:
-                _use_all(action.chunk, variables, bound, report, where)
-    elif isinstance(action, n.Output):
-        _use_all(action.value, variables, bound, report, "!output!")
-    elif isinstance(action, (n.EvalForm, n.BindForm)):
-        context = "!eval!" if isinstance(action, n.EvalForm) else "!bind!"
-        check_lisp(action.expr, report, context)
-        _use_all(action.expr, variables, bound, report, context)
-        if isinstance(action, n.BindForm):
-            if action.var.name in bound:
-                report.error(action.var.span, f"!bind! rebinds {action.var.text}, already bound")
-            bound[action.var.name] = action.var.span
-            variables.bind(action.var)
+        ACTION_CHECKS[type(action)](action, c)
+    for var, span in c.variables.bound.items():
+        if c.variables.uses[var] == 1 and var[1:] not in builtins.BUFFERS:
+            report.warn(span, f"variable {var.lower()} is bound once and never used in production {p.name.text}")
 
 
 def _known(names: set[str], symbols, report: Report, what: str) -> None:

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 from collections import defaultdict
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -9,7 +10,7 @@ from dsl import nodes as n
 from dsl.errors import Span
 from compiler.values import encode, symbol_value
 from ruletables import FORMAT
-
+from ruletables.schema import Action, ActionKind, Condition, ConditionKind, Loc
 
 
 @dataclass
@@ -38,54 +39,73 @@ def chunk_table(chunk: n.ChunkDef, name: str, sources: Sources) -> dict:
             "loc": sources.loc(chunk.span)}
 
 
-def _condition(node: n.Node, sources: Sources) -> dict:
-    loc = sources.loc(node.span)
-    if isinstance(node, n.BufferTest):
-        return {"kind": "match", "buffer": node.buffer.name, "isa": node.isa.name if node.isa else None,
-                "tests": _tests(node.tests), "loc": loc}
-    if isinstance(node, n.BufferQuery):
-        return {"kind": "query", "buffer": node.buffer.name, "tests": _tests(node.tests), "loc": loc}
-    if isinstance(node, n.EvalForm):
-        return {"kind": "eval", "expr": encode(node.expr), "loc": loc}
-    if isinstance(node, n.BindForm):
-        return {"kind": "bind", "var": node.var.name[1:], "expr": encode(node.expr), "loc": loc}
-    raise TypeError(node)
+def _match(node: n.BufferTest, loc: Loc) -> Condition:
+    return {"kind": ConditionKind.MATCH.value, "buffer": node.buffer.name, "isa": node.isa.name if node.isa else None,
+            "tests": _tests(node.tests), "loc": loc}
 
 
-def _actions(node: n.Node, sources: Sources) -> list[dict]:
-    loc = sources.loc(node.span)
-    if isinstance(node, n.Modify):
-        return [{"kind": "modify", "buffer": node.buffer.name, "slots": _slots(node.slots), "loc": loc}]
-    if isinstance(node, n.Request):
-        outputs = [a for o in node.outputs for a in _actions(o, sources)]
-        if node.chunk is not None:
-            return outputs + [{"kind": "request-chunk", "buffer": node.buffer.name,
-                               "chunk": symbol_value(node.chunk), "loc": loc}]
-        return outputs + [{"kind": "request", "buffer": node.buffer.name,
-                           "isa": node.isa.name if node.isa else None, "tests": _tests(node.tests), "loc": loc}]
-    if isinstance(node, n.Clear):
-        return [{"kind": "clear", "buffer": node.buffer.name, "loc": loc}]
-    if isinstance(node, n.Overwrite):
-        if node.chunk is not None:
-            return [{"kind": "overwrite", "buffer": node.buffer.name, "chunk": symbol_value(node.chunk), "loc": loc}]
-        return [{"kind": "overwrite", "buffer": node.buffer.name, "slots": _slots(node.slots), "loc": loc}]
-    if isinstance(node, n.Output):
-        value = encode(node.value)
-        args = value[1] if isinstance(value, tuple) and value[0] == "list" else value
-        return [{"kind": "output", "args": args, "loc": loc}]
-    if isinstance(node, n.EvalForm):
-        return [{"kind": "eval", "expr": encode(node.expr), "loc": loc}]
-    if isinstance(node, n.BindForm):
-        return [{"kind": "bind", "var": node.var.name[1:], "expr": encode(node.expr), "loc": loc}]
-    if isinstance(node, n.Stop):
-        return [{"kind": "stop", "loc": loc}]
-    raise TypeError(node)
+def _query(node: n.BufferQuery, loc: Loc) -> Condition:
+    return {"kind": ConditionKind.QUERY.value, "buffer": node.buffer.name, "tests": _tests(node.tests), "loc": loc}
+
+
+def _eval(node: n.EvalForm, loc: Loc) -> Condition | Action:
+    return {"kind": ConditionKind.EVAL.value, "expr": encode(node.expr), "loc": loc}
+
+
+def _bind(node: n.BindForm, loc: Loc) -> Condition | Action:
+    return {"kind": ConditionKind.BIND.value, "var": node.var.name[1:], "expr": encode(node.expr), "loc": loc}
+
+
+def _modify(node: n.Modify, loc: Loc, sources: Sources) -> list[Action]:
+    return [{"kind": ActionKind.MODIFY.value, "buffer": node.buffer.name, "slots": _slots(node.slots), "loc": loc}]
+
+
+def _request(node: n.Request, loc: Loc, sources: Sources) -> list[Action]:
+    outputs = [a for o in node.outputs for a in _output(o, sources.loc(o.span), sources)]
+    if node.chunk is not None:
+        return outputs + [{"kind": ActionKind.REQUEST_CHUNK.value, "buffer": node.buffer.name,
+                           "chunk": symbol_value(node.chunk), "loc": loc}]
+    return outputs + [{"kind": ActionKind.REQUEST.value, "buffer": node.buffer.name,
+                       "isa": node.isa.name if node.isa else None, "tests": _tests(node.tests), "loc": loc}]
+
+
+def _clear(node: n.Clear, loc: Loc, sources: Sources) -> list[Action]:
+    return [{"kind": ActionKind.CLEAR.value, "buffer": node.buffer.name, "loc": loc}]
+
+
+def _overwrite(node: n.Overwrite, loc: Loc, sources: Sources) -> list[Action]:
+    if node.chunk is not None:
+        return [{"kind": ActionKind.OVERWRITE.value, "buffer": node.buffer.name, "chunk": symbol_value(node.chunk),
+                 "loc": loc}]
+    return [{"kind": ActionKind.OVERWRITE.value, "buffer": node.buffer.name, "slots": _slots(node.slots), "loc": loc}]
+
+
+def _output(node: n.Output, loc: Loc, sources: Sources) -> list[Action]:
+    value = encode(node.value)
+    args = value[1] if isinstance(value, tuple) and value[0] == "list" else value
+    return [{"kind": ActionKind.OUTPUT.value, "args": args, "loc": loc}]
+
+
+def _stop(node: n.Stop, loc: Loc, sources: Sources) -> list[Action]:
+    return [{"kind": ActionKind.STOP.value, "loc": loc}]
+
+
+# The table of each production item, by node type: a new kind of item is one entry here
+# (tests/dsl/test_dispatch.py holds every stage to the node list of dsl.nodes).
+CONDITION_TABLES: dict[type[n.Node], Callable[[Any, Loc], Condition]] = {
+    n.BufferTest: _match, n.BufferQuery: _query, n.EvalForm: _eval, n.BindForm: _bind,
+}
+ACTION_TABLES: dict[type[n.Node], Callable[[Any, Loc, Sources], list[Action]]] = {
+    n.Modify: _modify, n.Request: _request, n.Clear: _clear, n.Overwrite: _overwrite, n.Output: _output,
+    n.EvalForm: lambda node, loc, sources: [_eval(node, loc)], n.BindForm: lambda node, loc, sources: [_bind(node, loc)],
+    n.Stop: _stop,
+}
 
 
 def production_table(p: n.Production, sources: Sources) -> dict:
     return {"name": p.name.name, "loc": sources.loc(p.span), "doc": p.doc.value if p.doc else None,
-            "lhs": tuple(_condition(c, sources) for c in p.lhs),
-            "rhs": tuple(a for node in p.rhs for a in _actions(node, sources))}
+            "lhs": tuple(CONDITION_TABLES[type(c)](c, sources.loc(c.span)) for c in p.lhs),
+            "rhs": tuple(a for node in p.rhs for a in ACTION_TABLES[type(node)](node, sources.loc(node.span), sources))}
 
 
 def _number(datum) -> Any:

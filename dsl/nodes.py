@@ -6,6 +6,7 @@ expression still knows its position; the compiler encodes them.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 from dsl.errors import Span
 from dsl.sexpr import Datum, Number, String, Symbol
@@ -131,22 +132,26 @@ class BufferQuery(Node):
 @dataclass
 class EvalForm(Node):
     expr: Datum
+    marker: ClassVar[str] = "!eval!"
 
 
 @dataclass
 class BindForm(Node):
     var: Symbol
     expr: Datum
+    marker: ClassVar[str] = "!bind!"
 
 
 @dataclass
 class Modify(Node):
     buffer: Symbol
     slots: list[SlotTest]
+    marker: ClassVar[str] = "="
 
 
 @dataclass
 class Request(Node):
+    marker: ClassVar[str] = "+"
     buffer: Symbol
     isa: Symbol | None
     tests: list[SlotTest]
@@ -157,10 +162,12 @@ class Request(Node):
 @dataclass
 class Clear(Node):
     buffer: Symbol
+    marker: ClassVar[str] = "-"
 
 
 @dataclass
 class Overwrite(Node):
+    marker: ClassVar[str] = "@"
     buffer: Symbol
     slots: list[SlotTest]
     chunk: Symbol | None = None
@@ -174,6 +181,11 @@ class Output(Node):
 @dataclass
 class Stop(Node):
     pass
+
+
+# Every kind of item a production's sides hold; each stage has one handler for each of them.
+CONDITIONS: tuple[type[Node], ...] = (BufferTest, BufferQuery, EvalForm, BindForm)
+ACTIONS: tuple[type[Node], ...] = (Modify, Request, Clear, Overwrite, Output, EvalForm, BindForm, Stop)
 
 
 @dataclass

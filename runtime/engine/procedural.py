@@ -31,8 +31,10 @@ from runtime.engine.module import Module, Request
 from runtime.engine.scheduler import MAX, MIN, seconds_to_ms
 from runtime.engine.slotmath import compare, logistic_noise
 from ruletables.codec import is_var
+from ruletables.schema import Action, ActionKind, Condition, ConditionKind, ProductionTable
 
 Bindings = dict[str, Any]
+Step = Callable[[Bindings], None]  # one RHS action, its constants and variables sorted out once
 
 
 def _bound(p: Production, b: Bindings, var: str) -> Any:
@@ -61,7 +63,7 @@ def _resolve(p: Production, items: tuple[tuple[str, Any, str | None], ...], b: B
     return tuple((slot, value if var is None else _bound(p, b, var)) for slot, value, var in items)
 
 
-_CODE = ("eval", "bind", "output")
+_CODE = (ActionKind.EVAL, ActionKind.BIND, ActionKind.OUTPUT)
 
 
 def _order(p: Production) -> int:
@@ -82,19 +84,19 @@ class Production:
     name: str
     order: int
     where: str
-    lhs: tuple[dict, ...]
-    rhs: tuple[dict, ...]
+    lhs: tuple[Condition, ...]
+    rhs: tuple[Action, ...]
     matches: list[_BufferMatch]
     var_tests: list[tuple[Buffer, str, str, str]]  # (buffer, op, slot, variable)
     queries: list[tuple[str, str, str, Any]]  # (buffer, op, query, value)
-    lhs_code: list[dict]  # !eval! / !bind! conditions, in order
+    lhs_code: list[Condition]  # !eval! / !bind! conditions, in order
     reads: list[tuple[str, str]]  # ("BUFFER-READ-ACTION" | "QUERY-BUFFER-ACTION", buffer), LHS order
     tested: list[str]
     kept: set[str]
     key: tuple[str, str, Any] | None  # (buffer, slot, value) it is filed under
     requested: list[str]  # buffers of +requests without an explicit -clear, in RHS order
     harvest: list[str] = field(default_factory=list)
-    steps: list[Callable[[Bindings], None]] = field(default_factory=list)
+    steps: list[Step] = field(default_factory=list)
     utility: float = 0.0
     reward: float | None = None
     action_time: float | None = None
@@ -121,7 +123,7 @@ class Procedural(Module):
 
     # ------------------------------------------------------------------ building
 
-    def load(self, tables: tuple[dict, ...]) -> None:
+    def load(self, tables: tuple[ProductionTable, ...]) -> None:
         self.productions = [self._compile(i, p) for i, p in enumerate(tables)]
         for p in self.productions:
             p.steps = self._compile_rhs(p)
@@ -141,50 +143,16 @@ class Procedural(Module):
                          for v, ps in table.items()})
                        for (b, slot), table in groups.items()]
 
-    def _compile(self, order: int, table: dict) -> Production:
-        model = self.model
-        where = model.where(table.get("loc"))
-        bound: set[str] = set()
-        matches: list[_BufferMatch] = []
-        var_tests: list[tuple[Buffer, str, str, str]] = []
-        queries: list[tuple[str, str, str, Any]] = []
-        lhs_code: list[dict] = []
-        reads: list[tuple[str, str]] = []
-        tested: list[str] = []
+    def _compile(self, order: int, table: ProductionTable) -> Production:
+        where = self.model.where(table.get("loc"))
+        lhs = _Lhs(self, table["name"], where)
         for cond in table["lhs"]:
-            kind = cond["kind"]
-            if kind == "match":
-                name = cond["buffer"]
-                buffer = self._buffer(name, where)
-                m = _BufferMatch(buffer, name, [], [], [])
-                bound.add(name)
-                for op, slot, value in cond["tests"]:
-                    if not is_var(value):
-                        (m.equal.append((slot, value)) if op == "=" else m.other.append((op, slot, value)))
-                    elif op == "=" and value[1] not in bound:
-                        bound.add(value[1])
-                        m.binds.append((slot, value[1]))
-                    else:
-                        var_tests.append((buffer, op, slot, value[1]))
-                matches.append(m)
-                tested.append(name)
-                reads.append(("BUFFER-READ-ACTION", name))
-            elif kind == "query":
-                name = cond["buffer"]
-                self._buffer(name, where)
-                queries.extend((name, op, q, v) for op, q, v in cond["tests"])
-                reads.append(("QUERY-BUFFER-ACTION", name))
-                # a tested failure is harvested too: the clear resets it
-                if ("=", "BUFFER", "FAILURE") in cond["tests"]:
-                    tested.append(name)
-            elif kind in ("eval", "bind"):
-                lhs_code.append(cond)
-                if kind == "bind":
-                    bound.add(cond["var"])
-            else:
-                raise ProductionError(f"{where}: unknown condition kind {kind!r}")
-        for buffer, op, slot, var in var_tests:
-            if var not in bound:
+            handler = _CONDITIONS.get(cond["kind"])
+            if handler is None:
+                raise ProductionError(f"{where}: unknown condition kind {cond['kind']!r}")
+            handler(lhs, cond)
+        for buffer, op, slot, var in lhs.var_tests:
+            if var not in lhs.bound:
                 raise ProductionError(f"{where}: production {table['name']}: variable ={var.lower()} "
                                       f"is tested but never bound")
         # any RHS action on a buffer (even -buffer>) exempts it from strict harvesting
@@ -192,12 +160,14 @@ class Procedural(Module):
         for a in table["rhs"]:
             if "buffer" in a:
                 self._buffer(a["buffer"], where)
-        key = next(((m.var, slot, value) for m in matches for slot, value in m.equal), None)
-        cleared = {a["buffer"] for a in table["rhs"] if a["kind"] == "clear"}
+        key = next(((m.var, slot, value) for m in lhs.matches for slot, value in m.equal), None)
+        cleared = {a["buffer"] for a in table["rhs"] if a["kind"] == ActionKind.CLEAR}
         requested = list(dict.fromkeys(a["buffer"] for a in table["rhs"]
-                                       if a["kind"] in ("request", "request-chunk") and a["buffer"] not in cleared))
-        return Production(table["name"], order, where, table["lhs"], table["rhs"], matches, var_tests, queries,
-                          lhs_code, reads, tested, kept, key, requested, utility=self.param(":IU"))
+                                       if a["kind"] in (ActionKind.REQUEST, ActionKind.REQUEST_CHUNK)
+                                       and a["buffer"] not in cleared))
+        return Production(table["name"], order, where, table["lhs"], table["rhs"], lhs.matches, lhs.var_tests,
+                          lhs.queries, lhs.code, lhs.reads, lhs.tested, kept, key, requested,
+                          utility=self.param(":IU"))
 
     def _buffer(self, name: str, where: str) -> Buffer:
         if name not in self.model.buffers:
@@ -274,7 +244,7 @@ class Procedural(Module):
                     return None
         for code in p.lhs_code:
             value = self._evaluate(p, code["expr"], b)
-            if code["kind"] == "bind":
+            if code["kind"] == ConditionKind.BIND:
                 if value is None:
                     return None
                 b[code["var"]] = value
@@ -370,66 +340,18 @@ class Procedural(Module):
             return _bound(p, b, value[1])
         return value
 
-    def _compile_rhs(self, p: Production) -> list[Callable[[Bindings], None]]:
+    def _compile_rhs(self, p: Production) -> list[Step]:
         """One closure per RHS action, with its constants and variables sorted out once. As in
         ACT-R, !eval!, !bind! and !output! run first, so buffer actions see their bindings."""
         code = [a for a in p.rhs if a["kind"] in _CODE]
-        buffer_actions = [a for a in p.rhs if a["kind"] not in _CODE and not (a["kind"] == "modify" and not a["slots"])]
+        buffer_actions = [a for a in p.rhs if a["kind"] not in _CODE and not (a["kind"] == ActionKind.MODIFY and not a["slots"])]
         return [self._compile_action(p, action) for action in code + buffer_actions]
 
-    def _compile_action(self, p: Production, action: dict) -> Callable[[Bindings], None]:
-        sched = self.schedule_ms
-        buffers = self.model.buffers
-        kind = action["kind"]
-        buffer = action.get("buffer")
-        if kind == "modify":
-            items = _split(action["slots"])
-            details = f"MOD-BUFFER-CHUNK {buffer}"
-            return lambda b: sched(0, self._modify, p, buffer, _resolve(p, items, b), details=details,
-                                   priority=100, output=self._rhs_high)
-        if kind == "request":
-            tests = tuple((op, slot, *_split1(v)) for op, slot, v in action["tests"] if not slot.startswith(":"))
-            params = _split((slot, _negated(v) if op == "-" else v)
-                            for op, slot, v in action["tests"] if slot.startswith(":"))
-            isa = action["isa"]
-            details = f"MODULE-REQUEST {buffer}"
-
-            def request(b: Bindings) -> None:
-                values = tuple((op, slot, value if var is None else _bound(p, b, var))
-                               for op, slot, value, var in tests)
-                req = Request(buffer, isa, values, dict(_resolve(p, params, b)) if params else {}, production=p.name)
-                sched(0, self._module_request, p, req, details=details, priority=50,
-                      output=self._rhs_high)
-            return request
-        if kind == "request-chunk":
-            details = f"MODULE-REQUEST {buffer}"
-            chunk = action["chunk"]
-            return lambda b: sched(0, self._module_request, p,
-                                   Request(buffer, chunk=self._value(p, chunk, b), production=p.name),
-                                   module=me, details=details, priority=50, output=self._rhs_high)
-        if kind == "clear":
-            details = f"CLEAR-BUFFER {buffer}"
-            return lambda b: sched(0, buffers.clear, buffer, details=details, priority=10,
-                                   output=self._rhs_medium)
-        if kind == "overwrite":
-            details = f"OVERWRITE-BUFFER-CHUNK {buffer}"
-            return lambda b: sched(0, self._overwrite, p, action, dict(b), details=details, priority=90,
-                                   output=self._rhs_high)
-        if kind == "output":
-            args = action["args"]
-            return lambda b: self.model.output(self._output_text(p, args, b))
-        if kind == "eval":
-            expr = action["expr"]
-            return lambda b: self._evaluate(p, expr, b)
-        if kind == "bind":
-            var, expr = action["var"], action["expr"]
-
-            def bind(b: Bindings) -> None:
-                b[var] = self._evaluate(p, expr, b)
-            return bind
-        if kind == "stop":
-            return lambda b: self.model.scheduler.request_break("Stopped by !stop!")
-        raise ProductionError(f"{p.where}: production {p.name}: unknown action kind {kind!r}")
+    def _compile_action(self, p: Production, action: Action) -> Step:
+        handler = _ACTIONS.get(action["kind"])
+        if handler is None:
+            raise ProductionError(f"{p.where}: production {p.name}: unknown action kind {action['kind']!r}")
+        return handler(self, p, action)
 
     def _fired(self, p: Production, b: Bindings, selected_ms: int) -> None:
         self.firings += 1
@@ -495,3 +417,134 @@ class Procedural(Module):
             if not p.fixed:
                 p.utility += alpha * (amount - (now - selected_ms) / 1000 - p.utility)
         self._fired_since_reward = []
+
+
+# ---------------------------------------------------------------------- one handler per kind
+
+
+@dataclass
+class _Lhs:
+    """A production's left-hand side as it is compiled, condition by condition."""
+
+    procedural: Procedural
+    name: str
+    where: str
+    bound: set[str] = field(default_factory=set)
+    matches: list[_BufferMatch] = field(default_factory=list)
+    var_tests: list[tuple[Buffer, str, str, str]] = field(default_factory=list)
+    queries: list[tuple[str, str, str, Any]] = field(default_factory=list)
+    code: list[Condition] = field(default_factory=list)
+    reads: list[tuple[str, str]] = field(default_factory=list)
+    tested: list[str] = field(default_factory=list)
+
+
+def _lhs_match(lhs: _Lhs, cond: Condition) -> None:
+    name = cond["buffer"]
+    buffer = lhs.procedural._buffer(name, lhs.where)
+    m = _BufferMatch(buffer, name, [], [], [])
+    lhs.bound.add(name)
+    for op, slot, value in cond["tests"]:
+        if not is_var(value):
+            (m.equal.append((slot, value)) if op == "=" else m.other.append((op, slot, value)))
+        elif op == "=" and value[1] not in lhs.bound:
+            lhs.bound.add(value[1])
+            m.binds.append((slot, value[1]))
+        else:
+            lhs.var_tests.append((buffer, op, slot, value[1]))
+    lhs.matches.append(m)
+    lhs.tested.append(name)
+    lhs.reads.append(("BUFFER-READ-ACTION", name))
+
+
+def _lhs_query(lhs: _Lhs, cond: Condition) -> None:
+    name = cond["buffer"]
+    lhs.procedural._buffer(name, lhs.where)
+    lhs.queries.extend((name, op, q, v) for op, q, v in cond["tests"])
+    lhs.reads.append(("QUERY-BUFFER-ACTION", name))
+    # a tested failure is harvested too: the clear resets it
+    if ("=", "BUFFER", "FAILURE") in cond["tests"]:
+        lhs.tested.append(name)
+
+
+def _lhs_code(lhs: _Lhs, cond: Condition) -> None:
+    lhs.code.append(cond)
+    if cond["kind"] == ConditionKind.BIND:
+        lhs.bound.add(cond["var"])
+
+
+def _modify_step(proc: Procedural, p: Production, action: Action) -> Step:
+    sched, buffer = proc.schedule_ms, action["buffer"]
+    items = _split(action["slots"])
+    details = f"MOD-BUFFER-CHUNK {buffer}"
+    return lambda b: sched(0, proc._modify, p, buffer, _resolve(p, items, b), details=details, priority=100,
+                           output=proc._rhs_high)
+
+
+def _request_step(proc: Procedural, p: Production, action: Action) -> Step:
+    sched, buffer = proc.schedule_ms, action["buffer"]
+    tests = tuple((op, slot, *_split1(v)) for op, slot, v in action["tests"] if not slot.startswith(":"))
+    params = _split((slot, _negated(v) if op == "-" else v)
+                    for op, slot, v in action["tests"] if slot.startswith(":"))
+    isa = action["isa"]
+    details = f"MODULE-REQUEST {buffer}"
+
+    def request(b: Bindings) -> None:
+        values = tuple((op, slot, value if var is None else _bound(p, b, var)) for op, slot, value, var in tests)
+        req = Request(buffer, isa, values, dict(_resolve(p, params, b)) if params else {}, production=p.name)
+        sched(0, proc._module_request, p, req, details=details, priority=50, output=proc._rhs_high)
+    return request
+
+
+def _request_chunk_step(proc: Procedural, p: Production, action: Action) -> Step:
+    sched, buffer, chunk = proc.schedule_ms, action["buffer"], action["chunk"]
+    details = f"MODULE-REQUEST {buffer}"
+    return lambda b: sched(0, proc._module_request, p, Request(buffer, chunk=proc._value(p, chunk, b), production=p.name),
+                           details=details, priority=50, output=proc._rhs_high)
+
+
+def _clear_step(proc: Procedural, p: Production, action: Action) -> Step:
+    sched, buffer, clear = proc.schedule_ms, action["buffer"], proc.model.buffers.clear
+    details = f"CLEAR-BUFFER {buffer}"
+    return lambda b: sched(0, clear, buffer, details=details, priority=10, output=proc._rhs_medium)
+
+
+def _overwrite_step(proc: Procedural, p: Production, action: Action) -> Step:
+    sched = proc.schedule_ms
+    details = f"OVERWRITE-BUFFER-CHUNK {action['buffer']}"
+    return lambda b: sched(0, proc._overwrite, p, action, dict(b), details=details, priority=90,
+                           output=proc._rhs_high)
+
+
+def _output_step(proc: Procedural, p: Production, action: Action) -> Step:
+    args = action["args"]
+    return lambda b: proc.model.output(proc._output_text(p, args, b))
+
+
+def _eval_step(proc: Procedural, p: Production, action: Action) -> Step:
+    expr = action["expr"]
+    return lambda b: proc._evaluate(p, expr, b)
+
+
+def _bind_step(proc: Procedural, p: Production, action: Action) -> Step:
+    var, expr = action["var"], action["expr"]
+
+    def bind(b: Bindings) -> None:
+        b[var] = proc._evaluate(p, expr, b)
+    return bind
+
+
+def _stop_step(proc: Procedural, p: Production, action: Action) -> Step:
+    return lambda b: proc.model.scheduler.request_break("Stopped by !stop!")
+
+
+# How each kind of table item is compiled: a new kind is one entry here (tests/dsl/test_dispatch.py
+# holds these to ruletables.schema's kinds).
+_CONDITIONS: dict[str, Callable[[_Lhs, Condition], None]] = {
+    ConditionKind.MATCH: _lhs_match, ConditionKind.QUERY: _lhs_query,
+    ConditionKind.EVAL: _lhs_code, ConditionKind.BIND: _lhs_code,
+}
+_ACTIONS: dict[str, Callable[[Procedural, Production, Action], Step]] = {
+    ActionKind.MODIFY: _modify_step, ActionKind.REQUEST: _request_step, ActionKind.REQUEST_CHUNK: _request_chunk_step,
+    ActionKind.CLEAR: _clear_step, ActionKind.OVERWRITE: _overwrite_step, ActionKind.OUTPUT: _output_step,
+    ActionKind.EVAL: _eval_step, ActionKind.BIND: _bind_step, ActionKind.STOP: _stop_step,
+}
