@@ -48,12 +48,20 @@ def _query(node: n.BufferQuery, loc: Loc) -> Condition:
     return {"kind": ConditionKind.QUERY.value, "buffer": node.buffer.name, "tests": _tests(node.tests), "loc": loc}
 
 
-def _eval(node: n.EvalForm, loc: Loc) -> Condition | Action:
+def _eval(node: n.EvalForm, loc: Loc) -> Condition:
     return {"kind": ConditionKind.EVAL.value, "expr": encode(node.expr), "loc": loc}
 
 
-def _bind(node: n.BindForm, loc: Loc) -> Condition | Action:
+def _bind(node: n.BindForm, loc: Loc) -> Condition:
     return {"kind": ConditionKind.BIND.value, "var": node.var.name[1:], "expr": encode(node.expr), "loc": loc}
+
+
+def _eval_action(node: n.EvalForm, loc: Loc, sources: Sources) -> list[Action]:
+    return [{"kind": ActionKind.EVAL.value, "expr": encode(node.expr), "loc": loc}]
+
+
+def _bind_action(node: n.BindForm, loc: Loc, sources: Sources) -> list[Action]:
+    return [{"kind": ActionKind.BIND.value, "var": node.var.name[1:], "expr": encode(node.expr), "loc": loc}]
 
 
 def _modify(node: n.Modify, loc: Loc, sources: Sources) -> list[Action]:
@@ -97,8 +105,7 @@ CONDITION_TABLES: dict[type[n.Node], Callable[[Any, Loc], Condition]] = {
 }
 ACTION_TABLES: dict[type[n.Node], Callable[[Any, Loc, Sources], list[Action]]] = {
     n.Modify: _modify, n.Request: _request, n.Clear: _clear, n.Overwrite: _overwrite, n.Output: _output,
-    n.EvalForm: lambda node, loc, sources: [_eval(node, loc)], n.BindForm: lambda node, loc, sources: [_bind(node, loc)],
-    n.Stop: _stop,
+    n.EvalForm: _eval_action, n.BindForm: _bind_action, n.Stop: _stop,
 }
 
 

@@ -6,7 +6,7 @@ the compiler wrote, so chunk slots can hold either.
 """
 from __future__ import annotations
 
-from typing import Any, Final
+from typing import Any, Final, TypeGuard
 
 STR: Final = "str"
 VAR: Final = "var"
@@ -19,7 +19,7 @@ CHAR: Final = "char"
 TAGS = frozenset({STR, VAR, LIST, QUOTE, FN, CHAR})
 
 
-def is_tagged(value: Any, tag: str | None = None) -> bool:
+def is_tagged(value: Any, tag: str | None = None) -> TypeGuard[tuple[str, Any]]:
     return (
         isinstance(value, tuple)
         and len(value) == 2

@@ -17,6 +17,7 @@ from typing import TextIO
 import runtime.engine.audio  # noqa: F401  (registers the aural module)
 import runtime.engine.speech  # noqa: F401  (registers the vocal module)
 from runtime.engine.fault import fault_of
+from runtime.engine.audio import Audio
 from runtime.engine.errors import EngineError
 from runtime.engine.model import Model
 from runtime.engine.trace import ActrTextSink, JsonLinesSink
@@ -54,7 +55,7 @@ def main(args: argparse.Namespace, out: TextIO | None = None) -> int:
     try:
         model = Model(tables, seed=args.seed if args.seed is not None else 0, sinks=[sink], sgp=overrides)
         if words:
-            audio = model.find("new_word_sound")
+            audio = model.find(Audio)
             if audio is None:
                 return _fail("--word needs an aural module, and none is loaded")
             for word, onset in words:

@@ -215,7 +215,8 @@ class TrialRunner:
         context = self.domain["contexts"][spec.context]
         table = {name(o) for o in context["table"]}
         own = body is None
-        body = self.new_body() if own else body
+        if body is None:
+            body = self.new_body()
         body.state = RobotState(name(context["state"]))
         try:
             self._reset(body, {obj: self._setting()[obj] for obj in sorted(table)})
@@ -237,8 +238,9 @@ class TrialRunner:
                 self.live(line)
 
         firings = _Firings(lambda t, text: emit(Line(t, "robot", "log", text)))
-        port = RobotPort(body, on_action=None if self.live_action is None else
-                         lambda record: self.live_action(record.to_json()), progress=self.live_progress)
+        live_action = self.live_action
+        port = RobotPort(body, on_action=None if live_action is None else
+                         lambda record: live_action(record.to_json()), progress=self.live_progress)
         speech, audio, motor = Speech(), Audio(), Motor(port)
         speech.measure = self.measure_speech
         model = Model(tables, modules=[speech, audio, motor], seed=self.seed, sinks=[firings, *sinks],

@@ -14,7 +14,7 @@ OFFSET slots are milliseconds too, DURATION seconds.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Protocol, runtime_checkable
 
 from runtime.engine.chunks import Chunk
 from runtime.engine.lisp import is_number
@@ -26,6 +26,13 @@ from runtime.engine.slotmath import compare
 EXTERNAL, INTERNAL, SELF = "EXTERNAL", "INTERNAL", "SELF"
 WORD = "WORD"
 RELATIVE_VALUES = ("LOWEST", "HIGHEST")
+
+
+@runtime_checkable
+class Articulation(Protocol):
+    """What a word sound needs from the speech module: how long the model takes to say it."""
+
+    def articulation_ms(self, text: str, style: str | None = None) -> int: ...
 
 
 @dataclass(eq=False)
@@ -117,7 +124,8 @@ class Audio(Module):
 
     def new_word_sound(self, word: str, onset_s: float | None = None, location: str = EXTERNAL) -> SoundEvent:
         """ACT-R's `new-word-sound`: the word lasts as long as the model would take to say it."""
-        articulation = self.model.find("articulation_ms")
+        # the speech module, found by what it offers: it imports this module, not the other way
+        articulation = next((m for m in self.model.modules.values() if isinstance(m, Articulation)), None)
         if articulation is None:
             raise ModuleError("word sounds need the speech module for their duration")
         duration = articulation.articulation_ms(word)

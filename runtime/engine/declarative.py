@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import math
 from collections import defaultdict
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -95,6 +95,7 @@ class Declarative(Module):
         store = self.model.chunks
         now = self.now_ms
         origin = chunk.origin
+        twin: Chunk | None
         if merge and origin is not None and origin.in_dm:
             key = None  # an unmodified copy: its origin is the twin, no search needed
             twin = origin
@@ -225,7 +226,7 @@ class Declarative(Module):
             return found
         return values[":MS"] if a == b else values[":MD"]
 
-    def mismatch(self, chunk: Chunk, tests: list[tuple[str, str, Any]], mp: float | None = None) -> float:
+    def mismatch(self, chunk: Chunk, tests: Sequence[tuple[str, str, Any]], mp: float | None = None) -> float:
         """P_i over the request's = and - tests: MP·M for =, MP·:md for a - that holds the value."""
         values = self.model.params.values
         mp = values[":MP"] if mp is None else mp
@@ -240,7 +241,7 @@ class Declarative(Module):
                 total += mp * md
         return total
 
-    def activation(self, chunk: Chunk, sources: list[tuple[Any, float]], partial: list[tuple[str, str, Any]] = (),
+    def activation(self, chunk: Chunk, sources: list[tuple[Any, float]], partial: Sequence[tuple[str, str, Any]] = (),
                    noise: bool = True, mp: float | None = None) -> float:
         """A_i; `partial` are the = and - tests partial matching scores (with `mp`, default :mp)."""
         values = self.model.params.values
@@ -354,7 +355,7 @@ class Declarative(Module):
 
     def _spec_of(self, request: Request) -> Request:
         """`+retrieval> =chunk` asks, as in ACT-R 7, for a chunk with that chunk's slot values."""
-        chunk = self.model.chunks.get(request.chunk)
+        chunk = None if request.chunk is None else self.model.chunks.get(request.chunk)
         if chunk is None:
             raise ModuleError(f"+retrieval> {request.chunk}: no such chunk")
         tests = tuple(("=", slot, v) for slot, v in chunk.slots.items() if v is not None)

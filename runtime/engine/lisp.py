@@ -12,9 +12,10 @@ is ever handed to Python's `eval`/`exec`.
 from __future__ import annotations
 
 import math
+import random
 from collections.abc import Callable, Mapping, MutableMapping
 from dataclasses import dataclass, field
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 
@@ -23,21 +24,13 @@ from ruletables.codec import is_tagged, lisp_string, make_list
 from ruletables.lisp_forms import SAFE_FORMS, is_global_name
 
 
-class RandomSource(Protocol):
-    """The part of the model's seeded generator that `random` needs (stdlib `random.Random`)."""
-
-    def randrange(self, stop: int) -> int: ...
-
-    def random(self) -> float: ...
-
-
 @dataclass
 class Env:
     """What an expression can see: the production's bindings and the model's globals."""
 
     variables: Mapping[str, Any] = field(default_factory=dict)
     globals: MutableMapping[str, Any] = field(default_factory=dict)
-    rng: RandomSource | None = None
+    rng: random.Random | None = None  # the model's one seeded generator
 
 
 # --------------------------------------------------------------------------------- values

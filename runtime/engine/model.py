@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import random
 from collections.abc import Iterable
-from typing import Any
+from typing import Any, TypeVar
 
 from runtime.engine.buffers import Buffer, BufferSet
 from runtime.engine.chunks import Chunk, ChunkStore
@@ -26,6 +26,8 @@ from runtime.engine.procedural import Procedural
 from runtime.engine.scheduler import BREAK, Event, Scheduler, seconds_to_ms
 from runtime.engine.trace import Trace, TraceSink
 from ruletables import FORMAT
+
+M = TypeVar("M", bound=Module)
 
 
 
@@ -77,9 +79,9 @@ class Model:
         except KeyError as exc:
             raise ModelError(f"no module named {name}") from exc
 
-    def find(self, capability: str) -> Module | None:
-        """The first module offering a method named `capability` (e.g. "new_word_sound")."""
-        return next((m for m in self.modules.values() if callable(getattr(m, capability, None))), None)
+    def find(self, kind: type[M]) -> M | None:
+        """The model's module of that class (e.g. Audio), if it has one."""
+        return next((m for m in self.modules.values() if isinstance(m, kind)), None)
 
     def where(self, loc: tuple[int, int] | None) -> str:
         """`file:line` of a table location, for messages."""
@@ -184,7 +186,7 @@ class Model:
             from runtime.engine.fault import describe
 
             fault = describe(self, exc, self.scheduler.failed_event)
-            exc.run_fault = fault
+            setattr(exc, "run_fault", fault)  # any type of exception may carry it (fault.fault_of)
             exc.add_note(f"while running: {fault.message}")
             raise
         if reason != BREAK:  # the break event's own line closes the trace

@@ -85,13 +85,13 @@ class Motor(Module):
         if request.isa is not None:
             slots["isa"] = request.isa.lower()
         verb = lisp_princ(request.get("VERB", request.get("CMD", request.isa)))
-        self.schedule_ms(0, self._execute, request.slots(), slots, verb, details=f"EXECUTE {verb}")
+        self.schedule_ms(0, self._execute, request.slots(), slots, verb, self.port, details=f"EXECUTE {verb}")
 
-    def _execute(self, asked: dict[str, Any], slots: dict[str, Any], verb: str) -> None:
+    def _execute(self, asked: dict[str, Any], slots: dict[str, Any], verb: str, port: BodyPort) -> None:
         record = ActionRecord(self.now, slots)
         self.actions.append(record)
         try:
-            result = dict(self.port.execute({**slots, "t": self.now}))
+            result = dict(port.execute({**slots, "t": self.now}))
         except Exception as exc:  # a broken body is a failed action, not a crashed model
             result = {"duration_s": 0.0, "executed": False, "reason": f"the body failed: {exc}"}
         duration = result.get("duration_s")

@@ -56,7 +56,7 @@ def anything(v: Any) -> bool:
     return True
 
 
-_WHAT = {number: "a number", number_or_nil: "a number or NIL", t_or_nil: "T or NIL",
+_WHAT: dict[Callable[[Any], bool], str] = {number: "a number", number_or_nil: "a number or NIL", t_or_nil: "T or NIL",
          non_negative: "a non-negative number", positive_int: "a positive integer",
          optimized_learning: "T, NIL or a positive integer", detail: "LOW, MEDIUM or HIGH",
          symbols: "a symbol or a list of symbols", anything: "any value"}

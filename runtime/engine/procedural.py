@@ -28,13 +28,13 @@ from runtime.engine import lisp
 from runtime.engine.buffers import Buffer, harvested
 from runtime.engine.errors import LispError, ModuleError, ProductionError
 from runtime.engine.module import Module, Request
-from runtime.engine.scheduler import MAX, MIN, seconds_to_ms
+from runtime.engine.scheduler import MAX, MIN, Event, Waiting, seconds_to_ms
 from runtime.engine.slotmath import compare, logistic_noise
 from ruletables.codec import is_var
 from ruletables.schema import Action, ActionKind, Condition, ConditionKind, ProductionTable
 
 Bindings = dict[str, Any]
-Step = Callable[[Bindings], None]  # one RHS action, its constants and variables sorted out once
+Step = Callable[[Bindings], object]  # one RHS action, its constants and variables sorted out once
 
 
 def _bound(p: Production, b: Bindings, var: str) -> Any:
@@ -112,8 +112,8 @@ class Procedural(Module):
         self._by_name: dict[str, Production] = {}
         self._keyed: list[tuple[Buffer, str, dict[Any, list[Production]]]] = []
         self._unkeyed: list[Production] = []
-        self._waiting = None  # conflict resolution waiting for a change
-        self._due = None  # conflict resolution scheduled after a firing
+        self._waiting: Waiting | None = None  # conflict resolution waiting for a change
+        self._due: Event | None = None  # conflict resolution scheduled after a firing
         self._fired_since_reward: list[tuple[Production, int]] = []
         self.firings = 0  # productions fired since reset, for statistics
         self.last_fired: Production | None = None  # for fault reports: what ran last
@@ -235,7 +235,8 @@ class Procedural(Module):
                     return None
                 b[var] = value
         for buffer, op, slot, var in p.var_tests:
-            if not compare(op, buffer.chunk.slots.get(slot), b[var]):
+            tested = buffer.chunk  # held: the buffer was matched above
+            if tested is None or not compare(op, tested.slots.get(slot), b[var]):
                 return None
         if p.queries:
             query = self.model.buffers.query

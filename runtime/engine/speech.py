@@ -17,7 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from runtime.engine.audio import INTERNAL, SELF, WORD
+from runtime.engine.audio import INTERNAL, SELF, WORD, Audio
 from runtime.engine.lisp import is_tagged, lisp_princ
 from runtime.engine.module import BufferSpec, Module, ModuleError, Request, register_module
 from runtime.engine.params import Parameter, non_negative, number
@@ -205,7 +205,7 @@ class Speech(Module):
 
     def _output(self, movement: _Movement, articulation_ms: int) -> None:
         """The utterance starts at initiation: the audicon hears it, devices and listeners see it."""
-        audio = self.model.find("new_sound")
+        audio = self.model.find(Audio)
         start_s = (self.now_ms + movement.exec_ms) / 1000
         if movement.style == "SPEAK":
             if audio is not None:

@@ -77,7 +77,7 @@ def test_registered_modules_join_every_model(monkeypatch):
     monkeypatch.setattr(module_api, "_REGISTRY", {})
     register_module(Echo)
     m = Model(echo_tables())
-    assert isinstance(m.module("ECHO"), Echo) and m.find("request") is not None
+    assert isinstance(m.module("ECHO"), Echo) and m.find(Echo) is m.module("ECHO")
     with pytest.raises(ModelError, match="no module named NOPE"):
         m.module("NOPE")
 

@@ -46,7 +46,7 @@ def echo_tables(vocal_cmd: str = "speak") -> dict:
 
 def schedule_words(model, words):
     """As `new-word-sound` does before `(run 20)`; the CLI's --word finds the module the same way."""
-    audio = model.find("new_word_sound")
+    audio = model.find(Audio)
     for word, onset in words:
         audio.new_word_sound(word, onset)
 
