@@ -11,6 +11,7 @@ from typing import Any
 
 from compiler.build import load_model, write_atomic
 from dsl.errors import DiagnosticError
+from runtime.engine.trace import ActrTextSink, JsonLinesSink, TraceSink
 from runtime.experiment import experiment_json, run_blocks
 from runtime.options import OptionError, check_domain
 from runtime.partner import Heard
@@ -144,7 +145,9 @@ def run_domain(args: argparse.Namespace) -> int:
     if status:
         return status
     context = choose_context(tables, args.context)
-    command = _heard(args, tables) if context else None
+    if not context:
+        return 1
+    command = _heard(args, tables)
     if command is None:
         return 1
     spec = TrialSpec(0, context, command.text, tuple(args.reply), None, command.unclear)
@@ -152,10 +155,8 @@ def run_domain(args: argparse.Namespace) -> int:
     body = runner.new_body()
     if args.gif:
         body.start_recording()
-    sinks = ()
+    sinks: tuple[TraceSink, ...] = ()
     if args.trace:
-        from runtime.engine.trace import ActrTextSink, JsonLinesSink
-
         sinks = (JsonLinesSink(sys.stdout) if args.trace == "json" else ActrTextSink(sys.stdout),)
     try:
         result = runner.run(spec, inner_speech=not args.no_inner_speech, sinks=sinks, body=body)

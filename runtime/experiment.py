@@ -14,7 +14,7 @@ import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, BinaryIO
 
 from runtime.scene_from_domain import DomainError
 from runtime.trial import TrialResult, TrialRunner, TrialSpec
@@ -132,7 +132,7 @@ class Journal:
     def __init__(self, path: Path, header: dict[str, Any]) -> None:
         self.path = path
         self.header = {"format": JOURNAL_FORMAT, "version": JOURNAL_VERSION, **header}
-        self._file = None
+        self._file: BinaryIO | None = None
 
     def _differences(self, found: dict[str, Any]) -> list[str]:
         if found.get("format") != JOURNAL_FORMAT or found.get("version") != JOURNAL_VERSION:
@@ -218,6 +218,8 @@ class Journal:
             raise JournalError(f"cannot write the journal {self.path}: {exc.strerror or exc}") from None
 
     def _write(self, entry: dict[str, Any]) -> None:
+        if self._file is None:
+            raise ValueError(f"the journal {self.path} is not open")
         self._file.write(json.dumps(entry, separators=(",", ":")).encode() + b"\n")
         self._file.flush()
         os.fsync(self._file.fileno())

@@ -168,11 +168,12 @@ def known_parameters() -> dict[str, Any]:
     from runtime.engine.declarative import Declarative
     from runtime.engine.goal import Goal
     from runtime.engine.imaginal import Imaginal
-    from runtime.engine.module import registered_modules
+    from runtime.engine.module import Module, registered_modules
     from runtime.engine.params import CORE
     from runtime.engine.procedural import Procedural
 
-    modules = [Goal, Imaginal, Declarative, Procedural, *registered_modules()]
+    # The built-in modules' classes, and instances of the registered ones: both give `parameters`.
+    modules: list[type[Module] | Module] = [Goal, Imaginal, Declarative, Procedural, *registered_modules()]
     return {p.name: p for p in (*CORE, *(p for m in modules for p in m.parameters))}
 
 

@@ -92,7 +92,8 @@ class Probe:
 def _setting(domain: dict[str, Any], scene: SceneSpec, mode: str) -> tuple[dict[str, Target], dict[str, str]]:
     """The layout's places a reset can set, and, for each object it cannot set, the layout
     problem: that object waits at its start, so that one bad rule spoils only its own check."""
-    setting, problems = dict(scene.layout), {}
+    setting = dict(scene.layout)
+    problems: dict[str, str] = {}
     body = Body(scene, mode=mode)
     try:
         while True:
@@ -122,10 +123,10 @@ def probe(domain: dict[str, Any], mode: str = "kinematic") -> Probe:
     limits = []
     body = Body(scene, mode=mode)
     try:
-        for obj in scene.objects:
-            refusal = body.hand_refusal(obj.name)
+        for spec in scene.objects:
+            refusal = body.hand_refusal(spec.name)
             if refusal is not None:
-                limits.append(f"{_at(object_source(domain, obj.name))}{obj.name}: {refusal[1]}")
+                limits.append(f"{_at(object_source(domain, spec.name))}{spec.name}: {refusal[1]}")
     finally:
         body.close()
     picks = [_check(domain, scene, mode, obj.name, f"pick from the {obj.start_on}", {}, "hand-over")

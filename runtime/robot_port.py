@@ -40,7 +40,7 @@ class RobotPort:
                 "reason": f"the body takes cmd check or execute, not {command!r}"}
 
     def _action(self, request: dict[str, Any]) -> tuple[ActionRequest | None, str | None]:
-        verb = BODY_VERBS.get(request.get("verb"))
+        verb = BODY_VERBS.get(request.get("verb", ""))
         obj = request.get("object")
         if verb is None:
             return None, f"the body cannot {request.get('verb')}"
