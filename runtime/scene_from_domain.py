@@ -6,10 +6,11 @@ puts it on the table follows the domain's placement rules, the anchor at the sce
 """
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 from runtime.body.interface import LayoutError
-from runtime.body.spec import ContainerSpec, HandSpec, ObjectSpec, SceneSpec, SurfaceSpec, Target
+from runtime.body.spec import RGBA, ContainerSpec, HandSpec, ObjectSpec, SceneSpec, SurfaceSpec, Target
 
 _GREY = (0.7, 0.7, 0.7, 1.0)
 
@@ -18,11 +19,16 @@ class DomainError(ValueError):
     """The domain lacks what a run needs (say, a scene); the message names what is missing."""
 
 
-def _rgba(color: Any, default=_GREY) -> tuple[float, float, float, float]:
+def _rgba(color: Any, default: RGBA = _GREY) -> RGBA:
     if not color:
         return default
     rgb = tuple(float(c) for c in color)
-    return rgb + (1.0,) if len(rgb) == 3 else rgb
+    if len(rgb) == 3:
+        return rgb + (1.0,)
+    if len(rgb) == 4:
+        return rgb
+    # PyBullet takes a colour of any length without a word, and draws something else.
+    raise DomainError(f"a :color has three components (r g b) or four, not {len(rgb)}: {color}")
 
 
 def name(symbol: str) -> str:
@@ -81,12 +87,15 @@ def _layout(domain: dict[str, Any], spec_objects: dict[str, ObjectSpec], surface
     return layout
 
 
+def _surface(surface_name: str, s: dict[str, Any]) -> SurfaceSpec:
+    surface = SurfaceSpec(surface_name, center=tuple(s["at"]), size=tuple(s["size"]), height=s["height"])
+    return replace(surface, colour=_rgba(s["color"])) if s.get("color") else surface
+
+
 def scene_spec(domain: dict[str, Any] | None) -> SceneSpec:
     if not domain or not domain.get("scene"):
         raise DomainError("the domain has no (scene ...) form: nothing for the body to build")
-    surfaces = {name(n): SurfaceSpec(name(n), center=tuple(s["at"]), size=tuple(s["size"]), height=s["height"],
-                                     **({"colour": _rgba(s["color"])} if s.get("color") else {}))
-                for n, s in domain["surfaces"].items()}
+    surfaces = {name(n): _surface(name(n), s) for n, s in domain["surfaces"].items()}
     containers = tuple(ContainerSpec(name(n), name(c["on"]), center=tuple(c["at"]), size=tuple(c["size"]),
                                      **({"wall_height": c["wall"]} if "wall" in c else {}))
                        for n, c in domain["containers"].items())
