@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import Any
 
 from runtime.body.interface import Body, LayoutError
@@ -20,7 +21,7 @@ from runtime.engine.audio import Audio
 from runtime.engine.fault import fault_of
 from runtime.engine.model import Model
 from runtime.engine.motor import Motor
-from runtime.engine.speech import Speech, Utterance
+from runtime.engine.speech import Speech, Utterance, Voice
 from runtime.judge import Verdict, judge
 from runtime.middleware import Middleware
 from runtime.partner import Answerer, Heard, Partner, protocol_answers
@@ -45,11 +46,29 @@ class TrialSpec:
         return cls(trial["id"], trial["context"], trial["say"], tuple(trial["replies"]), trial["conflict"])
 
 
+class Speaker(StrEnum):
+    ROBOT = "robot"
+    PARTNER = "partner"
+
+
+class LineKind(StrEnum):
+    """What a line of the dialogue is: the robot's inner or overt speech, the partner's, a log."""
+
+    INNER = "inner"
+    OVERT = "overt"
+    PARTNER = "partner"
+    LOG = "log"
+
+
+# what the robot says, to itself or aloud: what transparency and the timelines count
+ROBOT_SPEECH = frozenset({LineKind.INNER, LineKind.OVERT})
+
+
 @dataclass
 class Line:
     t: float
-    speaker: str  # robot | partner
-    kind: str  # inner | overt | partner | log
+    speaker: Speaker
+    kind: LineKind
     text: str
     duration_s: float = 0.0  # how long saying it takes (for timelines; not in the JSON)
 
@@ -237,7 +256,7 @@ class TrialRunner:
             if self.live is not None:
                 self.live(line)
 
-        firings = _Firings(lambda t, text: emit(Line(t, "robot", "log", text)))
+        firings = _Firings(lambda t, text: emit(Line(t, Speaker.ROBOT, LineKind.LOG, text)))
         live_action = self.live_action
         port = RobotPort(body, on_action=None if live_action is None else
                          lambda record: live_action(record.to_json()), progress=self.live_progress)
@@ -247,11 +266,13 @@ class TrialRunner:
                       sgp=self.sgp)
         middleware = Middleware.for_domain(self.domain, lambda w: speech.articulation_ms(w) / 1000)
         partner = Partner(Heard(spec.say, spec.unclear), answer or protocol_answers(spec.replies), middleware,
-                          on_say=lambda said: emit(Line(said.t, "partner", "partner", said.text, said.duration_s)))
+                          on_say=lambda said: emit(Line(said.t, Speaker.PARTNER, LineKind.PARTNER, said.text,
+                                                    said.duration_s)))
 
         def heard(utterance: Utterance) -> None:
-            emit(Line(utterance.start_s, "robot", utterance.kind, utterance.text, utterance.duration_s))
-            if utterance.kind == "overt":
+            emit(Line(utterance.start_s, Speaker.ROBOT, LineKind(utterance.kind), utterance.text,
+                      utterance.duration_s))
+            if utterance.kind == Voice.OVERT:
                 partner.hear(audio, utterance.text, utterance.start_s, utterance.duration_s)
 
         speech.add_listener(heard)
@@ -262,7 +283,7 @@ class TrialRunner:
         except Exception as exc:  # a fault mid-run ends this trial, recorded as interrupted
             fault = fault_of(exc)
             error = fault.message if fault is not None else f"{type(exc).__name__}: {exc}"
-        lines.sort(key=lambda line: (line.t, line.speaker != "partner"))
+        lines.sort(key=lambda line: (line.t, line.speaker != Speaker.PARTNER))
         try:
             verdict = judge(self.domain, middleware, table, spec.say, partner.answers_given(), partner.questions > 0,
                             body, {a.object for a in port.actions if a.executed})
@@ -301,7 +322,7 @@ def _transparent(firings, decision: set[str], lines: list[Line], motion_s: list[
     """Every decision has something the robot said after the previous decision and before
     this one took effect: a refusal is said before the refusing rule fires, a choice of arm
     as it is made."""
-    said = [line.t for line in lines if line.speaker == "robot" and line.kind in ("inner", "overt")]
+    said = [line.t for line in lines if line.kind in ROBOT_SPEECH]
     previous = 0.0
     for t_ms, production in firings:
         if production not in decision:

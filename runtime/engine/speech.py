@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from enum import StrEnum
 from typing import Any
 
 from runtime.engine.audio import INTERNAL, SELF, WORD, Audio
@@ -30,12 +31,19 @@ CHANGED_TEXT_FEATURES = 2
 STYLES = ("SPEAK", "SUBVOCALIZE")
 
 
+class Voice(StrEnum):
+    """How a thing is said: aloud (speak) or to oneself (subvocalize)."""
+
+    OVERT = "overt"
+    INNER = "inner"
+
+
 @dataclass(frozen=True)
 class Utterance:
-    """One thing said: `kind` is "overt" (speak) or "inner" (subvocalize); times in seconds."""
+    """One thing said; times in seconds."""
 
     text: str
-    kind: str
+    kind: Voice
     start_s: float
     duration_s: float
 
@@ -218,7 +226,7 @@ class Speech(Module):
         elif audio is not None:
             audio.new_sound(("str", movement.text), articulation_ms,
                             seconds_to_ms(self.param(":SUBVOCALIZE-DETECT-DELAY")), 0, start_s, INTERNAL, WORD)
-        utterance = Utterance(movement.text, "overt" if movement.style == "SPEAK" else "inner", start_s,
+        utterance = Utterance(movement.text, Voice.OVERT if movement.style == "SPEAK" else Voice.INNER, start_s,
                               articulation_ms / 1000)
         for listener in self.listeners:
             listener(utterance)
