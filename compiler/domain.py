@@ -233,8 +233,9 @@ class DomainCheck:
         out: dict[str, Span] = {}
         for request in requests(self, "RETRIEVAL", "TURNS-LINK"):
             for test in request.tests:
-                if test.slot.name == "CHAIN" and constant(test) is not None:
-                    out.setdefault(constant(test), test.value.span)
+                chain = constant(test) if test.slot.name == "CHAIN" else None
+                if chain is not None:
+                    out.setdefault(chain, test.value.span)
         return out
 
     def spoken(self) -> set[str]:

@@ -114,10 +114,11 @@ def resolve(files: list[n.ModelFile], report: Report, name: str) -> list[n.Model
         first = files[0]
         files = [replace(first, items=first.items + [_implicit_model(first.path, name)]), *files[1:]]
         models = _models(files)
-    own = next((m for m in models if m.extends is not None), None)
-    if own is None:
+    extending = next(((m, m.extends) for m in models if m.extends is not None), None)
+    if extending is None:
         return files
-    library_file = _library(own.extends, report)
+    own, library = extending
+    library_file = _library(library, report)
     if library_file is None:
         return files
     library_model = next((m for m in _models([library_file])), None)

@@ -133,6 +133,12 @@ def _numbers(value: Any, count: int) -> tuple[float, ...] | None:
     return tuple(float(x.value) for x in value)
 
 
+def _pair(value: Any) -> Vec2 | None:
+    """The values of a list of two numbers, or None when the datum is not one."""
+    numbers = _numbers(value, 2)
+    return None if numbers is None else (numbers[0], numbers[1])
+
+
 def _footprint(obj) -> Footprint | None:
     """The object's footprint at its :yaw, or None when its shape or size is malformed."""
     shape, size, yaw = obj.props.get("shape"), obj.props.get("size"), obj.props.get("yaw")
@@ -173,14 +179,14 @@ def _top(check: "DomainCheck", name: str) -> Top | None:
         node, wall = check.containers.get(name), WALL_THICKNESS
     if node is None:
         return None
-    center, size = _numbers(node.props.get("at"), 2), _numbers(node.props.get("size"), 2)
+    center, size = _pair(node.props.get("at")), _pair(node.props.get("size"))
     if center is None or size is None:
         return None
     return Top(node.name.text, center, (size[0] / 2 - wall, size[1] / 2 - wall), wall > 0)
 
 
 def _spacing(scene) -> dict[str, float]:
-    spacing = {}
+    spacing: dict[str, float] = {}
     for entry in scene.props.get("spacing", []):
         spacing.setdefault(entry["relation"].name, float(entry["distance"].value))
     return spacing
@@ -238,7 +244,7 @@ def _start_slots(check: "DomainCheck") -> None:
     placed: dict[str, list[tuple[Any, Vec2, Footprint]]] = {}
     for obj in check.objects.values():
         on, at, shape = obj.props.get("on"), obj.props.get("at"), _footprint(obj)
-        xy = _numbers(at, 2)
+        xy = _pair(at)
         if not isinstance(on, Symbol) or xy is None or shape is None:
             continue
         span = at[0].span
@@ -350,10 +356,10 @@ def _place_of(check: "DomainCheck", rule, anchor: Place, spacing: dict[str, floa
 def _schema_places(check: "DomainCheck", scene, rules: list, spacing: dict[str, float], yaw: float) -> list[Place]:
     """The anchor at :anchor-at, then every rule whose anchor has a place, in the order the body lays them."""
     anchor = next((e.anchor for e in check.etiquette if e.anchor is not None), None)
-    at = _numbers(scene.props.get("anchor-at"), 2)
+    at = _pair(scene.props.get("anchor-at"))
     obj = check.objects.get(anchor.name) if anchor is not None else None
     shape = _footprint(obj) if obj is not None else None
-    if at is None or shape is None:
+    if anchor is None or at is None or shape is None:
         return []
     places = {anchor.name: Place(anchor, at, shape, 0.0, _height(obj), anchor.name, None)}
     pending = [r for r in rules if r.obj.name not in places]

@@ -205,10 +205,11 @@ class _Pruner:
             item = self.expr(expr.item)
             return Repeat(item) if item is not None else None
         items = [self.expr(item) for item in expr.items]
-        if isinstance(expr, Seq):
-            kept = tuple(i for i in items if not (isinstance(i, Seq) and not i.items))
-            return None if any(i is None for i in items) else Seq(kept)
         kept = tuple(i for i in items if i is not None)
+        if isinstance(expr, Seq):
+            if len(kept) < len(items):
+                return None
+            return Seq(tuple(i for i in kept if not (isinstance(i, Seq) and not i.items)))
         return Alt(kept) if kept else None
 
 
@@ -224,6 +225,8 @@ def _render(expr: Expr, nested: bool = False) -> str:
         return f"{inner}+" if isinstance(expr.item, (str, Ref)) else f"({inner})+"
     if isinstance(expr, Seq):
         return " ".join(_render(item, nested=True) for item in expr.items)
+    if isinstance(expr, IfListed):
+        raise ValueError("pruning replaces every IfListed part before the grammar is written")
     text = " | ".join(_render(item) for item in expr.items)
     return f"({text})" if nested and len(expr.items) > 1 else text
 
@@ -236,7 +239,8 @@ def speech_grammar(domain: dict[str, Any], name: str = "domain") -> SpeechGramma
     if pruner.rule(PUBLIC) is None:
         raise ValueError("the domain has no words to hear: its vocabulary needs verbs and nouns, or answers")
     reachable = _reachable(pruner)
-    kept = {rule: pruner.done[rule] for rule in rules if rule in reachable}
+    # A reachable rule always has a pruned expression: a reference to one without is dropped.
+    kept = {rule: expr for rule in rules if rule in reachable and (expr := pruner.done[rule]) is not None}
     lines = ["#JSGF V1.0;", f"grammar {_word(name)};", ""]
     for rule, expr in kept.items():
         prefix = "public " if rule == PUBLIC else ""
