@@ -21,7 +21,9 @@ demo: $(BIN)/innerspeech
 	$(BIN)/innerspeech run domains/table_setting --context I1 --say "Place the napkin on the fork" \
 		--reply "Yes, I do" --png out/trial16.png --gif out/trial16.gif
 
+# The type check first: a type error fails the tests as surely as a failing test does.
 test: $(BIN)/innerspeech
+	$(BIN)/mypy
 	$(BIN)/python -m pytest -q
 
 bench: $(BIN)/innerspeech
