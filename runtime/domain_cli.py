@@ -16,7 +16,7 @@ from runtime.experiment import experiment_json, run_blocks
 from runtime.options import OptionError, check_domain
 from runtime.partner import Heard
 from runtime.scene_from_domain import DomainError, scene_spec
-from runtime.trial import Line, TrialRunner, TrialSpec
+from runtime.trial import ROBOT_SPEECH, Line, TrialRunner, TrialSpec
 
 _STYLE = {"inner": ("\x1b[3;33m", "  (thinks) "), "overt": ("\x1b[1;31m", "ROBOT:     "),
           "partner": ("\x1b[1;34m", "PARTNER:   "), "log": ("\x1b[2m", "  [log]    ")}
@@ -107,7 +107,7 @@ def _voiced(show, args: argparse.Namespace):
 
     def show_and_say(line: Line) -> None:
         show(line)
-        if line.speaker == "robot" and line.kind in ("inner", "overt"):
+        if line.kind in ROBOT_SPEECH:
             speaker.say(line.text, line.kind, line.t)
     return show_and_say
 

@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from runtime.experiment import Block  # noqa: E402
-from runtime.trial import TrialResult  # noqa: E402
+from runtime.trial import ROBOT_SPEECH, TrialResult  # noqa: E402
 
 _BLOCK_KEY = {True: "INNER-SPEECH", False: "NO-INNER-SPEECH"}
 _ROWS = (("partner", "partner"), ("robot", "inner"), ("robot", "overt"), ("robot", "log"))
@@ -42,7 +42,7 @@ def _table(blocks: list[Block], references: dict[str, Any]) -> list[str]:
 
 def _speech_before_motion(result: TrialResult) -> tuple[int, float]:
     first = result.actions[0]["t"] if result.actions else result.end_s
-    said = [line for line in result.lines if line.speaker == "robot" and line.kind in ("inner", "overt") and line.t < first]
+    said = [line for line in result.lines if line.kind in ROBOT_SPEECH and line.t < first]
     return len(said), first
 
 

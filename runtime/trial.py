@@ -9,7 +9,7 @@ decision and before this one took effect (the next motion routine, or the end of
 """
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any
@@ -22,6 +22,7 @@ from runtime.engine.fault import fault_of
 from runtime.engine.model import Model
 from runtime.engine.motor import Motor
 from runtime.engine.speech import Speech, Utterance, Voice
+from runtime.engine.trace import TraceSink
 from runtime.judge import Verdict, judge
 from runtime.middleware import Middleware
 from runtime.partner import Answerer, Heard, Partner, protocol_answers
@@ -227,8 +228,8 @@ class TrialRunner:
         except LayoutError as error:
             raise DomainError(layout_message(self.domain, error)) from error
 
-    def run(self, spec: TrialSpec, inner_speech: bool = True, sinks=(), answer: Answerer | None = None,
-            body: Body | None = None) -> TrialResult:
+    def run(self, spec: TrialSpec, inner_speech: bool = True, sinks: Iterable[TraceSink] = (),
+            answer: Answerer | None = None, body: Body | None = None) -> TrialResult:
         """One trial; `answer` replaces the protocol's replies (a person at the keyboard);
         `body` is a fresh body the caller keeps (to film it, say) instead of one made here."""
         context = self.domain["contexts"][spec.context]
@@ -244,8 +245,8 @@ class TrialRunner:
             if own:
                 body.close()
 
-    def _run(self, spec: TrialSpec, inner_speech: bool, sinks, answer: Answerer | None, body: Body,
-             context: dict[str, Any], table: set[str]) -> TrialResult:
+    def _run(self, spec: TrialSpec, inner_speech: bool, sinks: Iterable[TraceSink], answer: Answerer | None,
+             body: Body, context: dict[str, Any], table: set[str]) -> TrialResult:
         base = self._blocks.setdefault(inner_speech, block_tables(self.tables, inner_speech))
         tables = {**base, "COMMANDS": base["COMMANDS"] + (("add-dm", context_facts(self.domain, context),
                                                            context["loc"]),)}

@@ -53,7 +53,7 @@ class ActionRequest:
 
 @dataclass
 class ActionRecord:
-    """What happened, as DESIGN §6 ACTION. The ratios are the largest |q̇|/limit and
+    """What happened: an entry of the `actions` that `run --json` prints. The ratios are the largest |q̇|/limit and
     |q̈|/limit over the executed trajectory against the URDF velocity limits and the stated
     acceleration limits; placement_error_m is the distance from the object's measured final
     centre to its target (for a hand-over, to the hand-over point); `reason` says why an
