@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import difflib
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any, Callable, Generic, Protocol, TypeGuard, TypeVar
 
 from dsl import nodes as n
 from dsl.errors import Diagnostic, Span
@@ -18,23 +18,47 @@ from dsl.sexpr import Datum, SList, String, Symbol, describe
 
 MODIFIERS = ("=", "-", "<", ">", "<=", ">=")
 
+T = TypeVar("T")
+
 
 @dataclass(frozen=True)
-class Form:
-    pattern: Pattern
-    build: Callable[[dict[str, Any], Span], n.Node]
+class Form(Generic[T]):
+    """A form's shape and the node built from what the shape captured."""
+
+    pattern: Pattern[T]
+    build: Callable[[T, Span], n.Node]
     doc: str
 
+    def shape(self, lst: SList) -> n.Node:
+        """The node of `lst`, a list headed by this form's name; ShapeError when it is malformed."""
+        return self.build(match_all(self.pattern, lst.items[1:], list_end(lst)), lst.span)
 
-def _is_modifier(item: Datum) -> bool:
+
+class AnyForm(Protocol):
+    """A form of the tables, whatever its pattern captures."""
+
+    @property
+    def doc(self) -> str: ...
+
+    def shape(self, lst: SList) -> n.Node: ...
+
+
+def _is_modifier(item: Datum) -> TypeGuard[Symbol]:
     return isinstance(item, Symbol) and item.name in MODIFIERS
+
+
+def _is_keyword(item: Datum) -> TypeGuard[Symbol]:
+    return isinstance(item, Symbol) and item.is_keyword
+
+
+def _all_symbols(items: tuple[Datum, ...]) -> TypeGuard[tuple[Symbol, ...]]:
+    return all(isinstance(x, Symbol) for x in items)
 
 
 def _slot_tests(cur: Cursor, allow_modifiers: bool) -> list[n.SlotTest]:
     """`[modifier] slot value` triples up to the end of the section."""
     tests = []
-    while cur.peek() is not None:
-        first = cur.peek()
+    while (first := cur.peek()) is not None:
         op = "="
         if _is_modifier(first) and allow_modifiers:
             cur.take("a modifier")
@@ -121,8 +145,10 @@ def _overwrite(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Sp
     return n.Overwrite(span, buffer, _slot_tests(cur, False))
 
 
-LHS_MARKERS: dict[str, Callable] = {"=": _buffer_test, "?": _buffer_query}
-RHS_MARKERS: dict[str, Callable] = {"=": _modify, "+": _request, "-": _clear, "@": _overwrite}
+# A section's node from its marker (=goal>), its buffer (GOAL), what follows it and where it ends.
+SectionBuilder = Callable[[Symbol, Symbol, tuple[Datum, ...], Span], n.Node]
+LHS_MARKERS: dict[str, SectionBuilder] = {"=": _buffer_test, "?": _buffer_query}
+RHS_MARKERS: dict[str, SectionBuilder] = {"=": _modify, "+": _request, "-": _clear, "@": _overwrite}
 
 
 def _eval(bang: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
@@ -146,49 +172,48 @@ def _stop(bang: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
     return n.Stop(bang.span)
 
 
-LHS_BANGS: dict[str, Callable] = {"!EVAL!": _eval, "!BIND!": _bind}
-RHS_BANGS: dict[str, Callable] = {"!EVAL!": _eval, "!BIND!": _bind, "!OUTPUT!": _output, "!STOP!": _stop}
+# A command's node from its !command! symbol, what follows it and where it ends.
+BangBuilder = Callable[[Symbol, tuple[Datum, ...], Span], n.Node]
+LHS_BANGS: dict[str, BangBuilder] = {"!EVAL!": _eval, "!BIND!": _bind}
+RHS_BANGS: dict[str, BangBuilder] = {"!EVAL!": _eval, "!BIND!": _bind, "!OUTPUT!": _output, "!STOP!": _stop}
 UNSUPPORTED_BANGS = ("!SAFE-EVAL!", "!SAFE-BIND!", "!MV-BIND!")
 
 
-def _marker(item: Datum) -> tuple[str, str] | None:
-    """`=goal>` → ("=", "GOAL"); None for anything that is not a buffer marker."""
-    if isinstance(item, Symbol) and len(item.name) > 2 and item.name[0] in "=?+-@" and item.name.endswith(">"):
-        name = item.name[1:-1]
-        if name and not any(c in name for c in "=?+@>"):
-            return item.name[0], name
-    return None
+def _is_marker(item: Datum) -> TypeGuard[Symbol]:
+    """`=goal>`: a kind (= ? + - @) and a buffer name between it and `>`."""
+    return (isinstance(item, Symbol) and len(item.name) > 2 and item.name[0] in "=?+-@" and item.name.endswith(">")
+            and not any(c in item.name[1:-1] for c in "=?+@>"))
 
 
-def _is_bang(item: Datum) -> bool:
+def _is_bang(item: Datum) -> TypeGuard[Symbol]:
     return isinstance(item, Symbol) and len(item.name) > 2 and item.name.startswith("!") and item.name.endswith("!")
 
 
-def _sections(items: tuple[Datum, ...], end: Span, markers: dict[str, Callable],
-              bangs: dict[str, Callable], side: str, errors: list[Diagnostic]) -> list[n.Node]:
+def _sections(items: tuple[Datum, ...], end: Span, markers: dict[str, SectionBuilder],
+              bangs: dict[str, BangBuilder], side: str, errors: list[Diagnostic]) -> list[n.Node]:
     out: list[n.Node] = []
     i = 0
     while i < len(items):
         head = items[i]
         j = i + 1
-        in_request = "+" in markers and (_marker(head) or ("",))[0] == "+"
-        while j < len(items) and _marker(items[j]) is None:
-            if _is_bang(items[j]):
+        in_request = "+" in markers and _is_marker(head) and head.name[0] == "+"
+        while j < len(items) and not _is_marker(items[j]):
+            bang = items[j]
+            if _is_bang(bang):
                 # `!output! value` followed by more slots stands inside a request's slot list.
-                if not (in_request and items[j].name == "!OUTPUT!" and j + 2 < len(items)
-                        and all(_marker(x) is None and not _is_bang(x) for x in items[j + 1:j + 3])):
+                if not (in_request and bang.name == "!OUTPUT!" and j + 2 < len(items)
+                        and all(not _is_marker(x) and not _is_bang(x) for x in items[j + 1:j + 3])):
                     break
                 j += 1
             j += 1
         body = items[i + 1:j]
         section_end = items[j].span if j < len(items) else end
         try:
-            marker = _marker(head)
-            if marker is not None:
-                kind, name = marker
+            if _is_marker(head):
+                kind = head.name[0]
                 if kind not in markers:
                     raise ShapeError(head.span, f"{head.text} cannot stand on the {side} of a production")
-                buffer = Symbol(name, head.text[1:-1], head.span)
+                buffer = Symbol(head.name[1:-1], head.text[1:-1], head.span)
                 out.append(markers[kind](head, buffer, body, section_end))
             elif _is_bang(head):
                 if head.name in UNSUPPORTED_BANGS:
@@ -209,7 +234,7 @@ def _sections(items: tuple[Datum, ...], end: Span, markers: dict[str, Callable],
 def _production(lst: SList, errors: list[Diagnostic]) -> n.Production | None:
     items = lst.items[1:]
     end = list_end(lst)
-    if not items or not isinstance(items[0], Symbol) or _marker(items[0]) is not None:
+    if not items or not isinstance(items[0], Symbol) or _is_marker(items[0]):
         found = describe(items[0]) if items else "nothing"
         errors.append(Diagnostic(items[0].span if items else end, f"expected a production name, found {found}"))
         return None
@@ -231,9 +256,9 @@ def _production(lst: SList, errors: list[Diagnostic]) -> n.Production | None:
 
 # ---- model command shapes ---------------------------------------------------------------
 
-SLOT_SPEC = Alt((Sym("a slot name"), ListOf(Seq((("name", NAME), ("default", AnyDatum("a default value")))), "a (slot default) list")),
+SLOT_SPEC: Pattern[Symbol | dict[str, Any]] = Alt((Sym("a slot name"), ListOf(Seq((("name", NAME), ("default", AnyDatum("a default value")))), "a (slot default) list")),
                 "a slot name")
-CHUNK_TYPE_NAME = Alt((NAME, ListOf(Seq((("name", NAME), ("options", Many(AnyDatum())))), "(name (:include parent))")),
+CHUNK_TYPE_NAME: Pattern[Symbol | dict[str, Any]] = Alt((NAME, ListOf(Seq((("name", NAME), ("options", Many(AnyDatum())))), "(name (:include parent))")),
                       "a chunk-type name")
 CHUNK_DEF = Of((SList,), "a chunk definition (name isa type slot value ...)")
 PARAM_LIST = Many(AnyDatum())
@@ -241,7 +266,7 @@ BASE_LEVEL = ListOf(Seq((("chunk", NAME), ("value", NUMBER), ("creation", Opt(NU
 SIMILARITY = ListOf(Seq((("a", NAME), ("b", NAME), ("value", NUMBER))), "(chunk chunk similarity)")
 
 
-def _slot_spec(found: Any) -> n.SlotSpec:
+def _slot_spec(found: Symbol | dict[str, Any]) -> n.SlotSpec:
     if isinstance(found, Symbol):
         return n.SlotSpec(found.span, found)
     return n.SlotSpec(found["_span"], found["name"], found["default"])
@@ -277,13 +302,14 @@ def chunk_def(items: tuple[Datum, ...], span: Span, end: Span) -> n.ChunkDef:
     name = None
     first = cur.peek()
     if isinstance(first, Symbol) and first.name != "ISA":
-        name = cur.take("a chunk name")
+        cur.take("a chunk name")
+        name = first
     elif first is not None and not isinstance(first, Symbol):
         raise ShapeError(first.span, f"expected a chunk name, found {describe(first)}")
     isa = _isa(cur)
-    if len(cur.items) - cur.i == 1:
-        extra = cur.peek()
-        raise ShapeError(extra.span, f"slot {describe(extra)} has no value")
+    rest = cur.items[cur.i:]
+    if len(rest) == 1:
+        raise ShapeError(rest[0].span, f"slot {describe(rest[0])} has no value")
     slots = [n.SlotValue(t.span, t.slot, t.value) for t in _slot_tests(cur, False)]
     return n.ChunkDef(span, name, isa, slots)
 
@@ -297,7 +323,7 @@ def _params(items: list[Datum], span: Span, what: str) -> list[n.Param]:
         raise ShapeError(items[-1].span, f"{what}: parameter {describe(items[-1])} has no value")
     params = []
     for key, value in zip(items[::2], items[1::2]):
-        if not (isinstance(key, Symbol) and key.is_keyword):
+        if not _is_keyword(key):
             raise ShapeError(key.span, f"expected a :parameter name, found {describe(key)}")
         params.append(n.Param(key.span, key, value))
     return params
@@ -308,11 +334,11 @@ def _spp(found: list[Datum], span: Span) -> n.Node:
         raise ShapeError(found[0].span, "write one spp per production: (spp name :param value ...)")
     productions = []
     k = 0
-    while k < len(found) and not (isinstance(found[k], Symbol) and found[k].is_keyword):
+    while k < len(found) and not _is_keyword(found[k]):
         item = found[k]
         if isinstance(item, Symbol):
             productions.append(item)
-        elif isinstance(item, SList) and all(isinstance(x, Symbol) for x in item.items):
+        elif isinstance(item, SList) and _all_symbols(item.items):
             productions.extend(item.items)
         else:
             raise ShapeError(item.span, f"expected a production name, found {describe(item)}")
@@ -323,7 +349,7 @@ def _spp(found: list[Datum], span: Span) -> n.Node:
     return n.Spp(span, productions, params)
 
 
-MODEL_FORMS: dict[str, Form] = {
+MODEL_FORMS: dict[str, AnyForm] = {
     "SGP": Form(PARAM_LIST, lambda f, s: n.Sgp(s, _params(f, s, "sgp")), "(sgp :name value ...)"),
     "SPP": Form(PARAM_LIST, _spp, "(spp production :name value ...)"),
     "CHUNK-TYPE": Form(Seq((("name", CHUNK_TYPE_NAME), ("slots", Many(SLOT_SPEC)))), _chunk_type,
@@ -344,31 +370,32 @@ SKIPPED_TOPLEVEL = ("DEFUN", "DEFMACRO", "DEFVAR", "DEFPARAMETER", "LOAD", "IN-P
 
 
 def _model_item(lst: SList, errors: list[Diagnostic]) -> n.Node | None:
-    head = lst.head()
-    if head in ("P", "P*"):
+    operator = lst.operator()
+    if operator is not None and operator.name in ("P", "P*"):
         return _production(lst, errors)
-    form = MODEL_FORMS.get(head or "")
-    if form is None:
+    form = MODEL_FORMS.get(operator.name) if operator is not None else None
+    if operator is None or form is None:
         what = describe(lst.items[0]) if lst.items else "an empty list"
         known = ", ".join(sorted(k.lower() for k in MODEL_FORMS) + ["p"])
         errors.append(Diagnostic(lst.items[0].span if lst.items else lst.span,
                                  f"unknown model command {what} (known: {known})"))
         return None
-    return build_form(form, lst, errors)
+    return build_form(form, operator, lst, errors)
 
 
-def build_form(form: Form, lst: SList, errors: list[Diagnostic]) -> n.Node | None:
+def build_form(form: AnyForm, operator: Symbol, lst: SList, errors: list[Diagnostic]) -> n.Node | None:
+    """`lst` shaped by `form`, the form its `operator` names; None when it is malformed (reported)."""
     try:
-        found = match_all(form.pattern, lst.items[1:], list_end(lst))
-        return form.build(found, lst.span)
+        return form.shape(lst)
     except ShapeError as error:
-        errors.append(Diagnostic(error.span, f"{error.message} in {lst.items[0].text}; the form is {form.doc}"))
+        errors.append(Diagnostic(error.span, f"{error.message} in {operator.text}; the form is {form.doc}"))
         return None
 
 
 def _define_model(lst: SList, errors: list[Diagnostic]) -> n.Node | None:
-    if len(lst.items) < 2 or not isinstance(lst.items[1], Symbol):
-        where = lst.items[1].span if len(lst.items) > 1 else list_end(lst)
+    name = lst.items[1] if len(lst.items) > 1 else None
+    if not isinstance(name, Symbol):
+        where = name.span if name is not None else list_end(lst)
         errors.append(Diagnostic(where, "expected a model name after define-model"))
         return None
     items = []
@@ -380,7 +407,7 @@ def _define_model(lst: SList, errors: list[Diagnostic]) -> n.Node | None:
         node = _model_item(item, errors)
         if node is not None:
             items.append(node)
-    return n.Model(lst.span, lst.items[1], items, extends)
+    return n.Model(lst.span, name, items, extends)
 
 
 EXTENDS = Seq((("key", Sym(":extends", names=(":EXTENDS",))), ("library", NAME)))
@@ -389,7 +416,7 @@ EXTENDS = Seq((("key", Sym(":extends", names=(":EXTENDS",))), ("library", NAME))
 def _extends(items: tuple[Datum, ...], errors: list[Diagnostic]) -> tuple[Symbol | None, tuple[Datum, ...]]:
     """`(:extends NAME)` as a model's first item: the library model it builds on."""
     first = items[0] if items else None
-    if not (isinstance(first, SList) and first.head() is not None and first.head().startswith(":")):
+    if not (isinstance(first, SList) and (first.head() or "").startswith(":")):
         return None, items
     try:
         found = match_all(EXTENDS, first.items, list_end(first))
@@ -400,7 +427,7 @@ def _extends(items: tuple[Datum, ...], errors: list[Diagnostic]) -> tuple[Symbol
 
 
 # Top-level forms other modules add (domain and protocol forms), by head symbol.
-TOPLEVEL_FORMS: dict[str, Form] = {}
+TOPLEVEL_FORMS: dict[str, AnyForm] = {}
 
 
 def _toplevel(lst: SList, errors: list[Diagnostic], warnings: list[Diagnostic]) -> n.Node | None:
@@ -411,12 +438,13 @@ def _toplevel(lst: SList, errors: list[Diagnostic], warnings: list[Diagnostic]) 
         return n.ClearAll(lst.span)
     if head == "DEFINE-MODEL":
         return _define_model(lst, errors)
-    if head in SKIPPED_TOPLEVEL:
-        warnings.append(Diagnostic(lst.span, f"skipped top-level ({lst.items[0].text} ...): the runtime runs no Lisp outside a model",
+    operator = lst.operator()
+    if operator is not None and operator.name in SKIPPED_TOPLEVEL:
+        warnings.append(Diagnostic(lst.span, f"skipped top-level ({operator.text} ...): the runtime runs no Lisp outside a model",
                                    severity="warning"))
-        return n.Skipped(lst.span, head.lower())
+        return n.Skipped(lst.span, operator.name.lower())
     form = TOPLEVEL_FORMS.get(head or "")
-    if form is None:
+    if operator is None or form is None:
         what = describe(lst.items[0]) if lst.items else "an empty list"
         known = ["CLEAR-ALL", "DEFINE-MODEL", *TOPLEVEL_FORMS]
         close = difflib.get_close_matches(head or "", known, n=1)
@@ -424,7 +452,7 @@ def _toplevel(lst: SList, errors: list[Diagnostic], warnings: list[Diagnostic]) 
         errors.append(Diagnostic(lst.items[0].span if lst.items else lst.span,
                                  f"unknown top-level form {what}{hint}"))
         return None
-    return build_form(form, lst, errors)
+    return build_form(form, operator, lst, errors)
 
 
 def parse(text: str, file: str = "<string>") -> tuple[n.ModelFile, list[Diagnostic]]:

@@ -7,10 +7,15 @@ expected there, so every form gets `file:line:col: expected ..., found ...` for 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Any, Callable, Generic, TypeVar
 
 from dsl.errors import Span
 from dsl.sexpr import Datum, Number, SList, String, Symbol, describe
+
+
+T = TypeVar("T")
+T_co = TypeVar("T_co", covariant=True)
+D = TypeVar("D", bound=Datum)
 
 
 class ShapeError(Exception):
@@ -44,10 +49,12 @@ def _end_span(lst: SList) -> Span:
     return Span.point(lst.span.file, lst.span.end_line, max(1, lst.span.end_column - 1))
 
 
-class Pattern:
+class Pattern(Generic[T_co]):
+    """Matches items from the cursor and returns what it captured, a `T_co`."""
+
     expected = "a value"
 
-    def match(self, cur: Cursor) -> Any:
+    def match(self, cur: Cursor) -> T_co:
         raise NotImplementedError
 
     def can_start(self, item: Datum) -> bool:
@@ -55,7 +62,7 @@ class Pattern:
 
 
 @dataclass
-class Sym(Pattern):
+class Sym(Pattern[Symbol]):
     """A symbol; `names` restricts it to those print names, `test` to a predicate."""
 
     expected: str = "a name"
@@ -68,22 +75,22 @@ class Sym(Pattern):
 
     def match(self, cur: Cursor) -> Symbol:
         item = cur.take(self.expected)
-        if not self.can_start(item):
+        if not isinstance(item, Symbol) or not self.can_start(item):
             raise ShapeError(item.span, f"expected {self.expected}, found {describe(item)}")
         return item
 
 
 @dataclass
-class Of(Pattern):
+class Of(Pattern[D]):
     """One datum of the given node types (String, Number, ...)."""
 
-    types: tuple[type, ...]
+    types: tuple[type[D], ...]
     expected: str = "a value"
 
     def can_start(self, item: Datum) -> bool:
         return isinstance(item, self.types)
 
-    def match(self, cur: Cursor) -> Datum:
+    def match(self, cur: Cursor) -> D:
         item = cur.take(self.expected)
         if not isinstance(item, self.types):
             raise ShapeError(item.span, f"expected {self.expected}, found {describe(item)}")
@@ -91,7 +98,7 @@ class Of(Pattern):
 
 
 @dataclass
-class AnyDatum(Pattern):
+class AnyDatum(Pattern[Datum]):
     expected: str = "a value"
 
     def match(self, cur: Cursor) -> Datum:
@@ -99,16 +106,16 @@ class AnyDatum(Pattern):
 
 
 @dataclass
-class ListOf(Pattern):
+class ListOf(Pattern[T_co]):
     """A nested list whose items match `inner` completely."""
 
-    inner: Pattern
+    inner: Pattern[T_co]
     expected: str = "a list"
 
     def can_start(self, item: Datum) -> bool:
         return isinstance(item, SList)
 
-    def match(self, cur: Cursor) -> Any:
+    def match(self, cur: Cursor) -> T_co:
         item = cur.take(self.expected)
         if not isinstance(item, SList):
             raise ShapeError(item.span, f"expected {self.expected}, found {describe(item)}")
@@ -116,8 +123,10 @@ class ListOf(Pattern):
 
 
 @dataclass
-class Seq(Pattern):
-    parts: tuple[tuple[str | None, Pattern], ...]
+class Seq(Pattern[dict[str, Any]]):
+    """Parts in order; each named part's capture under its name (the parts' types differ)."""
+
+    parts: tuple[tuple[str | None, Pattern[Any]], ...]
 
     def can_start(self, item: Datum) -> bool:
         return self.parts[0][1].can_start(item) if self.parts else True
@@ -132,46 +141,45 @@ class Seq(Pattern):
 
 
 @dataclass
-class Opt(Pattern):
-    inner: Pattern
-    default: Any = None
+class Opt(Pattern[T_co | None]):
+    inner: Pattern[T_co]
 
-    def match(self, cur: Cursor) -> Any:
+    def match(self, cur: Cursor) -> T_co | None:
         item = cur.peek()
         if item is not None and self.inner.can_start(item):
             return self.inner.match(cur)
-        return self.default
+        return None
 
 
 @dataclass
-class Many(Pattern):
+class Many(Pattern[list[T_co]]):
     """Zero or more of `inner` up to the end of the list (or while `inner` can start)."""
 
-    inner: Pattern
+    inner: Pattern[T_co]
     greedy_to_end: bool = True
     least: int = 0
 
-    def match(self, cur: Cursor) -> list[Any]:
+    def match(self, cur: Cursor) -> list[T_co]:
         out = []
-        while cur.peek() is not None:
-            if not self.greedy_to_end and not self.inner.can_start(cur.peek()):
+        while (item := cur.peek()) is not None:
+            if not self.greedy_to_end and not self.inner.can_start(item):
                 break
             out.append(self.inner.match(cur))
         if len(out) < self.least:
-            raise ShapeError(cur.peek().span if cur.peek() is not None else cur.end,
-                             f"missing {self.inner.expected}")
+            item = cur.peek()
+            raise ShapeError(item.span if item is not None else cur.end, f"missing {self.inner.expected}")
         return out
 
 
 @dataclass
-class Alt(Pattern):
-    options: tuple[Pattern, ...]
+class Alt(Pattern[T_co]):
+    options: tuple[Pattern[T_co], ...]
     expected: str = "a value"
 
     def can_start(self, item: Datum) -> bool:
         return any(o.can_start(item) for o in self.options)
 
-    def match(self, cur: Cursor) -> Any:
+    def match(self, cur: Cursor) -> T_co:
         item = cur.peek()
         if item is None:
             raise ShapeError(cur.end, f"missing {self.expected}")
@@ -182,15 +190,17 @@ class Alt(Pattern):
 
 
 @dataclass
-class Keywords(Pattern):
-    """`:key value` pairs; `allowed` maps each key to its value pattern, `required` must appear."""
+class Keywords(Pattern[dict[str, tuple[Symbol, Any]]]):
+    """`:key value` pairs; `allowed` maps each key to its value pattern, `required` must appear.
 
-    allowed: dict[str, Pattern]
+    Each key's value is what its own pattern captures, so the values have no one type."""
+
+    allowed: dict[str, Pattern[Any]]
     required: tuple[str, ...] = ()
     expected: str = "a :keyword"
 
-    def match(self, cur: Cursor) -> dict[str, Any]:
-        out: dict[str, Any] = {}
+    def match(self, cur: Cursor) -> dict[str, tuple[Symbol, Any]]:
+        out: dict[str, tuple[Symbol, Any]] = {}
         while cur.peek() is not None:
             key = cur.take(self.expected)
             if not (isinstance(key, Symbol) and key.is_keyword):
@@ -211,7 +221,7 @@ class Keywords(Pattern):
         return out
 
 
-def match_all(pattern: Pattern, items: tuple[Datum, ...], end: Span, whole: SList | None = None) -> Any:
+def match_all(pattern: Pattern[T], items: tuple[Datum, ...], end: Span, whole: SList | None = None) -> T:
     cur = Cursor(tuple(items), end)
     value = pattern.match(cur)
     extra = cur.peek()

@@ -60,11 +60,15 @@ class SList:
     items: tuple["Datum", ...]
     span: Span
 
+    def operator(self) -> Symbol | None:
+        """The first item when it is a symbol: the form or operator the list names."""
+        first = self.items[0] if self.items else None
+        return first if isinstance(first, Symbol) else None
+
     def head(self) -> str | None:
         """The operator's name when the list starts with a symbol."""
-        if self.items and isinstance(self.items[0], Symbol):
-            return self.items[0].name
-        return None
+        operator = self.operator()
+        return operator.name if operator is not None else None
 
 
 Datum = Union[Symbol, String, Number, Char, Quote, FunctionRef, SList]
