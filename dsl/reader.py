@@ -69,7 +69,7 @@ class _Depth:
     MAX_DEPTH stops the read at the token that opens one level too many, long before the
     recursive stages after the parser (and Python's parser, for the generated module) give up."""
 
-    def __init__(self):
+    def __init__(self) -> None:
         self.open: list[str] = []
 
     def opening(self, token: Token) -> Token:
@@ -111,9 +111,14 @@ _DEPTH_CALLBACKS = {
 }
 
 
+def _at(file: str, token: Token) -> Span:
+    # A token the recovery makes up (Token("RPAR", ")")) has no position: it names the file's start.
+    return Span.point(file, token.line or 1, token.column or 1)
+
+
 def _too_deep(file: str, token: Token) -> Diagnostic:
     what = "parentheses" if token.type == "LPAR" else "parentheses and quotes"
-    return Diagnostic(Span.point(file, token.line, token.column), f"nested deeper than {MAX_DEPTH} {what}")
+    return Diagnostic(_at(file, token), f"nested deeper than {MAX_DEPTH} {what}")
 
 
 class _Builder(Transformer):
@@ -212,17 +217,16 @@ class _Recovery:
             if stack and isinstance(stack[-1], Token) and stack[-1].type in ("QUOTE", "FUNCTION_QUOTE"):
                 quote = stack[-1]
                 self.diagnostics.append(Diagnostic(
-                    Span.point(self.file, quote.line, quote.column), f"nothing to quote: {quote.value} is followed by ')'"))
+                    _at(self.file, quote), f"nothing to quote: {quote.value} is followed by ')'"))
                 parser.feed_token(Token.new_borrow_pos("SYMBOL", "nil", token))
                 if any(isinstance(v, Token) and v.type == "LPAR" for v in stack):
                     parser.feed_token(token)
                     return True
-            self.diagnostics.append(Diagnostic(
-                Span.point(self.file, token.line, token.column), "unmatched ')'"))
+            self.diagnostics.append(Diagnostic(_at(self.file, token), "unmatched ')'"))
             return True
         expected = ", ".join(sorted(_TOKEN_NAMES.get(e, e.lower()) for e in error.expected))
         self.diagnostics.append(Diagnostic(
-            Span.point(self.file, token.line, token.column),
+            _at(self.file, token),
             f"unexpected {_TOKEN_NAMES.get(token.type, token.type.lower())}; expected {expected}"))
         return True
 
@@ -237,14 +241,12 @@ class _Recovery:
             end_column = len(self.text) - (self.text.rfind("\n") + 1) + 1
             where = f"line {end_line}, column {end_column}"
             self.diagnostics.append(Diagnostic(
-                Span.point(self.file, opener.line, opener.column),
+                _at(self.file, opener),
                 f"unclosed '(': this form is still open at the end of the file ({where})"))
             for _ in opened:
                 parser.feed_token(Token("RPAR", ")"))
             return True
-        self.diagnostics.append(Diagnostic(
-            Span.point(self.file, error.token.line or 1, error.token.column or 1),
-            "end of file after a quote: nothing to quote"))
+        self.diagnostics.append(Diagnostic(_at(self.file, error.token), "end of file after a quote: nothing to quote"))
         return False
 
 
