@@ -60,8 +60,7 @@ def source_files(target: str | Path, trials: str | Path | None = None) -> list[P
 def _language_digest() -> str:
     """A digest of the dsl and compiler packages, so a changed compiler never reuses a cache."""
     digest = hashlib.sha256()
-    for package in (dsl, compiler):
-        root = Path(package.__file__).parent
+    for root in (Path(dsl.__file__).parent, Path(compiler.__file__).parent):
         for path in sorted(root.rglob("*")):
             if path.suffix in (".py", ".lark", ".j2"):
                 digest.update(path.relative_to(root).as_posix().encode())

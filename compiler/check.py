@@ -2,13 +2,13 @@
 from __future__ import annotations
 
 from collections import Counter
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Set as AbstractSet
 from dataclasses import dataclass, field
 from typing import Any
 
 from dsl import nodes as n
 from dsl.errors import Diagnostic, Span
-from dsl.sexpr import Datum, FunctionRef, Quote, SList, Symbol, describe
+from dsl.sexpr import Datum, SList, Symbol, describe
 from compiler import builtins
 from ruletables.lisp_forms import GLOBAL_DEFINERS, SAFE_FORMS, is_global_name
 
@@ -144,8 +144,9 @@ def _check_query(query: n.BufferQuery, report: Report) -> None:
         legal = queries[test.slot.name]
         if legal is None or (isinstance(test.value, Symbol) and test.value.is_variable):
             continue
-        value = test.value.name if isinstance(test.value, Symbol) else None
-        value = {"T": True, "NIL": None}.get(value, value)
+        value: str | bool | None = None  # t and nil stand for True and None, other symbols for their names
+        if isinstance(test.value, Symbol):
+            value = {"T": True, "NIL": None}.get(test.value.name, test.value.name)
         if value not in legal:
             shown = " ".join("t" if v is True else "nil" if v is None else v.lower() for v in legal)
             report.error(test.value.span, f"?{query.buffer.text}> {test.slot.text} takes one of: {shown}; "
@@ -172,9 +173,7 @@ def _variables_in(datum: Datum) -> list[Symbol]:
         return [datum] if datum.is_variable else []
     if isinstance(datum, SList):
         return [v for item in datum.items for v in _variables_in(item)]
-    if isinstance(datum, (Quote, FunctionRef)):
-        return []
-    return []
+    return []  # an atom other than a symbol, or quoted data: no variables
 
 
 def check_lisp(expr: Datum, report: Report, context: str) -> None:
@@ -210,8 +209,6 @@ def check_lisp(expr: Datum, report: Report, context: str) -> None:
             return
         for arg in args:
             check_lisp(arg, report, context)
-    elif isinstance(expr, Quote):
-        return
 
 
 @dataclass
@@ -368,12 +365,12 @@ def _check_production(p: n.Production, scope: _Scope, report: Report) -> None:
     c.bound = dict(c.variables.bound)
     for action in p.rhs:
         ACTION_CHECKS[type(action)](action, c)
-    for var, span in c.variables.bound.items():
-        if c.variables.uses[var] == 1 and var[1:] not in builtins.BUFFERS:
-            report.warn(span, f"variable {var.lower()} is bound once and never used in production {p.name.text}")
+    for name, span in c.variables.bound.items():
+        if c.variables.uses[name] == 1 and name[1:] not in builtins.BUFFERS:
+            report.warn(span, f"variable {name.lower()} is bound once and never used in production {p.name.text}")
 
 
-def _known(names: set[str], symbols, report: Report, what: str) -> None:
+def _known(names: AbstractSet[str], symbols: Iterable[Symbol], report: Report, what: str) -> None:
     for sym in symbols:
         if sym.name not in names:
             report.error(sym.span, f"{what} {sym.text}")
@@ -408,8 +405,8 @@ def _check_chunks(item: n.AddDm | n.DefineChunks, scope: _Scope, report: Report)
         _check_chunk(chunk, scope, report)
 
 
-# What each model command is checked for, by node type.
-COMMAND_CHECKS = {
+# What each model command is checked for, by node type (each check takes its own type's node).
+COMMAND_CHECKS: dict[type[n.Node], Callable[[Any, _Scope, Report], None]] = {
     n.Sgp: _check_sgp, n.Spp: _check_spp, n.GoalFocus: _check_goal_focus,
     n.SetBaseLevels: _check_base_levels, n.SetSimilarities: _check_similarities,
     n.AddDm: _check_chunks, n.DefineChunks: _check_chunks,

@@ -5,12 +5,12 @@ import argparse
 import sys
 from pathlib import Path
 
-from compiler.build import compile_sources, source_files, write_atomic
+from compiler.build import Compiled, compile_sources, source_files, write_atomic
 from dsl.errors import DiagnosticError
 from dsl.source import os_reason
 
 
-def _compile(target: str) -> tuple[list[Path], object | None, int]:
+def _compile(target: str) -> tuple[list[Path], Compiled | None, int]:
     try:
         files = source_files(target)
     except OSError as error:  # no such file; or a directory it may not list, a name too long ...
