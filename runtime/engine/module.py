@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 from runtime.engine.chunks import Chunk
 from runtime.engine.errors import ModuleError
 from runtime.engine.params import Parameter
-from runtime.engine.scheduler import Event, Waiting, seconds_to_ms
+from runtime.engine.scheduler import Event, ScheduleMs, Waiting, seconds_to_ms
 
 if TYPE_CHECKING:
     from runtime.engine.model import Model
@@ -86,6 +86,9 @@ class Module:
     parameters: ClassVar[tuple[Parameter, ...]] = ()
     # the model that took the module; set once by `attach`, before any other method runs
     model: Model
+    # `schedule` in whole milliseconds (set by `attach`): the way every event of the module
+    # goes onto the queue
+    schedule_ms: ScheduleMs
 
     def __init__(self) -> None:
         self.busy = False
@@ -96,6 +99,7 @@ class Module:
     def attach(self, model: Model) -> None:
         """Called once when the model takes the module; `self.model` is usable from here on."""
         self.model = model
+        self.schedule_ms = model.scheduler.for_module(self.name)
 
     def reset(self) -> None:
         """Called at every model reset, after parameters return to their defaults and before
@@ -155,16 +159,6 @@ class Module:
         procedural module. Returns the event; `event.cancel()` withdraws it."""
         return self.schedule_ms(seconds_to_ms(delay_s), action, *args, details=details, priority=priority,
                                 output=output, maintenance=maintenance)
-
-    def schedule_ms(self, delay_ms: int, action: Callable[..., Any] | None, *args: Any,
-                    details: str | None = None, priority: float = 0, output: str | None = "low",
-                    maintenance: bool = False, module: str | None = None) -> Event:
-        """`schedule` in whole milliseconds. `module` replaces this module's name in the trace's
-        module column where ACT-R prints another (a device's events)."""
-        if delay_ms < 0:
-            raise ModuleError(f"the {self.name} module scheduled {details or action} {-delay_ms} ms in the past")
-        return self.model.scheduler.schedule(delay_ms, action, *args, module=module or self.name, details=details,
-                                             priority=priority, output=output, maintenance=maintenance)
 
     def schedule_at_ms(self, time_ms: int, action: Callable[..., Any] | None, *args: Any,
                        details: str | None = None, priority: float = 0, output: str | None = "low") -> Event:

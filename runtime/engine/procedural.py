@@ -331,8 +331,7 @@ class Procedural(Module):
             for what, buffer in p.reads:
                 sched(0, None, details=f"{what} {buffer}", output="high", maintenance=True)
         delay = p.action_time if p.action_time is not None else self.model.params.values[":DAT"]
-        sched(seconds_to_ms(delay), self._fired, p, b, self.now_ms, module=self.name,
-              details=f"PRODUCTION-FIRED {p.name}")
+        sched(seconds_to_ms(delay), self._fired, p, b, self.now_ms, details=f"PRODUCTION-FIRED {p.name}")
 
     # ------------------------------------------------------------------ firing
 

@@ -14,7 +14,9 @@ from __future__ import annotations
 import heapq
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
+
+from runtime.engine.errors import ModuleError
 
 MAX = float("inf")
 MIN = float("-inf")
@@ -66,6 +68,13 @@ class Waiting:
 EventListener = Callable[[Event], None]
 
 
+class ScheduleMs(Protocol):
+    """A module's way onto the queue: run `action(*args)` `delay_ms` from now."""
+
+    def __call__(self, delay_ms: int, action: Callable[..., Any] | None, *args: Any, details: str | None = None,
+                 priority: float = 0, output: str | None = "low", maintenance: bool = False) -> Event: ...
+
+
 @dataclass
 class Scheduler:
     """The queue and the clock. `listener` sees every event just before its action runs."""
@@ -103,6 +112,23 @@ class Scheduler:
         event = Event(self.now_ms + delay_ms, priority, self._seq, module, details, action, args, output, maintenance)
         heapq.heappush(self._queue, (event.time_ms, -priority, self._seq, event))
         return event
+
+    def for_module(self, module: str) -> ScheduleMs:
+        """`schedule` for one module: its name in the trace's module column, a delay in the past
+        refused. The push is written out here rather than delegated, because a module's events
+        are most of a cycle's work and a second call per event would cost the engine ~10%."""
+        queue, push = self._queue, heapq.heappush
+
+        def schedule(delay_ms: int, action: Callable[..., Any] | None, *args: Any, details: str | None = None,
+                     priority: float = 0, output: str | None = "low", maintenance: bool = False) -> Event:
+            if delay_ms < 0:
+                raise ModuleError(f"the {module} module scheduled {details or action} {-delay_ms} ms in the past")
+            self._seq += 1
+            event = Event(self.now_ms + delay_ms, priority, self._seq, module, details, action, args, output,
+                          maintenance)
+            push(queue, (event.time_ms, -priority, self._seq, event))
+            return event
+        return schedule
 
     def schedule_after_change(self, action: Callable[..., Any] | None, *args: Any, module: str,
                               details: str | None = None, output: str | None = "low",

@@ -16,13 +16,16 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 from enum import StrEnum
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from runtime.engine.audio import INTERNAL, SELF, WORD, Audio
 from runtime.engine.lisp import is_tagged, lisp_princ
 from runtime.engine.module import BufferSpec, Module, ModuleError, Request, register_module
 from runtime.engine.params import Parameter, non_negative, number
 from runtime.engine.scheduler import seconds_to_ms
+
+if TYPE_CHECKING:
+    from runtime.engine.model import Model
 
 FEATURE_PREP_MS = 50
 INITIATION_MS = 50
@@ -84,6 +87,11 @@ class Speech(Module):
         # speech instead of the syllable rate (a voice layer measures its audio).
         self.measure: Callable[[str, str], float] | None = None
         self._reset_state()
+
+    def attach(self, model: Model) -> None:
+        super().attach(model)
+        # ACT-R prints what the microphone device hears under the device's name
+        self._microphone = model.scheduler.for_module("MICROPHONE")
 
     def _reset_state(self) -> None:
         self.preparation = self.processor = self.execution = "FREE"
@@ -219,8 +227,7 @@ class Speech(Module):
             if audio is not None:
                 audio.new_word_sound(movement.text, start_s, SELF)
             if self.microphone:
-                self.schedule_ms(movement.exec_ms, None, module="MICROPHONE",
-                                 details=f"output-speech {self.model.name} {movement.text}")
+                self._microphone(movement.exec_ms, None, details=f"output-speech {self.model.name} {movement.text}")
             else:
                 self.schedule_ms(movement.exec_ms, None, details=f"SPEAK {movement.text}", output="medium")
         elif audio is not None:
