@@ -8,12 +8,15 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable, Sequence
 from contextvars import ContextVar
 from functools import lru_cache
 from importlib import resources
+from typing import Any
 
 from lark import Lark, Token, Transformer, v_args
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
+from lark.tree import Meta
 
 from dsl.errors import Diagnostic, DiagnosticError, Span
 from dsl.source import MAX_DEPTH, MAX_SYNTAX_ERRORS
@@ -33,7 +36,8 @@ def grammar_text() -> str:
     return resources.files("dsl").joinpath("grammar.lark").read_text(encoding="utf-8")
 
 
-def make_parser(**options) -> Lark:
+def make_parser(**options: Any) -> Lark:
+    """The reader's parser; `options` are lark's own (Lark takes them untyped)."""
     return Lark(
         grammar_text(),
         parser="lalr",
@@ -97,17 +101,17 @@ class _Depth:
 _depth: ContextVar[_Depth] = ContextVar("reader_depth")
 
 
-def _track(method: str):
+def _track(method: Callable[[_Depth, Token], Token]) -> Callable[[Token], Token]:
     def callback(token: Token) -> Token:
         tracker = _depth.get(None)
-        return token if tracker is None else getattr(tracker, method)(token)
+        return token if tracker is None else method(tracker, token)
     return callback
 
 
 _DEPTH_CALLBACKS = {
-    "LPAR": _track("opening"), "QUOTE": _track("opening"), "FUNCTION_QUOTE": _track("opening"),
-    "RPAR": _track("closing"),
-    **{atom: _track("atom") for atom in ("STRING", "NUMBER", "CHAR", "BAR_SYMBOL", "SYMBOL")},
+    "LPAR": _track(_Depth.opening), "QUOTE": _track(_Depth.opening), "FUNCTION_QUOTE": _track(_Depth.opening),
+    "RPAR": _track(_Depth.closing),
+    **{atom: _track(_Depth.atom) for atom in ("STRING", "NUMBER", "CHAR", "BAR_SYMBOL", "SYMBOL")},
 }
 
 
@@ -121,37 +125,49 @@ def _too_deep(file: str, token: Token) -> Diagnostic:
     return Diagnostic(_at(file, token), f"nested deeper than {MAX_DEPTH} {what}")
 
 
-class _Builder(Transformer):
-    def __init__(self, file: str):
+def _data(items: Sequence[Token | Datum]) -> tuple[Datum, ...]:
+    """A rule's children without its punctuation tokens."""
+    return tuple(i for i in items if not isinstance(i, Token))
+
+
+class _Builder(Transformer[Token, list[Datum]]):
+    def __init__(self, file: str) -> None:
         super().__init__()
         self.file = file
         self.diagnostics: list[Diagnostic] = []
 
-    def _span(self, meta_or_token) -> Span:
-        return Span(self.file, meta_or_token.line, meta_or_token.column,
-                    meta_or_token.end_line, meta_or_token.end_column)
+    def _span(self, meta: Meta) -> Span:
+        return Span(self.file, meta.line, meta.column, meta.end_line, meta.end_column)
+
+    def _token_span(self, token: Token) -> Span:
+        line, column, end_line, end_column = token.line, token.column, token.end_line, token.end_column
+        if line is None or column is None or end_line is None or end_column is None:
+            return _at(self.file, token)
+        return Span(self.file, line, column, end_line, end_column)
 
     @v_args(meta=True)
-    def start(self, meta, items):
+    def start(self, meta: Meta, items: Sequence[Datum]) -> list[Datum]:
         return list(items)
 
     @v_args(meta=True)
-    def list(self, meta, items):
-        return SList(tuple(i for i in items if not isinstance(i, Token)), self._span(meta))
+    def list(self, meta: Meta, items: Sequence[Token | Datum]) -> SList:
+        return SList(_data(items), self._span(meta))
 
     @v_args(meta=True)
-    def quote(self, meta, items):
-        return Quote(items[1], self._span(meta))
+    def quote(self, meta: Meta, items: Sequence[Token | Datum]) -> Quote:
+        (datum,) = _data(items)
+        return Quote(datum, self._span(meta))
 
     @v_args(meta=True)
-    def function_ref(self, meta, items):
-        return FunctionRef(items[1], self._span(meta))
+    def function_ref(self, meta: Meta, items: Sequence[Token | Datum]) -> FunctionRef:
+        (datum,) = _data(items)
+        return FunctionRef(datum, self._span(meta))
 
-    def string(self, items):
+    def string(self, items: Sequence[Token]) -> String:
         token = items[0]
-        return String(_unescape(token.value[1:-1]), self._span(token))
+        return String(_unescape(token.value[1:-1]), self._token_span(token))
 
-    def number(self, items):
+    def number(self, items: Sequence[Token]) -> Number:
         token = items[0]
         try:
             value = _number(token.value)
@@ -159,21 +175,21 @@ class _Builder(Transformer):
             value = math.inf
         if not math.isfinite(value):
             shown = token.value if len(token.value) <= 24 else f"{token.value[:20]}... ({len(token.value)} characters)"
-            self.diagnostics.append(Diagnostic(self._span(token), f"number {shown} is out of range"))
+            self.diagnostics.append(Diagnostic(self._token_span(token), f"number {shown} is out of range"))
             value = 0
-        return Number(value, token.value, self._span(token))
+        return Number(value, token.value, self._token_span(token))
 
-    def char(self, items):
+    def char(self, items: Sequence[Token]) -> Char:
         token = items[0]
-        return Char(token.value[2:], self._span(token))
+        return Char(token.value[2:], self._token_span(token))
 
-    def bar_symbol(self, items):
+    def bar_symbol(self, items: Sequence[Token]) -> Symbol:
         token = items[0]
-        return Symbol(token.value[1:-1], token.value, self._span(token))
+        return Symbol(token.value[1:-1], token.value, self._token_span(token))
 
-    def symbol(self, items):
+    def symbol(self, items: Sequence[Token]) -> Symbol:
         token = items[0]
-        return Symbol(token.value.upper(), token.value, self._span(token))
+        return Symbol(token.value.upper(), token.value, self._token_span(token))
 
 
 def _unescape(body: str) -> str:

@@ -12,6 +12,7 @@ import os
 import re
 import stat
 from pathlib import Path
+from typing import NoReturn
 
 from dsl.errors import Diagnostic, DiagnosticError, Span
 
@@ -85,7 +86,7 @@ def os_reason(error: OSError) -> str:
     return reason[:1].lower() + reason[1:]
 
 
-def _fail(file: str, line: int, column: int, message: str):
+def _fail(file: str, line: int, column: int, message: str) -> NoReturn:
     raise DiagnosticError([Diagnostic(Span.point(file, line, column), message)], {})
 
 
