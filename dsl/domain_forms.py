@@ -2,13 +2,14 @@
 protocol forms (context, trial), registered with the top-level form table."""
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from dsl import nodes as n
 from dsl.errors import Span
 from dsl.forms import TOPLEVEL_FORMS, Form
-from dsl.patterns import (NAME, NUMBER, STRING, Alt, Keywords, ListOf, Many, Of, Opt, Seq,
-                          ShapeError, Sym)
+from dsl.patterns import (NAME, NUMBER, STRING, Alt, Cursor, Keywords, ListOf, Many, Of, Opt, Pattern,
+                          Seq, ShapeError, Sym)
 from dsl.sexpr import Number, String, Symbol
 
 ROBOT_STATES = ("OK", "BATT-LOW", "RIGHT-KO", "LEFT-KO", "RIGHT-HOT", "LEFT-HOT")
@@ -33,8 +34,8 @@ def _props(found: dict[str, Any]) -> dict[str, Any]:
     return {key: value for key, (_, value) in found.items()}
 
 
-def _word_entries(pos: str):
-    def build(items: list[Any]) -> list[n.Word]:
+def _word_entries(pos: str) -> Callable[[list[Symbol | dict[str, Any]]], list[n.Word]]:
+    def build(items: list[Symbol | dict[str, Any]]) -> list[n.Word]:
         words = []
         for item in items:
             if isinstance(item, Symbol):
@@ -48,8 +49,9 @@ def _word_entries(pos: str):
     return build
 
 
-_WORD = Alt((NAME, ListOf(Seq((("word", NAME), ("opts", Keywords({":sense": NAME, ":act": NAME})))),
-                         "(word :sense s :act a)")), "a word or (word :sense s :act a)")
+_WORD: Pattern[Symbol | dict[str, Any]] = Alt(
+    (NAME, ListOf(Seq((("word", NAME), ("opts", Keywords({":sense": NAME, ":act": NAME})))), "(word :sense s :act a)")),
+    "a word or (word :sense s :act a)")
 _GROUPS = {"VERBS": "verb", "NOUNS": "noun", "POSITIONS": "position", "ANSWERS": "answer"}
 VOCAB_GROUP = ListOf(Seq((("group", Sym("verbs, nouns, positions or answers", names=tuple(_GROUPS))), ("words", Many(_WORD)))),
                      "(verbs|nouns|positions|answers word ...)")
@@ -79,8 +81,10 @@ def _evaluation(found: dict[str, Any], span: Span) -> n.Node:
                         negotiable is not None and negotiable.name == "T", keys.get("chain", (None, None))[1])
 
 
-_TURN = Alt((STRING, ListOf(Seq((("kind", Sym("say or ask", names=("SAY", "ASK"))), ("text", STRING))),
-                             "(say \"...\") or (ask \"...\")")), "a turn: \"text\", (say \"text\") or (ask \"text\")")
+_TURN: Pattern[String | dict[str, Any]] = Alt(
+    (STRING, ListOf(Seq((("kind", Sym("say or ask", names=("SAY", "ASK"))), ("text", STRING))),
+                    "(say \"...\") or (ask \"...\")")),
+    "a turn: \"text\", (say \"text\") or (ask \"text\")")
 _CHAIN_KEYS = {"entry": Sym("t or nil", names=("T", "NIL")),
                "after": Alt((STRING, NAME), "a turn (\"...\") or a chain's name"), "on": NAME}
 
@@ -104,10 +108,10 @@ def _chain(found: dict[str, Any], span: Span) -> n.Node:
 class _Options(Keywords):
     """Keywords that stop at the first datum that is not a :keyword (the chain's turns follow)."""
 
-    def match(self, cur):
+    def match(self, cur: Cursor) -> dict[str, tuple[Symbol, Any]]:
         out = {}
-        while isinstance(cur.peek(), Symbol) and cur.peek().is_keyword:
-            key = cur.take("a :keyword")
+        while isinstance(key := cur.peek(), Symbol) and key.is_keyword:
+            cur.take("a :keyword")
             name = key.name.lower()[1:]
             if name not in self.allowed:
                 raise ShapeError(key.span, f"unknown keyword {key.text} (known: {' '.join(':' + k for k in sorted(self.allowed))})")
@@ -115,7 +119,7 @@ class _Options(Keywords):
         return out
 
 
-def _keys(spec: dict) -> dict:
+def _keys(spec: dict[str, Pattern[Any]]) -> dict[str, Pattern[Any]]:
     return {":" + k: v for k, v in spec.items()}
 
 

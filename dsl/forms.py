@@ -256,10 +256,12 @@ def _production(lst: SList, errors: list[Diagnostic]) -> n.Production | None:
 
 # ---- model command shapes ---------------------------------------------------------------
 
-SLOT_SPEC: Pattern[Symbol | dict[str, Any]] = Alt((Sym("a slot name"), ListOf(Seq((("name", NAME), ("default", AnyDatum("a default value")))), "a (slot default) list")),
-                "a slot name")
-CHUNK_TYPE_NAME: Pattern[Symbol | dict[str, Any]] = Alt((NAME, ListOf(Seq((("name", NAME), ("options", Many(AnyDatum())))), "(name (:include parent))")),
-                      "a chunk-type name")
+SLOT_SPEC: Pattern[Symbol | dict[str, Any]] = Alt(
+    (Sym("a slot name"), ListOf(Seq((("name", NAME), ("default", AnyDatum("a default value")))), "a (slot default) list")),
+    "a slot name")
+CHUNK_TYPE_NAME: Pattern[Symbol | dict[str, Any]] = Alt(
+    (NAME, ListOf(Seq((("name", NAME), ("options", Many(AnyDatum())))), "(name (:include parent))")),
+    "a chunk-type name")
 CHUNK_DEF = Of((SList,), "a chunk definition (name isa type slot value ...)")
 PARAM_LIST = Many(AnyDatum())
 BASE_LEVEL = ListOf(Seq((("chunk", NAME), ("value", NUMBER), ("creation", Opt(NUMBER)))), "(chunk level [creation-time])")
