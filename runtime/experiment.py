@@ -14,7 +14,7 @@ import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, BinaryIO
+from typing import Any, BinaryIO, Generic, TypeVar
 
 from runtime.scene_from_domain import DomainError
 from runtime.trial import TrialResult, TrialRunner, TrialSpec
@@ -60,13 +60,23 @@ Progress = Callable[[bool, int, int, TrialResult], None]
 Key = tuple[bool, int]
 
 
+def run_trial(runner: TrialRunner, spec: TrialSpec, inner_speech: bool) -> TrialResult:
+    """One trial of a block. A trial whose body or model fails is recorded as interrupted; a
+    domain error (a layout the body cannot make) is raised, since every trial would meet it."""
+    try:
+        return runner.run(spec, inner_speech)
+    except DomainError:
+        raise
+    except Exception as exc:  # the body failed outside the model's run
+        return TrialResult.failed(spec, inner_speech, f"{type(exc).__name__}: {exc}")
+
+
 def run_blocks(runner: TrialRunner, trials: list[TrialSpec], progress: Progress | None = None,
                done: dict[Key, TrialResult] | None = None,
                finished: Callable[[Key, TrialResult], None] | None = None) -> list[Block]:
     """Both blocks. A trial in `done` is taken as it is (a resumed experiment), any other is
-    run and handed to `finished` (the journal) before `progress`. A trial whose body or model
-    fails is recorded as interrupted and the block goes on; a domain error (a layout the body
-    cannot make) stops everything, since every trial would meet it."""
+    run (`run_trial`: a failing trial is recorded and the block goes on, a domain error stops
+    everything) and handed to `finished` (the journal) before `progress`."""
     done = done or {}
     blocks = []
     for inner_speech in (True, False):
@@ -75,12 +85,7 @@ def run_blocks(runner: TrialRunner, trials: list[TrialSpec], progress: Progress 
             key = (inner_speech, i - 1)
             result = done.get(key)
             if result is None:
-                try:
-                    result = runner.run(spec, inner_speech)
-                except DomainError:
-                    raise
-                except Exception as exc:  # the body failed outside the model's run
-                    result = TrialResult.failed(spec, inner_speech, f"{type(exc).__name__}: {exc}")
+                result = run_trial(runner, spec, inner_speech)
                 if finished is not None:
                     finished(key, result)
                 if progress is not None:
@@ -119,51 +124,56 @@ def journal_path(json_out: str | None, report: str | None, source: str) -> Path:
     return cache / "innerspeech" / "experiments" / f"{domain.name or 'experiment'}-{key}.trials.jsonl"
 
 
-class Journal:
-    """One JSON line per finished trial, written and synced as soon as the trial ends, after a
-    header line naming the configuration:
+K = TypeVar("K")
+V = TypeVar("V")
 
-        {"format": "innerspeech-experiment-journal", "version": 1, "domain": DIR,
-         "source_hash": SHA256, "seed": N, "mode": M, "trials": [ID...]}
-        {"block": "inner-speech"|"no-inner-speech", "index": I, "id": ID, "result": RECORD}
 
-    RECORD is `TrialResult.to_record()`: the trial's JSON entry and what the report needs."""
+class LineJournal(Generic[K, V]):
+    """Results written one JSON line each, synced as soon as each is known, after a header line
+    naming the configuration that produced them; read back to go on where a run stopped. A
+    subclass says what its header must match (`_differences`) and how an entry is written and
+    read (`_entry`, `_decode`: ValueError, KeyError or TypeError for a line that is not one)."""
+
+    FORMAT = JOURNAL_FORMAT
+    VERSION = JOURNAL_VERSION
+    NOUN = "journal"           # what the messages call the file
+    WRITER = "experiment"      # "written by another ..."
+    START_OVER = "rerun without --resume to start over"
 
     def __init__(self, path: Path, header: dict[str, Any]) -> None:
         self.path = path
-        self.header = {"format": JOURNAL_FORMAT, "version": JOURNAL_VERSION, **header}
+        self.header = {"format": self.FORMAT, "version": self.VERSION, **header}
         self._file: BinaryIO | None = None
+        self._keep = 0
 
     def _differences(self, found: dict[str, Any]) -> list[str]:
-        if found.get("format") != JOURNAL_FORMAT or found.get("version") != JOURNAL_VERSION:
-            return [f"it is not an experiment journal of version {JOURNAL_VERSION}"]
-        out = []
-        if found.get("source_hash") != self.header["source_hash"]:
-            out.append("the domain's sources or its protocol differ")
-        for key in ("seed", "mode"):
-            if found.get(key) != self.header[key]:
-                out.append(f"its {key} is {found.get(key)!r}, not {self.header[key]!r}")
-        if found.get("trials") != self.header["trials"] and not out:
-            out.append("its trials differ")
-        return out
+        raise NotImplementedError
 
-    def read(self) -> dict[Key, TrialResult]:
-        """The trials already finished. A last line cut short (the run was killed while writing
-        it) is dropped; a journal of another configuration is refused."""
+    def _entry(self, key: K, value: V) -> dict[str, Any]:
+        raise NotImplementedError
+
+    def _decode(self, entry: dict[str, Any]) -> tuple[K, V]:
+        raise NotImplementedError
+
+    def _not_this_format(self, found: dict[str, Any]) -> bool:
+        return found.get("format") != self.FORMAT or found.get("version") != self.VERSION
+
+    def read(self) -> dict[K, V]:
+        """The entries already written. A last line cut short (the run was killed while writing
+        it) is dropped; a file of another configuration is refused."""
         try:
             data = self.path.read_bytes()
         except FileNotFoundError:
             return {}
         except OSError as exc:
-            raise JournalError(f"cannot read the journal {self.path}: {exc.strerror or exc}") from None
+            raise JournalError(f"cannot read the {self.NOUN} {self.path}: {exc.strerror or exc}") from None
         # only lines ended by a newline count: a tail without one was cut short while being
-        # written (that trial runs again)
+        # written (that entry is made again)
         complete, newline, _ = data.rpartition(b"\n")
         lines = complete.split(b"\n") if newline else []
         if not lines or not lines[0].strip():
-            raise JournalError(f"{self.path} has no header line: rerun without --resume to start over")
-        done: dict[Key, TrialResult] = {}
-        ids = self.header["trials"]
+            raise JournalError(f"{self.path} has no header line: {self.START_OVER}")
+        done: dict[K, V] = {}
         for number, raw in enumerate(lines, 1):
             if not raw.strip():
                 continue
@@ -174,25 +184,24 @@ class Journal:
                 if number == 1:
                     differences = self._differences(entry)
                     if differences:
-                        raise JournalError(f"{self.path} was written by another experiment: "
-                                           f"{'; '.join(differences)}. Rerun without --resume to start over "
-                                           f"(the journal is then replaced)")
+                        start_over = self.START_OVER[0].upper() + self.START_OVER[1:]
+                        raise JournalError(f"{self.path} was written by another {self.WRITER}: "
+                                           f"{'; '.join(differences)}. {start_over} "
+                                           f"(the {self.NOUN} is then replaced)")
                     continue
-                index, inner = entry["index"], entry["block"] == "inner-speech"
-                if not (isinstance(index, int) and 0 <= index < len(ids)) or entry["id"] != ids[index]:
-                    raise ValueError(f"trial {entry['id']!r} at position {index} is not in this protocol")
-                done[(inner, index)] = TrialResult.from_record(entry["result"])
+                key, value = self._decode(entry)
+                done[key] = value
             except JournalError:
                 raise
             except (ValueError, KeyError, TypeError) as exc:
-                raise JournalError(f"{self.path}:{number}: not a journal entry ({exc}); "
-                                   f"rerun without --resume to start over") from None
+                raise JournalError(f"{self.path}:{number}: not a {self.NOUN} entry ({exc}); "
+                                   f"{self.START_OVER}") from None
         self._keep = len(complete) + 1
         return done
 
-    def open(self, resume: bool) -> dict[Key, TrialResult]:
-        """Start the journal (resume: go on with the one there); returns the trials done."""
-        done: dict[Key, TrialResult] = {}
+    def open(self, resume: bool) -> dict[K, V]:
+        """Start the file (resume: go on with the one there); returns the entries done."""
+        done: dict[K, V] = {}
         self._keep = 0
         if resume:
             done = self.read()
@@ -206,20 +215,18 @@ class Journal:
                 self._file = open(self.path, "wb")
                 self._write(self.header)
         except OSError as exc:
-            raise JournalError(f"cannot write the journal {self.path}: {exc.strerror or exc}") from None
+            raise JournalError(f"cannot write the {self.NOUN} {self.path}: {exc.strerror or exc}") from None
         return done
 
-    def add(self, key: Key, result: TrialResult) -> None:
-        inner, index = key
+    def add(self, key: K, value: V) -> None:
         try:
-            self._write({"block": "inner-speech" if inner else "no-inner-speech", "index": index,
-                         "id": result.spec.id, "result": result.to_record()})
+            self._write(self._entry(key, value))
         except OSError as exc:
-            raise JournalError(f"cannot write the journal {self.path}: {exc.strerror or exc}") from None
+            raise JournalError(f"cannot write the {self.NOUN} {self.path}: {exc.strerror or exc}") from None
 
     def _write(self, entry: dict[str, Any]) -> None:
         if self._file is None:
-            raise ValueError(f"the journal {self.path} is not open")
+            raise ValueError(f"the {self.NOUN} {self.path} is not open")
         self._file.write(json.dumps(entry, separators=(",", ":")).encode() + b"\n")
         self._file.flush()
         os.fsync(self._file.fileno())
@@ -231,3 +238,38 @@ class Journal:
             except OSError:
                 pass
             self._file = None
+
+
+class Journal(LineJournal[Key, TrialResult]):
+    """An experiment's journal: one line per finished trial after the header
+
+        {"format": "innerspeech-experiment-journal", "version": 1, "domain": DIR,
+         "source_hash": SHA256, "seed": N, "mode": M, "trials": [ID...]}
+        {"block": "inner-speech"|"no-inner-speech", "index": I, "id": ID, "result": RECORD}
+
+    RECORD is `TrialResult.to_record()`: the trial's JSON entry and what the report needs."""
+
+    def _differences(self, found: dict[str, Any]) -> list[str]:
+        if self._not_this_format(found):
+            return [f"it is not an experiment journal of version {JOURNAL_VERSION}"]
+        out = []
+        if found.get("source_hash") != self.header["source_hash"]:
+            out.append("the domain's sources or its protocol differ")
+        for key in ("seed", "mode"):
+            if found.get(key) != self.header[key]:
+                out.append(f"its {key} is {found.get(key)!r}, not {self.header[key]!r}")
+        if found.get("trials") != self.header["trials"] and not out:
+            out.append("its trials differ")
+        return out
+
+    def _decode(self, entry: dict[str, Any]) -> tuple[Key, TrialResult]:
+        ids = self.header["trials"]
+        index, inner = entry["index"], entry["block"] == "inner-speech"
+        if not (isinstance(index, int) and 0 <= index < len(ids)) or entry["id"] != ids[index]:
+            raise ValueError(f"trial {entry['id']!r} at position {index} is not in this protocol")
+        return (inner, index), TrialResult.from_record(entry["result"])
+
+    def _entry(self, key: Key, result: TrialResult) -> dict[str, Any]:
+        inner, index = key
+        return {"block": "inner-speech" if inner else "no-inner-speech", "index": index,
+                "id": result.spec.id, "result": result.to_record()}
