@@ -49,6 +49,24 @@ def _parser() -> argparse.ArgumentParser:
     talk.add_argument("--seed", default=None, metavar="N")
     talk.add_argument("--mode", default="kinematic", metavar="kinematic|dynamic")
 
+    ros = sub.add_parser("ros", help="a ROS 1 node for a domain: commands in, inner speech and motions out")
+    ros.add_argument("source", metavar="DIR")
+    ros.add_argument("--context", metavar="ID")
+    where = ros.add_mutually_exclusive_group()
+    where.add_argument("--sim", action="store_true", help="run the motions in PyBullet, as run does (the default)")
+    where.add_argument("--real", action="store_true",
+                       help="only publish the motions, and wait for the robot's /joint_states to reach each goal")
+    ros.add_argument("--rosbag", metavar="FILE.bag", help="record every topic of the node's trials in a bag")
+    ros.add_argument("--no-inner-speech", action="store_true")
+    ros.add_argument("--seed", default=None, metavar="N")
+    ros.add_argument("--mode", default="kinematic", metavar="kinematic|dynamic", help="how --sim runs the motions")
+    ros.add_argument("--speed", default=None, metavar="FACTOR",
+                     help="model seconds per wall-clock second (default 1: real time)")
+    ros.add_argument("--reply-timeout", default=None, metavar="SECONDS",
+                     help="how long a question waits for the partner's answer (default 30)")
+    ros.add_argument("--goal-timeout", default=None, metavar="SECONDS",
+                     help="with --real: how long past a segment's duration the robot may take to reach it (default 5)")
+
     new = sub.add_parser("new", help="scaffold a minimal domain that checks clean and runs")
     new.add_argument("name", metavar="NAME")
     new.add_argument("--dir", metavar="DIR", help="where to write it (default: ./NAME)")
@@ -89,6 +107,10 @@ def main(argv: list[str] | None = None) -> int:
         from runtime import talk
 
         return talk.talk(args)
+    if args.command == "ros":
+        from runtime.ros import node
+
+        return node.main(args)
     if args.command == "probe":
         from runtime import probe
 

@@ -72,6 +72,16 @@ def seconds(text: str) -> float:
     return value
 
 
+def factor(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (math.isfinite(value) and value > 0):
+        raise Invalid(f"must be a positive number (1 is real time, 10 ten times faster), not {shown(text)}")
+    return value
+
+
 def seed(text: str) -> int:
     try:
         value = int(text, 10)
@@ -331,7 +341,7 @@ def domain_name(text: str) -> str:
 class Rule:
     option: str                        # as the user types it: "--time", or the metavar of a positional
     dest: str                          # the attribute argparse sets
-    commands: frozenset[str]           # check, compile, run FILE, run DIR, talk, new, experiment, probe
+    commands: frozenset[str]           # check, compile, run FILE, run DIR, talk, new, experiment, probe, ros
     check: Callable[[str], Any] | None = None                  # the value as typed → the value used
     domain_check: Callable[[str, dict], Any] | None = None     # when it needs the compiled domain
 
@@ -352,20 +362,20 @@ def _rule(option: str, dest: str, commands: str, check=None, domain_check=None) 
 RULES: tuple[Rule, ...] = (
     _rule("FILE", "files", "check", source),
     _rule("FILE|DIR", "source", "compile, run FILE, run DIR", source),
-    _rule("DIR", "source", "talk, experiment, probe", domain_dir),
+    _rule("DIR", "source", "talk, experiment, probe, ros", domain_dir),
     _rule("NAME", "name", "new", domain_name),
     _rule("-o", "output", "compile", compile_output),
     _rule("--time", "time", RUN_FILE, seconds),
-    _rule("--seed", "seed", "run FILE, run DIR, talk, experiment", seed),
+    _rule("--seed", "seed", "run FILE, run DIR, talk, experiment, ros", seed),
     _rule("--sgp", "sgp", RUN_FILE, sgp),
     _rule("--word", "word", RUN_FILE, _reread(parse_word)),
     _rule("--trace", "trace", "run FILE, run DIR", choice(*TRACES)),
-    _rule("--mode", "mode", "run DIR, talk, experiment, probe", choice(*MODES)),
-    _rule("--context", "context", "run DIR, talk", domain_check=context),
+    _rule("--mode", "mode", "run DIR, talk, experiment, probe, ros", choice(*MODES)),
+    _rule("--context", "context", "run DIR, talk, ros", domain_check=context),
     _rule("--say", "say", RUN_DIR, words("the partner's command, some words")),
     _rule("--hear", "hear", RUN_DIR, wav),
     _rule("--reply", "reply", RUN_DIR, words("the partner's answer, some words")),
-    _rule("--no-inner-speech", "no_inner_speech", "run DIR, talk"),
+    _rule("--no-inner-speech", "no_inner_speech", "run DIR, talk, ros"),
     _rule("--json", "json", "run DIR, experiment", out_file()),
     _rule("--png", "png", RUN_DIR, out_file(".png")),
     _rule("--gif", "gif", RUN_DIR, out_file(".gif")),
@@ -377,11 +387,18 @@ RULES: tuple[Rule, ...] = (
     _rule("--resume", "resume", "experiment"),  # a flag: the journal it reads is checked by the experiment
     _rule("--mic", "mic", "talk"),
     _rule("--dir", "dir", "new", new_dir),
+    _rule("--sim", "sim", "ros"),
+    _rule("--real", "real", "ros"),
+    _rule("--rosbag", "rosbag", "ros", out_file(".bag")),
+    _rule("--speed", "speed", "ros", factor),
+    _rule("--reply-timeout", "reply_timeout", "ros", seconds),
+    _rule("--goal-timeout", "goal_timeout", "ros", seconds),
 )
 
 # What a command does when an option is not given (the parser leaves it None so that a value
 # given to a command that has no use for it can be told from no value).
-DEFAULTS = {(RUN_DIR, "mode"): "dynamic"}
+DEFAULTS = {(RUN_DIR, "mode"): "dynamic", ("ros", "speed"): 1.0, ("ros", "reply_timeout"): 30.0,
+            ("ros", "goal_timeout"): 5.0}
 
 
 def command_of(args: argparse.Namespace) -> str:
@@ -452,6 +469,9 @@ def validate(args: argparse.Namespace) -> argparse.Namespace:
             raise OptionError(", ".join(unused), f"only {what} {'these' if len(unused) > 1 else 'this'}, "
                                                  f"not {command} {shown(args.source)}")
     _apply(args, (rule for rule in rules if rule not in positional))
+    if command == "ros" and _given(args.goal_timeout) and not args.real:
+        raise OptionError("--goal-timeout", "only --real waits for a robot's joints to reach their goals, "
+                                            "not --sim")
     for (where, dest), default in DEFAULTS.items():
         if where == command and getattr(args, dest, None) is None:
             setattr(args, dest, default)

@@ -34,6 +34,11 @@ class Heard:
 Answerer = Callable[[str], "str | Heard | None"]
 
 
+def is_question(text: str) -> bool:
+    """An overt sentence put to the partner, which the partner answers."""
+    return text.rstrip().endswith("?")
+
+
 def protocol_answers(replies: tuple[str, ...]) -> Answerer:
     """Answers in the protocol's order, one per question; silence once they run out."""
     queue = list(replies)
@@ -54,7 +59,7 @@ class Partner:
 
     def hear(self, audio, text: str, start_s: float, duration_s: float) -> None:
         """The robot said `text` aloud; answer it if it is a question."""
-        if not text.rstrip().endswith("?"):
+        if not is_question(text):
             return
         self.questions += 1
         at = start_s + duration_s + REACTION_S

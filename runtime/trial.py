@@ -210,14 +210,15 @@ class TrialRunner:
             raise DomainError(layout_message(self.domain, error)) from error
 
     def run(self, spec: TrialSpec, inner_speech: bool = True, sinks=(), answer: Answerer | None = None,
-            body: Body | None = None) -> TrialResult:
+            body: Body | None = None, state: str | None = None) -> TrialResult:
         """One trial; `answer` replaces the protocol's replies (a person at the keyboard);
-        `body` is a fresh body the caller keeps (to film it, say) instead of one made here."""
+        `body` is a fresh body the caller keeps (to film it, say) instead of one made here;
+        `state` is the robot's state as a real robot reports it, instead of the context's."""
         context = self.domain["contexts"][spec.context]
         table = {name(o) for o in context["table"]}
         own = body is None
         body = self.new_body() if own else body
-        body.state = RobotState(name(context["state"]))
+        body.state = RobotState(state or name(context["state"]))
         try:
             self._reset(body, {obj: self._setting()[obj] for obj in sorted(table)})
             return self._run(spec, inner_speech, sinks, answer, body, context, table)

@@ -22,6 +22,7 @@ from .relations import resolve
 from .robot import RobotState
 from .scene import build_world
 from .spec import SceneSpec, Target
+from .trajectory import Segment
 
 VERBS = ("pick-place", "hand-over")
 RECORD_KEYS = ("t", "verb", "object", "arm", "target", "planned", "executed", "duration_s",
@@ -82,6 +83,24 @@ class ActionRecord:
 Progress = Callable[[str, float], None]
 
 
+@dataclass(frozen=True)
+class Motion:
+    """One timed segment of an action as it starts: the arm, the segment's label, the URDF
+    names of the joints its samples hold (in their order), and the model time it starts at
+    (the action's `t` plus the time the action has taken so far)."""
+    arm: str
+    label: str
+    joints: tuple[str, ...]
+    start_s: float
+    segment: Segment
+
+
+# Another party to each motion (a robot middleware publishing it, a real robot following
+# it): called as each segment starts, before the body runs it; a reason returned fails the
+# action there, as a collision would.
+Follower = Callable[[Motion], "str | None"]
+
+
 @dataclass
 class ExecutionStats:
     """Details of the last executed action: its segments, which of them RRT-connect
@@ -118,6 +137,7 @@ class Body:
         self.world = build_world(self.client, scene)
         self.handed_over: set[str] = set()
         self.last_stats: ExecutionStats | None = None
+        self.follower: Follower | None = None
         self._recorder: render.Recorder | None = None
         self.executor = Executor(self.robot, self.world, mode, self._frame)
         self.reset()
@@ -168,6 +188,13 @@ class Body:
         if name in self.handed_over:
             return None
         return self.world.object_pose(name)
+
+    def frames(self) -> dict[str, tuple]:
+        """Where the robot's base (`base_link`) and each object still in the scene stand, as
+        (position, quaternion x y z w) in the world."""
+        poses = {"base_link": p.getBasePositionAndOrientation(self.robot.body, physicsClientId=self.client)}
+        poses.update((name, self.world.object_pose(name)) for name in self.world.objects)
+        return poses
 
     # -- feasibility -----------------------------------------------------------------------
     def target_of(self, request: ActionRequest):
@@ -329,6 +356,11 @@ class Body:
                 # Execution checks the world as it is, not as planning imagined it.
                 checker = CollisionChecker(self.robot, world, planned.checker.ignored,
                                            grasp.carried if planned.carrying and grasp else None)
+                if self.follower is not None:
+                    why = self.follower(Motion(arm, planned.label, self.robot.joint_names(arm),
+                                               request.t + executor.sim_time - t0, segment))
+                    if why is not None:
+                        return self._failed(request, fields, t0, f"{why} during {during(planned.label)}")
                 hit = executor.move(arm, segment, checker)
                 done += segment.duration
                 if progress is not None:

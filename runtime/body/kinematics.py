@@ -140,6 +140,15 @@ class Pepper:
         for j, v in zip(self.joints[arm], q):
             p.resetJointState(self.body, j, float(v), physicsClientId=self.client)
 
+    def joint_names(self, arm: str) -> tuple[str, ...]:
+        """The URDF names of the joints an arm's configuration holds, in its order."""
+        return LEAN_JOINTS + _ARM_JOINTS[arm]
+
+    def movable_names(self) -> list[str]:
+        """The URDF names of every movable joint, in the order of all_positions."""
+        names = {i: n for n, i in self.joint_index.items()}
+        return [names[j] for j in self.movable]
+
     def config(self, arm: str) -> np.ndarray:
         states = p.getJointStates(self.body, self.joints[arm], physicsClientId=self.client)
         return np.array([s[0] for s in states])
