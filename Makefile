@@ -3,7 +3,7 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 
-.PHONY: demo test bench clean system-deps
+.PHONY: demo test bench clean system-deps ros-deps
 
 $(BIN)/innerspeech: pyproject.toml | system-deps
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
@@ -15,13 +15,25 @@ $(BIN)/innerspeech: pyproject.toml | system-deps
 system-deps:
 	command -v espeak-ng || (apt-get update && apt-get install -y espeak-ng)
 
+# ROS 1 for `innerspeech ros` and tests/ros, from Debian's packages (roscore, rospy, rosbag, the
+# message packages, tf2). They install into the system Python's dist-packages, which the node
+# appends to its own search path (runtime/ros/transport_ros1.py). Where they cannot be
+# installed, the ROS tests are skipped and say why.
+ROS_DEBS := ros-core python3-rospy python3-rosbag python3-std-msgs python3-sensor-msgs \
+	python3-trajectory-msgs python3-geometry-msgs python3-tf2-ros
+ros-deps:
+	@(command -v roscore >/dev/null && /usr/bin/python3 -c 'import rospy, rosbag, tf2_ros, std_msgs.msg, \
+		sensor_msgs.msg, trajectory_msgs.msg, geometry_msgs.msg' 2>/dev/null) \
+	|| (apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y $(ROS_DEBS)) \
+	|| echo "ros-deps: Debian's ROS 1 packages could not be installed; the tests in tests/ros will be skipped"
+
 # The table-setting demo: the paper's trial 16, the partner agreeing to break the etiquette.
 demo: $(BIN)/innerspeech
 	mkdir -p out
 	$(BIN)/innerspeech run domains/table_setting --context I1 --say "Place the napkin on the fork" \
 		--reply "Yes, I do" --png out/trial16.png --gif out/trial16.gif
 
-test: $(BIN)/innerspeech
+test: $(BIN)/innerspeech ros-deps
 	$(BIN)/python -m pytest -q
 
 bench: $(BIN)/innerspeech
