@@ -189,8 +189,6 @@ def robot_state(text: str) -> str:
         report = json.loads(text)
     except json.JSONDecodeError as error:
         raise BadInput(f"the robot state {text!r} is not valid JSON: {error.msg} at character {error.pos}") from None
-    if not isinstance(report, dict):
-        raise BadInput(f"the robot state {text!r} must be a JSON object with battery, right and left")
     unknown = sorted(set(report) - {"battery", "right", "left"})
     if unknown:
         raise BadInput(f"the robot state names {', '.join(map(repr, unknown))}: it takes battery, right and left")

@@ -115,6 +115,9 @@ def _tmp_cases(tmp: Path) -> dict[str, tuple[list[str], str]]:
         "new-dir-under-a-file": (["new", "kitchen", "--dir", str(tmp / "a.txt" / "k")],
                                  f"innerspeech: --dir: must be a directory to create in a writable place, "
                                  f"not {tmp}/a.txt/k ({tmp}/a.txt is not a directory)"),
+        "rosbag-no-such-directory": (["ros", DOMAIN, "--rosbag", str(tmp / "no" / "t.bag")],
+                                     f"innerspeech: --rosbag: must be a .bag file in an existing, writable directory, "
+                                     f"not {tmp}/no/t.bag ({tmp}/no is not a directory)"),
         "compile-output-under-a-file": (["compile", COUNT, "-o", str(tmp / "a.txt" / "t.py")],
                                         f"innerspeech: -o: must be a file in a writable directory, "
                                         f"not {tmp}/a.txt/t.py ({tmp}/a.txt is not a directory)"),
@@ -205,6 +208,23 @@ CASES = {
     "experiment-needs-a-directory": (["experiment", COUNT],
                                      f"innerspeech: experiment DIR: must be a domain directory, not the file {COUNT}"),
     "probe-needs-a-directory": (["probe", COUNT], f"innerspeech: probe DIR: must be a domain directory, not the file {COUNT}"),
+    # ros
+    "speed-negative": (["ros", DOMAIN, "--speed", "-1"],
+                       "innerspeech: --speed: must be a positive number (1 is real time, 10 ten times faster), not -1"),
+    "speed-zero": (["ros", DOMAIN, "--speed", "0"],
+                   "innerspeech: --speed: must be a positive number (1 is real time, 10 ten times faster), not 0"),
+    "reply-timeout-not-a-number": (["ros", DOMAIN, "--reply-timeout", "soon"],
+                                   "innerspeech: --reply-timeout: must be a positive number of seconds, not soon"),
+    "goal-timeout-negative": (["ros", DOMAIN, "--real", "--goal-timeout", "-2"],
+                              "innerspeech: --goal-timeout: must be a positive number of seconds, not -2"),
+    "goal-timeout-without-real": (["ros", DOMAIN, "--goal-timeout", "2"],
+                                  "innerspeech: --goal-timeout: only --real waits for a robot's joints to reach their "
+                                  "goals, not --sim"),
+    "rosbag-suffix": (["ros", DOMAIN, "--rosbag", "trial.txt"],
+                      "innerspeech: --rosbag: must be a .bag file (the name ending in .bag), not trial.txt"),
+    "mode-of-ros": (["ros", DOMAIN, "--mode", "fast"], "innerspeech: --mode: must be kinematic or dynamic, not fast"),
+    "seed-of-ros": (["ros", DOMAIN, "--seed", "-1"], "innerspeech: --seed: must be an integer from 0 to 4294967295, not -1"),
+    "ros-needs-a-directory": (["ros", COUNT], f"innerspeech: ros DIR: must be a domain directory, not the file {COUNT}"),
     # new, compile
     "new-name": (["new", "1kitchen"],
                  "innerspeech: new NAME: must be letters, digits, '-' and '_', starting with a letter, not 1kitchen"),
@@ -235,6 +255,7 @@ MISSING = {
     "talk-missing-directory": (["talk", "nowhere"], "innerspeech: nowhere: no such file or directory"),
     "experiment-missing-directory": (["experiment", "nowhere"], "innerspeech: nowhere: no such file or directory"),
     "probe-missing-directory": (["probe", "nowhere", "--mode", "x"], "innerspeech: nowhere: no such file or directory"),
+    "ros-missing-directory": (["ros", "nowhere", "--speed", "x"], "innerspeech: nowhere: no such file or directory"),
     "source-name-too-long": (["run", LONG], f"innerspeech: {'a' * 50}…{'a' * 50}: cannot read: file name too long"),
 }
 
@@ -247,7 +268,8 @@ def test_a_bad_value_is_one_line_and_status_2_before_any_work(capsys, no_work, c
 
 TMP_CASES = ["hear-directory", "hear-8-bit", "json-is-a-directory", "json-no-such-directory", "png-no-such-directory",
              "gif-is-a-directory", "audio-out-is-a-file", "audio-out-under-a-file", "report-is-a-file",
-             "trials-is-a-directory", "new-dir-is-a-file", "new-dir-under-a-file", "compile-output-under-a-file"]
+             "trials-is-a-directory", "new-dir-is-a-file", "new-dir-under-a-file", "compile-output-under-a-file",
+             "rosbag-no-such-directory"]
 
 
 @pytest.mark.parametrize("case", TMP_CASES)
@@ -282,7 +304,8 @@ def test_an_unknown_parameter_names_the_close_ones_and_every_one(capsys, no_work
     assert ":SOUND-DECAY-TIME" in line and ":SYLLABLE-RATE" in line and len(err.splitlines()) == 1
 
 
-@pytest.mark.parametrize("command", [["run", DOMAIN, *SAY], ["talk", DOMAIN]], ids=["run-dir", "talk"])
+@pytest.mark.parametrize("command", [["run", DOMAIN, *SAY], ["talk", DOMAIN], ["ros", DOMAIN]],
+                         ids=["run-dir", "talk", "ros"])
 def test_an_unknown_context_lists_the_domains_before_a_body_is_made(capsys, no_body, command):
     refused(capsys, [*command, "--context", "I9"],
             "innerspeech: --context: must be one of the domain's contexts I1, I2, I3, I4, I5, I6, I7, I8, not I9")
