@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import queue
+from collections import deque
 import signal
 import sys
 import threading
@@ -126,7 +127,7 @@ class Node:
         self._answers: queue.Queue[str] = queue.Queue()
         self._body: Body | None = None
         self._poses: dict[str, tuple] = {}
-        self._drives: list[_Drive] = []
+        self._drives: deque[_Drive] = deque()  # the main thread adds, the ticker takes
         self._ticks = 0
         self._trials = 0
         self._ticker = Ticker(1.0 / JOINT_STATE_HZ, self._tick, self.stopping)
@@ -307,7 +308,7 @@ class Node:
             if time.monotonic() < drive.until:
                 transport.publish(m.CMD_VEL, drive.twist)
             else:
-                self._drives.pop(0)
+                self._drives.popleft()
                 if not self._drives:
                     transport.publish(m.CMD_VEL, m.STILL)
         self._ticks += 1

@@ -91,10 +91,6 @@ class Ros1Transport:
         self._subscribers.append(self.ros.rospy.Subscriber(topic.name, self._classes[topic.type], received,
                                                            queue_size=50))
 
-    def connections(self, topic: m.Topic) -> int:
-        """How many other nodes a published topic reaches."""
-        return self._publishers[topic.name].get_num_connections()
-
     def log(self, level: str, text: str) -> None:
         """To the ROS log (/rosout, and the console), and into the bag with the trial's topics."""
         rospy = self.ros.rospy
