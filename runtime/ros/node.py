@@ -119,6 +119,7 @@ class Node:
         self.pace = Pace(options.speed, self.stopping)
         self.player = Player(options.speed)
         self.robot_joints = RobotJoints()
+        # Only to tell the words the domain knows: how long they take to say does not matter.
         self.middleware = Middleware.for_domain(self.domain, lambda word: 0.0)
         self._lock = threading.Lock()
         self._phase, self._task = IDLE, ""
@@ -346,9 +347,6 @@ def main(args: argparse.Namespace) -> int:
         node.serve()
     except KeyboardInterrupt:
         pass
-    except DomainError as error:
-        print(f"innerspeech: {error}", file=sys.stderr)
-        return 1
     finally:
         if node is not None:
             node.close()

@@ -56,6 +56,11 @@ def trial16(ros_node, tmp_path_factory):
     """Trial 16 through the node, with a bag; the node stopped before the tests look."""
     tmp = tmp_path_factory.mktemp("trial16")
     bag = tmp / "trial16.bag"
+    import rospy
+    import tf2_ros  # importable once the master fixture found ROS
+
+    frames = tf2_ros.Buffer()
+    tf_listener = tf2_ros.TransformListener(frames)
     with ros_node(tmp, "--sim", "--rosbag", str(bag)) as node:
         listener = node.listener
         listener.hooks["/speech"] = lambda m: node.say(ANSWER) if m.data.rstrip().endswith("?") else None
@@ -66,8 +71,11 @@ def trial16(ros_node, tmp_path_factory):
         # a few more joint states while the robot stands still
         listener.wait_for(lambda: len(listener.on("/joint_states")) > 10 + len(
             [h for h in listener.on("/joint_states") if h.wall <= listener.on("/trial")[0].wall]), why="joint states")
+        moved = json.loads(listener.texts("/trial")[0])["actions"][0]["object"]
+        looked_up = frames.lookup_transform("world", moved, rospy.Time(0), rospy.Duration(5.0))
+    tf_listener.unregister()
     return {"listener": listener, "bag": bag, "latency_s": first_inner - sent, "log": node.log(),
-            "status": node.process.returncode}
+            "status": node.process.returncode, "tf": looked_up}
 
 
 def test_inner_turns_come_in_order_before_the_speech_that_follows_them(trial16, expected):
@@ -138,6 +146,9 @@ def test_the_objects_are_tf_frames(trial16, expected):
     where = [(t.transform.translation.x, t.transform.translation.y, t.transform.translation.z)
              for t in transforms if t.child_frame_id == moved]
     assert np.linalg.norm(np.subtract(where[0], where[-1])) > 0.05  # it was carried across
+    # a standard tf listener sees it where the node last put it
+    found = trial16["tf"].transform.translation
+    assert np.allclose((found.x, found.y, found.z), where[-1])
 
 
 def test_a_bag_of_the_trial_reads_back(trial16, expected):
