@@ -62,24 +62,22 @@ def shown(text: str, limit: int = 100) -> str:
 
 # ---------------------------------------------------------------------------------- values
 
-def seconds(text: str) -> float:
+def _positive(text: str, what: str) -> float:
     try:
         value = float(text)
     except ValueError:
         value = math.nan
     if not (math.isfinite(value) and value > 0):
-        raise Invalid(f"must be a positive number of seconds, not {shown(text)}")
+        raise Invalid(f"must be {what}, not {shown(text)}")
     return value
+
+
+def seconds(text: str) -> float:
+    return _positive(text, "a positive number of seconds")
 
 
 def factor(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        value = math.nan
-    if not (math.isfinite(value) and value > 0):
-        raise Invalid(f"must be a positive number (1 is real time, 10 ten times faster), not {shown(text)}")
-    return value
+    return _positive(text, "a positive number (1 is real time, 10 ten times faster)")
 
 
 def seed(text: str) -> int:

@@ -58,11 +58,11 @@ class Transport(Protocol):
 @dataclass(frozen=True)
 class NodeOptions:
     context: str
-    inner_speech: bool = True
-    real: bool = False
-    speed: float = 1.0  # model seconds per wall-clock second
-    reply_timeout_s: float = 30.0  # how long a question waits for its answer
-    goal_timeout_s: float = 5.0  # how long past a segment's own duration a real robot may take
+    inner_speech: bool
+    real: bool
+    speed: float  # model seconds per wall-clock second
+    reply_timeout_s: float  # how long a question waits for its answer
+    goal_timeout_s: float  # how long past a segment's own duration a real robot may take
 
 
 @dataclass
