@@ -32,7 +32,7 @@ from runtime.partner import is_question
 from runtime.ros import messages as m
 from runtime.ros.playback import Pace, Player, Stopped, Ticker
 from runtime.scene_from_domain import DomainError
-from runtime.trial import Line, TrialRunner, TrialSpec
+from runtime.trial import Line, TrialResult, TrialRunner, TrialSpec
 
 JOINT_STATE_HZ = 50.0
 # The objects' tf frames are sent again every this many joint-state ticks (10 Hz), so that a
@@ -155,8 +155,9 @@ class Node:
                 command = self._commands.get(timeout=0.1)
             except queue.Empty:
                 continue
+            result = None
             try:
-                self._trial(command)
+                result = self._trial(command)
             except Stopped:
                 break
             except Exception as error:  # a node serves on: a task that breaks is reported, not fatal
@@ -164,6 +165,8 @@ class Node:
             finally:
                 with self._lock:
                     self._phase, self._task = IDLE, ""
+            if result is not None:  # once the next command is welcome: a partner may send it at once
+                self._report(result)
 
     def close(self) -> None:
         self.stopping.set()
@@ -171,7 +174,7 @@ class Node:
             self._ticker.join()
         self.transport.close()
 
-    def _trial(self, command: str) -> None:
+    def _trial(self, command: str) -> TrialResult | None:
         spec = TrialSpec(self._trials, self.options.context, command, (), None)
         self._trials += 1
         body = self._body = self.runner.new_body()
@@ -183,16 +186,19 @@ class Node:
                                      state=self._state)
         except DomainError as error:
             self._feedback(f"the task {command!r} cannot start: {error}", "error")
-            return
+            return None
         finally:
             self._body = None
             body.close()
         if self.stopping.is_set():
             raise Stopped("the node is shutting down")
+        return result
+
+    def _report(self, result: TrialResult) -> None:
         self.transport.publish(m.TRIAL, m.trial(result))
         outcome = "success" if result.success else "failure"
         self.transport.log("info" if result.success else "warn",
-                           f"trial {spec.id}: {outcome}: {result.verdict.task} — {result.verdict.reason}; "
+                           f"trial {result.spec.id}: {outcome}: {result.verdict.task} — {result.verdict.reason}; "
                            f"t_e {result.te_ms} ms, t_d {result.td_ms} ms, transparent: {result.transparent}")
 
     # -- what comes in ----------------------------------------------------------------------

@@ -4,7 +4,6 @@ does not know, a command while a task runs, a /robot_state it does not know — 
 from __future__ import annotations
 
 import json
-import time
 
 import pytest
 
@@ -72,7 +71,8 @@ def test_the_robot_state_reaches_the_next_task(ros_node, tmp_path):
         assert not [a for a in trial["actions"] if a["executed"]]
         # the state holds for later tasks too, until the robot reports another
         node.state.publish(data="ok")
-        time.sleep(0.3)
+        listener.wait_for(lambda: any(h.message.msg == "the robot is ok" for h in listener.on("/rosout")),
+                          10, "the new state in the log")
         node.say("Give me the knife")
         listener.wait_for(lambda: len(listener.on("/trial")) == 2, why="the second /trial summary")
         second = json.loads(listener.texts("/trial")[1])
