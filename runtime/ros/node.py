@@ -16,11 +16,11 @@ from __future__ import annotations
 
 import argparse
 import queue
-from collections import deque
 import signal
 import sys
 import threading
 import time
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, Protocol
@@ -292,6 +292,8 @@ class Node:
 
     def _action(self, action: dict[str, Any]) -> None:
         self._frames()
+        # The base's moves go out one after another once their action's record is in (the arm's
+        # segments need the follower, to be out as they start; a base that moves with them will too).
         start = time.monotonic()
         for move in m.base_moves(action):
             start += move.duration_s / self.options.speed
