@@ -83,6 +83,21 @@ def _parser() -> argparse.ArgumentParser:
     exp.add_argument("--resume", action="store_true", help="run only the trials its journal does not hold yet")
     exp.add_argument("--seed", default=None, metavar="N")
     exp.add_argument("--mode", default="kinematic", metavar="kinematic|dynamic")
+
+    sweep = sub.add_parser("sweep", help="the experiment over a grid of parameters and seeds, on Ray")
+    sweep.add_argument("source", metavar="DIR")
+    sweep.add_argument("--grid", action="append", default=[], metavar=":NAME=V1,V2,...",
+                       help="a parameter and its values (repeat for more: every combination runs)")
+    sweep.add_argument("--design", metavar="FILE", help="a sweep file (DSL) instead of --grid")
+    sweep.add_argument("--seeds", default=None, metavar="N", help="run each setting with seeds 0 to N-1 (default 1)")
+    sweep.add_argument("--trials", metavar="FILE", help="a protocol file to run instead of the domain's own")
+    sweep.add_argument("--mode", default=None, metavar="kinematic|dynamic", help="default kinematic")
+    sweep.add_argument("--workers", default=None, metavar="N", help="worker processes of the local Ray (default: the CPUs)")
+    sweep.add_argument("--address", metavar="RAY", help="an existing Ray cluster to run on instead")
+    sweep.add_argument("--out", metavar="DIR", help="results.jsonl, summary.json, summary.md and plots go here")
+    sweep.add_argument("--fit", metavar="REFERENCE",
+                       help="rank the settings by their distance to domain (its reference-results) or a file of them")
+    sweep.add_argument("--fresh", action="store_true", help="start the results file over instead of going on with it")
     return parser
 
 
@@ -115,6 +130,10 @@ def main(argv: list[str] | None = None) -> int:
         from runtime import probe
 
         return probe.main(args)
+    if args.command == "sweep":
+        from runtime import sweep
+
+        return sweep.main(args)
     if args.command == "experiment":
         from runtime import domain_cli
 

@@ -202,6 +202,28 @@ def sgp(text: str) -> str:
     return text
 
 
+def positive(what: str) -> Callable[[str], int]:
+    def check(text: str) -> int:
+        try:
+            value = int(text, 10)
+        except ValueError:
+            value = 0
+        if value < 1:
+            raise Invalid(f"must be a positive integer ({what}), not {shown(text)}")
+        return value
+    return check
+
+
+def grid(text: str) -> str:
+    from runtime.sweep_design import GridError, read_grid
+
+    try:
+        read_grid(text)
+    except GridError as error:
+        raise Invalid(str(error)) from None
+    return text
+
+
 # ---------------------------------------------------------------------------------- paths
 
 class Unusable(Invalid):
@@ -326,6 +348,19 @@ out_dir = _made_dir("a directory (created if need be)", "a writable directory (c
 new_dir = _made_dir("a directory to create", "a directory to create in a writable place")
 
 
+def fit_reference(text: str) -> str:
+    """--fit: `domain` (the domain's own reference-results) or a file of reference-results forms."""
+    from runtime.sweep_design import FIT_DOMAIN
+
+    if text == FIT_DOMAIN:
+        return text
+    kind = _kind(Path(text))
+    if kind != "file":
+        raise Invalid(f"must be {FIT_DOMAIN} (the domain's reference-results) or a file of (reference-results ...) "
+                      f"forms, not {shown(text)} ({_NOT[kind]})")
+    return text
+
+
 def domain_name(text: str) -> str:
     from runtime.scaffold import _NAME
 
@@ -340,7 +375,7 @@ def domain_name(text: str) -> str:
 class Rule:
     option: str                        # as the user types it: "--time", or the metavar of a positional
     dest: str                          # the attribute argparse sets
-    commands: frozenset[str]           # check, compile, run FILE, run DIR, talk, new, experiment, probe, ros
+    commands: frozenset[str]           # check, compile, run FILE, run DIR, talk, new, experiment, probe, ros, sweep
     check: Callable[[str], Any] | None = None                  # the value as typed → the value used
     domain_check: Callable[[str, dict], Any] | None = None     # when it needs the compiled domain
 
@@ -361,7 +396,7 @@ def _rule(option: str, dest: str, commands: str, check=None, domain_check=None) 
 RULES: tuple[Rule, ...] = (
     _rule("FILE", "files", "check", source),
     _rule("FILE|DIR", "source", "compile, run FILE, run DIR", source),
-    _rule("DIR", "source", "talk, experiment, probe, ros", domain_dir),
+    _rule("DIR", "source", "talk, experiment, probe, ros, sweep", domain_dir),
     _rule("NAME", "name", "new", domain_name),
     _rule("-o", "output", "compile", compile_output),
     _rule("--time", "time", RUN_FILE, seconds),
@@ -369,7 +404,7 @@ RULES: tuple[Rule, ...] = (
     _rule("--sgp", "sgp", RUN_FILE, sgp),
     _rule("--word", "word", RUN_FILE, _reread(parse_word)),
     _rule("--trace", "trace", "run FILE, run DIR", choice(*TRACES)),
-    _rule("--mode", "mode", "run DIR, talk, experiment, probe, ros", choice(*MODES)),
+    _rule("--mode", "mode", "run DIR, talk, experiment, probe, ros, sweep", choice(*MODES)),
     _rule("--context", "context", "run DIR, talk, ros", domain_check=context),
     _rule("--say", "say", RUN_DIR, words("the partner's command, some words")),
     _rule("--hear", "hear", RUN_DIR, wav),
@@ -381,7 +416,7 @@ RULES: tuple[Rule, ...] = (
     _rule("--audio-out", "audio_out", RUN_DIR, out_dir),
     _rule("--voice", "voice", RUN_DIR),
     _rule("--measured-speech", "measured_speech", RUN_DIR),
-    _rule("--trials", "trials", "experiment", existing_file),
+    _rule("--trials", "trials", "experiment, sweep", existing_file),
     _rule("--report", "report", "experiment", out_dir),
     _rule("--resume", "resume", "experiment"),  # a flag: the journal it reads is checked by the experiment
     _rule("--mic", "mic", "talk"),
@@ -392,6 +427,14 @@ RULES: tuple[Rule, ...] = (
     _rule("--speed", "speed", "ros", factor),
     _rule("--reply-timeout", "reply_timeout", "ros", seconds),
     _rule("--goal-timeout", "goal_timeout", "ros", seconds),
+    _rule("--grid", "grid", "sweep", grid),
+    _rule("--design", "design", "sweep", existing_file),
+    _rule("--seeds", "seeds", "sweep", positive("the number of seeds, 0 to N-1")),
+    _rule("--workers", "workers", "sweep", positive("worker processes")),
+    _rule("--address", "address", "sweep", words("a Ray address: HOST:PORT, ray://HOST:PORT or auto")),
+    _rule("--out", "out", "sweep", out_dir),
+    _rule("--fit", "fit", "sweep", fit_reference),
+    _rule("--fresh", "fresh", "sweep"),  # a flag: the results file it replaces is the sweep's to check
 )
 
 # What a command does when an option is not given (the parser leaves it None so that a value
@@ -474,9 +517,27 @@ def validate(args: argparse.Namespace) -> argparse.Namespace:
     for (where, dest), default in DEFAULTS.items():
         if where == command and getattr(args, dest, None) is None:
             setattr(args, dest, default)
+    if command == "sweep":
+        _sweep_design(args)
     if command == RUN_DIR and not (args.say or args.hear):
         raise OptionError("--say|--hear", "a domain run needs the partner's command: --say TEXT or --hear FILE.wav")
     return args
+
+
+def _sweep_design(args: argparse.Namespace) -> None:
+    """What a sweep's options say together: one design, each parameter in one --grid."""
+    from runtime.sweep_design import GridError, grid_design
+
+    if args.grid and args.design:
+        raise OptionError("--grid, --design", "give the design one way: --grid options or a --design file")
+    if not (args.grid or args.design):
+        raise OptionError("--grid|--design", "a sweep needs its design: --grid :NAME=V1,V2,... or --design FILE")
+    if args.workers and args.address:
+        raise OptionError("--workers", "sizes a local Ray; with --address the cluster's own CPUs run the sweep")
+    try:
+        grid_design(args.grid, 1)
+    except GridError as error:
+        raise OptionError("--grid", str(error)) from None
 
 
 def check_domain(args: argparse.Namespace, tables: dict[str, Any]) -> None:
