@@ -1,7 +1,9 @@
-"""Compile-and-cache: sources → checked tables → generated module, rebuilt whenever stale.
+"""Compile-and-cache: sources → checked tables → cached tables (or a generated module),
+rebuilt whenever stale.
 
-The cache key covers the sources' bytes, the compiler version and the language's own code,
-and a cached module is re-verified (its SOURCE_HASH and COMPILER_VERSION) before it is used.
+The cache key covers the sources' bytes, the compiler version and the language's own code;
+a cache entry (compiler.cache) is verified — its signature, then its SOURCE_HASH and
+COMPILER_VERSION — before it is used.
 """
 from __future__ import annotations
 
@@ -9,13 +11,13 @@ import hashlib
 import os
 import stat
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
 from typing import Any
 
 import compiler
 import dsl
-from compiler import codegen
+from compiler import cache, codegen
 from compiler.check import Report
 from compiler.extend import library_files
 from compiler.lower import check_and_lower
@@ -23,6 +25,7 @@ from compiler.version import COMPILER_VERSION
 from dsl.errors import Diagnostic, DiagnosticError
 from dsl.forms import parse
 from dsl.source import MAX_FILE_BYTES, read_source
+from ruletables.bulk import collector_paused
 
 SOURCE_SUFFIXES = (".lisp", ".actr", ".lsp", ".cl")
 
@@ -30,8 +33,13 @@ SOURCE_SUFFIXES = (".lisp", ".actr", ".lsp", ".cl")
 @dataclass
 class Compiled:
     tables: dict[str, Any]
-    text: str
     warnings: list[Diagnostic]
+
+    @cached_property
+    def text(self) -> str:
+        """The generated module: written only when asked for (`innerspeech compile`), as the
+        cache keeps the tables in its own format."""
+        return codegen.render(self.tables)
 
 
 PROTOCOL_FILE = "protocol.actr"
@@ -95,6 +103,11 @@ def _hash_file(digest, path: Path) -> None:
 
 def compile_sources(files: list[Path]) -> Compiled:
     """Parse, check and lower; raise DiagnosticError with every error (warnings included)."""
+    with collector_paused():
+        return _compile_sources(files)
+
+
+def _compile_sources(files: list[Path]) -> Compiled:
     report = Report()
     texts: dict[str, str] = {}  # what each file's diagnostics show their lines from
     readable = []
@@ -120,8 +133,7 @@ def compile_sources(files: list[Path]) -> Compiled:
         raise DiagnosticError(report.diagnostics, texts)
     tables["SOURCE_HASH"] = source_hash(files)
     tables["COMPILER_VERSION"] = COMPILER_VERSION
-    text = codegen.render(tables)
-    return Compiled(tables, text, [d for d in report.diagnostics if not d.is_error])
+    return Compiled(tables, [d for d in report.diagnostics if not d.is_error])
 
 
 def model_name(files: list[Path]) -> str:
@@ -139,7 +151,7 @@ def cache_dir() -> Path:
 def _cache_path(files: list[Path], key: str) -> Path:
     stem = files[0].parent.name if len(files) > 1 else files[0].stem
     safe = "".join(c if c.isalnum() or c in "-_" else "_" for c in stem)[:40]
-    return cache_dir() / f"{safe}-{key[:16]}.py"
+    return cache_dir() / f"{safe}-{key[:16]}{cache.SUFFIX}"
 
 
 def load_model(target: str | Path, trials: str | Path | None = None) -> dict[str, Any]:
@@ -147,26 +159,26 @@ def load_model(target: str | Path, trials: str | Path | None = None) -> dict[str
     files = source_files(target, trials)
     key = source_hash(files)
     path = _cache_path(files, key)
-    if path.exists():
-        try:
-            tables = codegen.load_text(path.read_text(encoding="utf-8"))
-            if tables.get("SOURCE_HASH") == key and tables.get("COMPILER_VERSION") == COMPILER_VERSION:
-                return tables
-        except (SyntaxError, ValueError, codegen.UnsafeValue):
-            pass  # a damaged cache entry is rebuilt below
+    try:
+        with collector_paused():
+            tables = cache.loads(path.read_bytes(), path.parent)
+    except (OSError, ValueError, EOFError, TypeError):  # absent, unreadable or damaged: rebuilt below
+        tables = None
+    if tables is not None and tables.get("SOURCE_HASH") == key and tables.get("COMPILER_VERSION") == COMPILER_VERSION:
+        return tables
     compiled = compile_sources(files)
-    write_atomic(path, compiled.text)
-    return codegen.load_text(compiled.text)
+    write_atomic(path, cache.dumps(compiled.tables, path.parent))
+    return compiled.tables
 
 
-def write_atomic(path: Path, text: str) -> None:
-    """Write `text` to `path` whole or not at all: a full disk or a crash leaves the old file
+def write_atomic(path: Path, data: str | bytes) -> None:
+    """Write `data` to `path` whole or not at all: a full disk or a crash leaves the old file
     as it was, and no partial file behind."""
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(f".{os.getpid()}.tmp")
     try:
-        with open(tmp, "w", encoding="utf-8") as file:
-            file.write(text)
+        with open(tmp, "wb") as file:
+            file.write(data.encode("utf-8") if isinstance(data, str) else data)
             file.flush()
             os.fsync(file.fileno())
         os.replace(tmp, path)

@@ -10,7 +10,7 @@ from dsl import nodes as n
 from dsl.errors import Span
 from compiler.values import encode, symbol_value
 from ruletables import FORMAT
-from ruletables.schema import Action, ActionKind, Condition, ConditionKind, Loc
+from ruletables.schema import Action, ActionKind, CommandName, Condition, ConditionKind, Loc
 
 
 @dataclass
@@ -125,16 +125,16 @@ def _params(node: n.Sgp | n.Spp) -> tuple:
 
 # Each model command's table name and arguments, by node type: (node, chunk table) -> args.
 COMMAND_TABLES = {
-    n.Sgp: ("sgp", lambda node, chunk: _params(node)),
-    n.AddDm: ("add-dm", lambda node, chunk: tuple(chunk(c) for c in node.chunks)),
-    n.DefineChunks: ("define-chunks", lambda node, chunk: tuple(chunk(c) for c in node.chunks)),
-    n.GoalFocus: ("goal-focus", lambda node, chunk: node.chunk.name),
-    n.SetBaseLevels: ("set-base-levels", lambda node, chunk: tuple(
+    n.Sgp: (CommandName.SGP.value, lambda node, chunk: _params(node)),
+    n.AddDm: (CommandName.ADD_DM.value, lambda node, chunk: tuple(chunk(c) for c in node.chunks)),
+    n.DefineChunks: (CommandName.DEFINE_CHUNKS.value, lambda node, chunk: tuple(chunk(c) for c in node.chunks)),
+    n.GoalFocus: (CommandName.GOAL_FOCUS.value, lambda node, chunk: node.chunk.name),
+    n.SetBaseLevels: (CommandName.SET_BASE_LEVELS.value, lambda node, chunk: tuple(
         (e.chunk.name, encode(e.value), _number(e.creation)) for e in node.entries)),
-    n.SetAllBaseLevels: ("set-all-base-levels", lambda node, chunk: (encode(node.value), _number(node.creation))),
-    n.SetSimilarities: ("set-similarities", lambda node, chunk: tuple(
+    n.SetAllBaseLevels: (CommandName.SET_ALL_BASE_LEVELS.value, lambda node, chunk: (encode(node.value), _number(node.creation))),
+    n.SetSimilarities: (CommandName.SET_SIMILARITIES.value, lambda node, chunk: tuple(
         (e.a.name, e.b.name, encode(e.value)) for e in node.entries)),
-    n.Spp: ("spp", lambda node, chunk: tuple((name.name, _params(node)) for name in node.productions)),
+    n.Spp: (CommandName.SPP.value, lambda node, chunk: tuple((name.name, _params(node)) for name in node.productions)),
 }
 
 

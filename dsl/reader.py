@@ -8,15 +8,16 @@ from __future__ import annotations
 
 import math
 import re
+from sys import intern
 from collections.abc import Callable, Sequence
 from contextvars import ContextVar
+from dataclasses import dataclass, field
 from functools import lru_cache
 from importlib import resources
 from typing import Any
 
-from lark import Lark, Token, Transformer, v_args
-from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken, VisitError
-from lark.tree import Meta
+from lark import Lark, Token, Transformer
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
 from dsl.errors import Diagnostic, DiagnosticError, Span
 from dsl.source import MAX_DEPTH, MAX_SYNTAX_ERRORS
@@ -37,15 +38,17 @@ def grammar_text() -> str:
 
 
 def make_parser(**options: Any) -> Lark:
-    """The reader's parser; `options` are lark's own (Lark takes them untyped)."""
+    """The reader's parser; `options` are lark's own (Lark takes them untyped). The data is
+    built as the parser reduces (lark's inline transformer): no parse tree is made, and each
+    datum's span comes from its own tokens."""
     return Lark(
         grammar_text(),
         parser="lalr",
         lexer="contextual",
         strict=True,
-        propagate_positions=True,
         maybe_placeholders=False,
         lexer_callbacks=_DEPTH_CALLBACKS,
+        transformer=_Builder(),
         **options,
     )
 
@@ -93,6 +96,13 @@ class _Depth:
         self._datum_done()
         return token
 
+    def flat_list(self, token: Token) -> Token:
+        """A flat list opens and closes one level at once."""
+        if len(self.open) >= MAX_DEPTH:
+            raise _TooDeep(token)
+        self._datum_done()
+        return token
+
     def _datum_done(self) -> None:
         while self.open and self.open[-1] != "LPAR":
             self.open.pop()
@@ -110,7 +120,7 @@ def _track(method: Callable[[_Depth, Token], Token]) -> Callable[[Token], Token]
 
 _DEPTH_CALLBACKS = {
     "LPAR": _track(_Depth.opening), "QUOTE": _track(_Depth.opening), "FUNCTION_QUOTE": _track(_Depth.opening),
-    "RPAR": _track(_Depth.closing),
+    "RPAR": _track(_Depth.closing), "FLAT_LIST": _track(_Depth.flat_list),
     **{atom: _track(_Depth.atom) for atom in ("STRING", "NUMBER", "CHAR", "BAR_SYMBOL", "SYMBOL")},
 }
 
@@ -121,7 +131,7 @@ def _at(file: str, token: Token) -> Span:
 
 
 def _too_deep(file: str, token: Token) -> Diagnostic:
-    what = "parentheses" if token.type == "LPAR" else "parentheses and quotes"
+    what = "parentheses" if token.type in ("LPAR", "FLAT_LIST") else "parentheses and quotes"
     return Diagnostic(_at(file, token), f"nested deeper than {MAX_DEPTH} {what}")
 
 
@@ -130,77 +140,136 @@ def _data(items: Sequence[Token | Datum]) -> tuple[Datum, ...]:
     return tuple(i for i in items if not isinstance(i, Token))
 
 
+@dataclass
+class _Reading:
+    """The file being read, for the builder's spans and the diagnostics it finds."""
+
+    file: str
+    diagnostics: list[Diagnostic] = field(default_factory=list)
+
+
+_reading: ContextVar[_Reading] = ContextVar("reader_file")
+
+_ATOM = re.compile(r"[^\s()]+")
+# Symbol names are interned: a model names the same slots, types and chunks thousands of
+# times, and the tables (and the chunks built from them) then hold each name once.
+
+
+@lru_cache(maxsize=1)
+def _number_pattern() -> re.Pattern[str]:
+    """The NUMBER terminal's own regex: an atom of a flat list is a number exactly when the
+    lexer would have read it as one."""
+    return re.compile(_parser().get_terminal("NUMBER").pattern.to_regexp())
+
+
 class _Builder(Transformer[Token, list[Datum]]):
-    def __init__(self, file: str) -> None:
-        super().__init__()
-        self.file = file
-        self.diagnostics: list[Diagnostic] = []
+    """Builds each datum as the parser reduces its rule (one builder serves every read; the
+    file comes from `_reading`)."""
 
-    def _span(self, meta: Meta) -> Span:
-        return Span(self.file, meta.line, meta.column, meta.end_line, meta.end_column)
-
-    def _token_span(self, token: Token) -> Span:
-        line, column, end_line, end_column = token.line, token.column, token.end_line, token.end_column
-        if line is None or column is None or end_line is None or end_column is None:
-            return _at(self.file, token)
-        return Span(self.file, line, column, end_line, end_column)
-
-    @v_args(meta=True)
-    def start(self, meta: Meta, items: Sequence[Datum]) -> list[Datum]:
+    def start(self, items: Sequence[Datum]) -> list[Datum]:
         return list(items)
 
-    @v_args(meta=True)
-    def list(self, meta: Meta, items: Sequence[Token | Datum]) -> SList:
-        return SList(_data(items), self._span(meta))
+    def list(self, items: Sequence[Token | Datum]) -> SList:
+        first, last = items[0], items[-1]
+        assert isinstance(first, Token) and isinstance(last, Token)
+        if first.type == "FLAT_LIST":
+            return _flat_list(_reading.get(), first)
+        start, end = _token_span(first), _token_span(last)
+        return SList(_data(items), Span(start.file, start.line, start.column, end.end_line, end.end_column))
 
-    @v_args(meta=True)
-    def quote(self, meta: Meta, items: Sequence[Token | Datum]) -> Quote:
-        (datum,) = _data(items)
-        return Quote(datum, self._span(meta))
+    def quote(self, items: Sequence[Token | Datum]) -> Quote:
+        return Quote(*_quoted(items))
 
-    @v_args(meta=True)
-    def function_ref(self, meta: Meta, items: Sequence[Token | Datum]) -> FunctionRef:
-        (datum,) = _data(items)
-        return FunctionRef(datum, self._span(meta))
+    def function_ref(self, items: Sequence[Token | Datum]) -> FunctionRef:
+        return FunctionRef(*_quoted(items))
 
     def string(self, items: Sequence[Token]) -> String:
         token = items[0]
-        return String(_unescape(token.value[1:-1]), self._token_span(token))
+        return String(_unescape(token.value[1:-1]), _token_span(token))
 
     def number(self, items: Sequence[Token]) -> Number:
         token = items[0]
-        try:
-            value = _number(token.value)
-        except ValueError:  # more digits than Python converts
-            value = math.inf
-        if not math.isfinite(value):
-            shown = token.value if len(token.value) <= 24 else f"{token.value[:20]}... ({len(token.value)} characters)"
-            self.diagnostics.append(Diagnostic(self._token_span(token), f"number {shown} is out of range"))
-            value = 0
-        return Number(value, token.value, self._token_span(token))
+        return _number_datum(_reading.get(), token.value, _token_span(token))
 
     def char(self, items: Sequence[Token]) -> Char:
         token = items[0]
-        return Char(token.value[2:], self._token_span(token))
+        return Char(token.value[2:], _token_span(token))
 
     def bar_symbol(self, items: Sequence[Token]) -> Symbol:
         token = items[0]
-        return Symbol(token.value[1:-1], token.value, self._token_span(token))
+        return Symbol(token.value[1:-1], token.value, _token_span(token))
 
     def symbol(self, items: Sequence[Token]) -> Symbol:
         token = items[0]
-        return Symbol(token.value.upper(), token.value, self._token_span(token))
+        return Symbol(intern(token.value.upper()), token.value, _token_span(token))
+
+
+def _token_span(token: Token) -> Span:
+    file = _reading.get().file
+    line, column, end_line, end_column = token.line, token.column, token.end_line, token.end_column
+    if line is None or column is None or end_line is None or end_column is None:
+        return _at(file, token)
+    return Span(file, line, column, end_line, end_column)
+
+
+def _quoted(items: Sequence[Token | Datum]) -> tuple[Datum, Span]:
+    mark, datum = items[0], items[-1]
+    assert isinstance(mark, Token) and not isinstance(datum, Token)
+    start = _token_span(mark)
+    return datum, Span(start.file, start.line, start.column, datum.span.end_line, datum.span.end_column)
+
+
+def _number_datum(reading: _Reading, text: str, span: Span) -> Number:
+    try:
+        value = _number(text)
+    except ValueError:  # more digits than Python converts
+        value = math.inf
+    if not math.isfinite(value):
+        shown = text if len(text) <= 24 else f"{text[:20]}... ({len(text)} characters)"
+        reading.diagnostics.append(Diagnostic(span, f"number {shown} is out of range"))
+        value = 0
+    return Number(value, text, span)
+
+
+def _flat_list(reading: _Reading, token: Token) -> SList:
+    """The data of a FLAT_LIST token: each atom a number where the whole atom is one (as the
+    NUMBER terminal decides) and a symbol otherwise, with the span it has in the file."""
+    file, text = reading.file, token.value
+    line, column = token.line or 1, token.column or 1
+    line_start = -column + 1  # offset in `text` where the token's first line starts
+    items: list[Datum] = []
+    number = _number_pattern().fullmatch
+    newline = text.find("\n")
+    for match in _ATOM.finditer(text, 1, len(text) - 1):
+        at = match.start()
+        while 0 <= newline < at:
+            line, line_start = line + 1, newline + 1
+            newline = text.find("\n", newline + 1)
+        atom = match.group()
+        col = at - line_start + 1
+        span = Span(file, line, col, line, col + len(atom))
+        items.append(_number_datum(reading, atom, span) if number(atom)
+                     else Symbol(intern(atom.upper()), atom, span))
+    while 0 <= newline:
+        line, line_start = line + 1, newline + 1
+        newline = text.find("\n", newline + 1)
+    end_column = len(text) - line_start + 1
+    return SList(tuple(items), Span(file, token.line or 1, token.column or 1, line, end_column))
+
+
+_ESCAPE = re.compile(r"\\(.)", re.S)
+_INTEGER = re.compile(r"[+-]?\d+\.?")
 
 
 def _unescape(body: str) -> str:
     # Lisp strings escape by a backslash before any character; there are no \n codes.
-    return re.sub(r"\\(.)", r"\1", body, flags=re.S)
+    return _ESCAPE.sub(r"\1", body)
 
 
 def _number(text: str) -> int | float:
-    if re.fullmatch(r"[+-]?\d+\.?", text):
+    if _INTEGER.fullmatch(text):
         return int(text.rstrip("."))
-    return float(re.sub(r"[dD]", "e", text))
+    return float(text.replace("d", "e").replace("D", "e"))
 
 
 class _Recovery:
@@ -280,8 +349,10 @@ def read(text: str, file: str = "<string>") -> list[Datum]:
     """Read every datum in `text`; raise DiagnosticError listing all syntax errors."""
     recovery = _Recovery(file, text)
     depth = _depth.set(_Depth())
+    reading = _Reading(file)
+    state = _reading.set(reading)
     try:
-        tree = _parser().parse(text, on_error=recovery)
+        data = _parser().parse(text, on_error=recovery)
     except _TooDeep as error:
         raise DiagnosticError(recovery.diagnostics + [_too_deep(file, error.token)], {file: text}) from error
     except _TooMany as error:
@@ -296,16 +367,13 @@ def read(text: str, file: str = "<string>") -> list[Datum]:
         raise DiagnosticError(recovery.diagnostics, {file: text}) from error
     finally:
         _depth.reset(depth)
+        _reading.reset(state)
     if recovery.diagnostics:
         raise DiagnosticError(recovery.diagnostics, {file: text})
-    builder = _Builder(file)
-    try:
-        data = builder.transform(tree)
-    except VisitError as error:  # a bad literal the grammar let through, e.g. a huge exponent
-        raise DiagnosticError([Diagnostic(Span.point(file, 1, 1), f"cannot read: {error.orig_exc}")],
-                              {file: text}) from error
-    if builder.diagnostics:
-        raise DiagnosticError(builder.diagnostics, {file: text})
+    if reading.diagnostics:
+        raise DiagnosticError(reading.diagnostics, {file: text})
+    # lark types parse() as giving a tree; with the builder inline it gives what `start` built
+    assert isinstance(data, list)
     return data
 
 

@@ -94,9 +94,13 @@ class ChunkStore:
     def merge_key(self, chunk: Chunk) -> MergeKey:
         if chunk._key is None:
             aliases = self.aliases
-            chunk._key = tuple(sorted(
-                (slot, aliases.get(v, v) if isinstance(v, str) else v)
-                for slot, v in chunk.slots.items() if v is not None))
+            if aliases:
+                pairs = [(slot, aliases.get(v, v) if isinstance(v, str) else v)
+                         for slot, v in chunk.slots.items() if v is not None]
+            else:  # as at add-dm: no name stands for another yet
+                pairs = [item for item in chunk.slots.items() if item[1] is not None]
+            pairs.sort()
+            chunk._key = tuple(pairs)
         return chunk._key
 
     def alias(self, chunk: Chunk, target: Chunk) -> None:

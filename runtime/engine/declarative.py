@@ -73,8 +73,10 @@ class Declarative(Module):
     def _clear_memory(self) -> None:
         self.chunks: list[Chunk] = []
         self._by_key: dict[MergeKey, Chunk] = {}
-        self._by_slot: dict[tuple[str, Any], list[Chunk]] = defaultdict(list)
-        self._fan: dict[Any, int] = defaultdict(int)
+        # (slot, value) → the DM chunks holding it; a pair only one chunk holds (a number, a
+        # name) maps to that chunk itself, which keeps a large memory's index small
+        self._by_slot: dict[tuple[str, Any], Chunk | list[Chunk]] = {}
+        self._fan: dict[Any, int] = defaultdict(int)  # counted for chunk values, the only sources
         self.similarities: dict[tuple[Any, Any], float] = {}
         self._finsts: dict[str, int] = {}
         self._pending: Event | None = None
@@ -107,24 +109,39 @@ class Declarative(Module):
             twin.ref_times_ms.append(now)
             store.alias(chunk, twin)
             return twin
-        if chunk.in_dm:
-            return chunk
-        if key is None:
-            key = store.merge_key(chunk)
-        chunk.in_dm = True
-        chunk.origin = None
-        chunk.creation_ms = now
-        chunk.n_refs = 1
-        chunk.ref_times_ms = [now]
-        pas = self.param(":PAS")
-        if pas:
-            chunk.permanent_noise = logistic_noise(self.rng, pas)
-        self.chunks.append(chunk)
-        self._by_key.setdefault(key, chunk)
-        for slot, value in key:
-            self._by_slot[(slot, value)].append(chunk)
-            self._fan[value] += 1
+        if not chunk.in_dm:
+            self._store((chunk,))
         return chunk
+
+    def add_unmerged(self, chunks: Iterable[Chunk]) -> None:
+        """What add-dm does: each chunk into memory as a chunk of its own, in order."""
+        self._store(chunk for chunk in chunks if not chunk.in_dm)
+
+    def _store(self, chunks: Iterable[Chunk]) -> None:
+        # written for add-dm's thousands of chunks at once: everything it needs looked up once
+        keys, now, pas, rng = self.model.chunks.merge_key, self.now_ms, self.param(":PAS"), self.rng
+        stored, by_key, by_slot, fan = self.chunks, self._by_key, self._by_slot, self._fan
+        for chunk in chunks:
+            key = keys(chunk)
+            chunk.in_dm = True
+            chunk.origin = None
+            chunk.creation_ms = now
+            chunk.n_refs = 1
+            chunk.ref_times_ms = [now]
+            if pas:
+                chunk.permanent_noise = logistic_noise(rng, pas)
+            stored.append(chunk)
+            by_key.setdefault(key, chunk)
+            for pair in key:  # the key's own (slot, value) pairs index the chunk
+                held = by_slot.get(pair)
+                if held is None:
+                    by_slot[pair] = chunk
+                elif isinstance(held, list):
+                    held.append(chunk)
+                else:
+                    by_slot[pair] = [held, chunk]
+                if is_chunk_value(pair[1]):
+                    fan[pair[1]] += 1
 
     def _merge_cleared(self, buffer: Buffer, chunk: Chunk) -> None:
         self.add(chunk)
@@ -270,7 +287,8 @@ class Declarative(Module):
             best: list[Chunk] | None = None
             for op, slot, v in request.tests:
                 if op == "=" and v is not None:
-                    found = by_slot.get((slot, aliases.get(v, v) if isinstance(v, str) else v), _EMPTY)
+                    held = by_slot.get((slot, aliases.get(v, v) if isinstance(v, str) else v), _EMPTY)
+                    found = held if isinstance(held, list) else [held]
                     if best is None or len(found) < len(best):
                         best = found
             if best is not None:

@@ -11,7 +11,7 @@ then the `sgp` overrides applied. All randomness comes from `model.rng`, seeded 
 from __future__ import annotations
 
 import random
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from typing import Any, TypeVar
 
 from runtime.engine.buffers import Buffer, BufferSet
@@ -26,6 +26,8 @@ from runtime.engine.procedural import Procedural
 from runtime.engine.scheduler import BREAK, Event, Scheduler, seconds_to_ms
 from runtime.engine.trace import Trace, TraceSink
 from ruletables import FORMAT
+from ruletables.schema import ChunkTable, CommandName
+from ruletables.bulk import collector_paused
 
 M = TypeVar("M", bound=Module)
 
@@ -40,6 +42,7 @@ class Model:
         self.name: str = tables["MODEL_NAME"]
         self.sources: tuple[str, ...] = tuple(tables.get("SOURCES", ()))
         self.chunk_types: dict[str, dict] = dict(tables.get("CHUNK_TYPES", {}))
+        self._defaults: dict[str | None, dict[str, Any]] = {}  # type_defaults, by type
         self.seed = seed
         self.rng = random.Random(seed)
         self.globals: dict[str, Any] = {}
@@ -102,6 +105,10 @@ class Model:
     # ------------------------------------------------------------------ reset and commands
 
     def reset(self) -> None:
+        with collector_paused():
+            self._reset()
+
+    def _reset(self) -> None:
         self.scheduler.reset()
         self.chunks.reset()
         self.buffers.reset()
@@ -128,45 +135,43 @@ class Model:
         self.trace.enabled = self.params[":V"] is True
 
     def _command(self, name: str, args: Any, loc: tuple[int, int] | None) -> None:
+        handler = _COMMANDS.get(name)
+        if handler is None:
+            raise ModelError(f"{self.where(loc)}: unknown model command {name}")
         try:
-            if name == "sgp":
-                for param, value in args:
-                    self.sgp(param, value, loc)
-            elif name == "add-dm":
-                for spec in args:
-                    self.declarative.add(self._define(spec), merge=False)
-            elif name == "define-chunks":
-                for spec in args:
-                    self._define(spec)
-            elif name == "goal-focus":
-                self.goal.focus(args)
-            elif name == "set-base-levels":
-                self.declarative.set_base_levels(args)
-            elif name == "set-all-base-levels":
-                self.declarative.set_all_base_levels(*args)
-            elif name == "set-similarities":
-                self.declarative.set_similarities(args)
-            elif name == "spp":
-                for production, params in args:
-                    self.procedural.spp(production, params)
-            else:
-                raise ModelError(f"unknown model command {name}")
+            handler(self, args, loc)
         except (ModuleError, ValueError) as exc:
             raise ModelError(f"{self.where(loc)}: {name}: {exc}") from exc
 
-    def _define(self, spec: dict) -> Chunk:
+    def _sgp_all(self, args: Any, loc: tuple[int, int] | None) -> None:
+        for param, value in args:
+            self.sgp(param, value, loc)
+
+    def _add_dm(self, args: Any, loc: tuple[int, int] | None) -> None:
+        self.declarative.add_unmerged([self._define(spec) for spec in args])
+
+    def _define_chunks(self, args: Any, loc: tuple[int, int] | None) -> None:
+        for spec in args:
+            self._define(spec)
+
+    def _spp_all(self, args: Any, loc: tuple[int, int] | None) -> None:
+        for production, params in args:
+            self.procedural.spp(production, params)
+
+    def _define(self, spec: ChunkTable) -> Chunk:
         slots = self.type_defaults(spec["type"])
         slots.update(spec["slots"])
         return self.chunks.add(Chunk(spec["name"], spec["type"], slots))
 
     def type_defaults(self, type_name: str | None) -> dict[str, Any]:
-        """The default slot values a chunk made `isa type_name` starts with (parents' first)."""
-        info = self.chunk_types.get(type_name) if type_name else None
-        if info is None:
-            return {}
-        slots = self.type_defaults(info.get("parent"))
-        slots.update(dict(info.get("defaults", ())))
-        return slots
+        """The default slot values a chunk made `isa type_name` starts with (parents' first),
+        as a dict of its own for the caller to fill."""
+        defaults = self._defaults.get(type_name)
+        if defaults is None:
+            info = self.chunk_types.get(type_name) if type_name else None
+            defaults = {} if info is None else {**self.type_defaults(info.get("parent")), **dict(info.get("defaults", ()))}
+            self._defaults[type_name] = defaults
+        return dict(defaults)
 
     # ------------------------------------------------------------------ running
 
@@ -213,3 +218,16 @@ class Model:
     def _traced(self, event: Event) -> None:
         if event.details is not None:
             self.trace.event(event.time_ms, event.module, event.details, event.output)
+
+
+# What each model command does, by its name in the tables (ruletables.schema.CommandName).
+_COMMANDS: dict[str, Callable[[Model, Any, tuple[int, int] | None], None]] = {
+    CommandName.SGP: Model._sgp_all,
+    CommandName.ADD_DM: Model._add_dm,
+    CommandName.DEFINE_CHUNKS: Model._define_chunks,
+    CommandName.GOAL_FOCUS: lambda model, args, loc: model.goal.focus(args),
+    CommandName.SET_BASE_LEVELS: lambda model, args, loc: model.declarative.set_base_levels(args),
+    CommandName.SET_ALL_BASE_LEVELS: lambda model, args, loc: model.declarative.set_all_base_levels(*args),
+    CommandName.SET_SIMILARITIES: lambda model, args, loc: model.declarative.set_similarities(args),
+    CommandName.SPP: Model._spp_all,
+}

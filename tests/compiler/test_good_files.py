@@ -12,6 +12,7 @@ import pytest
 
 import ruletables
 from compiler import build, codegen
+from compiler import cache as cache_format
 from compiler.build import compile_sources, load_model
 
 GOOD = Path(__file__).resolve().parents[1] / "data" / "good" / "all_features.lisp"
@@ -159,7 +160,7 @@ def cache(tmp_path, monkeypatch):
 
 
 def cached_files():
-    return sorted((build.cache_dir()).glob("*.py"))
+    return sorted((build.cache_dir()).glob("*" + cache_format.SUFFIX))
 
 
 def test_cache_twice_equal(cache):
@@ -182,19 +183,38 @@ def test_cache_rebuilds_a_changed_source(cache):
 def test_cache_rebuilds_a_tampered_entry(cache):
     original = load_model(cache)
     [entry] = cached_files()
-    text = entry.read_text()
-    tampered = text.replace(repr(original["SOURCE_HASH"]), repr("0" * 64)).replace("'ALL-FEATURES'", "'TAMPERED'")
-    assert tampered != text
-    entry.write_text(tampered)
+    data = entry.read_bytes()
+    tampered = data.replace(b"ALL-FEATURES", b"ALL-FEATUREZ")
+    assert tampered != data and len(tampered) == len(data)
+    entry.write_bytes(tampered)
+    assert cache_format.loads(tampered, entry.parent) is None  # the signature no longer holds
     assert load_model(cache) == original
-    assert entry.read_text() == text
+    assert entry.read_bytes() == data
 
 
-def test_cache_rebuilds_an_unreadable_entry(cache):
+@pytest.mark.parametrize("damage", [lambda data: data[:len(data) // 2], lambda data: b"", lambda data: b"MODEL = ("])
+def test_cache_rebuilds_a_truncated_or_foreign_entry(cache, damage):
     original = load_model(cache)
     [entry] = cached_files()
-    entry.write_text("MODEL_NAME = (")
+    data = entry.read_bytes()
+    entry.write_bytes(damage(data))
     assert load_model(cache) == original
+    assert entry.read_bytes() == data
+
+
+def test_cache_refuses_an_entry_signed_with_another_key(cache, tmp_path):
+    original = load_model(cache)
+    [entry] = cached_files()
+    other = tmp_path / "other-user"
+    forged = cache_format.dumps({**original, "MODEL_NAME": "FORGED"}, other)
+    entry.write_bytes(forged)
+    assert load_model(cache) == original
+
+
+def test_the_cache_key_is_private(cache):
+    load_model(cache)
+    key = build.cache_dir() / "key"
+    assert key.stat().st_mode & 0o777 == 0o600
 
 
 def test_cli_compile_writes_the_same_module(tmp_path, monkeypatch):

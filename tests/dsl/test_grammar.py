@@ -3,6 +3,10 @@ from __future__ import annotations
 
 import pytest
 
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from lark import Transformer
+
 from dsl.errors import Span
 from dsl.reader import make_parser, read
 from dsl.sexpr import Char, FunctionRef, Number, Quote, SList, String, Symbol
@@ -17,20 +21,21 @@ def one(text):
     return datum
 
 
-def test_parser_is_strict_lalr_with_the_contextual_lexer():
+def test_parser_is_strict_lalr_with_the_contextual_lexer_building_data_inline():
     parser = make_parser()
     assert parser.options.parser == "lalr"
     assert parser.options.lexer == "contextual"
     assert parser.options.strict is True
-    assert parser.options.propagate_positions is True
+    # the data is built as rules reduce, so no parse tree is ever made
+    assert isinstance(parser.options.transformer, Transformer)
 
 
 def test_strict_construction_finds_no_terminal_collisions():
     # strict=True makes lark refuse colliding terminals; building must succeed
     parser = make_parser(debug=False)
     assert sorted(t.name for t in parser.terminals) == [
-        "BAR_SYMBOL", "BLOCK_COMMENT", "CHAR", "FUNCTION_QUOTE", "LINE_COMMENT", "LPAR", "NUMBER", "QUOTE",
-        "RPAR", "STRING", "SYMBOL", "WHITESPACE"]
+        "BAR_SYMBOL", "BLOCK_COMMENT", "CHAR", "FLAT_LIST", "FUNCTION_QUOTE", "LINE_COMMENT", "LPAR", "NUMBER",
+        "QUOTE", "RPAR", "STRING", "SYMBOL", "WHITESPACE"]
 
 
 def test_clear_all_and_define_model():
@@ -134,3 +139,27 @@ def test_variables_and_keywords():
     assert not one("=goal>").is_variable
     assert not one("=").is_variable
     assert not one(":").is_keyword
+
+
+_ATOMS = st.sampled_from(["a", "Goal", "=x", "isa", "1", "-2.5", "1+", "3e2", ".5", "1d3", "x-y", "*g*",
+                          "12345678901234567890", "-", "=retrieval>", "1.", "a#b"])
+_SPACE = st.sampled_from([" ", "  ", "\n", " \n  ", "\t", "\r\n", "\f"])
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(_SPACE, _ATOMS), max_size=12), _SPACE, st.sampled_from(["", "x\n", "(p\n  "]))
+def test_a_flat_list_reads_as_the_general_rule_reads_it(parts, tail, before):
+    """A list of plain atoms is read by the FLAT_LIST token; the same atoms followed by a
+    string are read by the general list rule. Every atom, with its span, must be the same."""
+    body = "".join(space + atom for space, atom in parts) + tail
+    flat = read(before + "(" + body + ")" + (")" if before.startswith("(") else ""))
+    general = read(before + "(" + body + ' "")' + (")" if before.startswith("(") else ""))
+    if before.startswith("("):
+        flat, general = [flat[0].items[-1]], [general[0].items[-1]]
+    else:
+        flat, general = flat[-1:], general[-1:]
+    [fast], [slow] = flat, general
+    assert fast.items == slow.items[:-1]
+    assert (fast.span.line, fast.span.column) == (slow.span.line, slow.span.column)
+    last_line = (before + "(" + body + ")").split("\n")[-1]
+    assert (fast.span.end_line, fast.span.end_column) == (slow.span.end_line, len(last_line) + 1)
