@@ -25,15 +25,19 @@ from compiler.build import load_model  # noqa: E402
 from runtime.engine.model import Model  # noqa: E402
 
 
-def count_model_text(n: int) -> str:
+def count_model_text(n: int, distractors: int = 0) -> str:
+    """The count model with n count-order facts, and `distractors` chunks of another type."""
     facts = "\n".join(f" (c{i} isa count-order first {i} second {i + 1})" for i in range(1, n + 1))
+    others = "".join(f"\n (d{i} isa distractor first {i + 100000} second {i + 100001} kind noise)"
+                     for i in range(1, distractors + 1))
     return f"""(clear-all)
 (define-model count-bench
 (sgp :esc t :lf .05 :v nil)
 (chunk-type count-order first second)
 (chunk-type count-from start end count)
+(chunk-type distractor first second kind)
 (add-dm
-{facts}
+{facts}{others}
  (first-goal isa count-from start 1 end {n}))
 (goal-focus first-goal)
 (p start

@@ -137,7 +137,9 @@ def _heard(args: argparse.Namespace, tables: dict[str, Any]) -> Heard | None:
     return heard(tables, hearing.text, hearing.confidence) if hearing.text else None
 
 
-def run_domain(args: argparse.Namespace) -> int:
+def open_in_context(args: argparse.Namespace) -> tuple[dict[str, Any], str] | int:
+    """The domain's tables and the context the command runs in, or the exit status after
+    saying what is wrong (the domain, an option that needs it, the context)."""
     tables = open_domain(args)  # the options are checked (runtime.options); --context needs the domain
     if tables is None:
         return 1
@@ -147,6 +149,14 @@ def run_domain(args: argparse.Namespace) -> int:
     context = choose_context(tables, args.context)
     if not context:
         return 1
+    return tables, context
+
+
+def run_domain(args: argparse.Namespace) -> int:
+    opened = open_in_context(args)
+    if isinstance(opened, int):
+        return opened
+    tables, context = opened
     command = _heard(args, tables)
     if command is None:
         return 1

@@ -8,7 +8,7 @@ import argparse
 import sys
 from typing import Any, Callable
 
-from runtime.domain_cli import choose_context, domain_options, heard, make_runner, open_domain, printer, show_action
+from runtime.domain_cli import heard, make_runner, open_in_context, printer, show_action
 from runtime.partner import Heard
 from runtime.scene_from_domain import DomainError, name
 from runtime.trial import TrialSpec
@@ -56,15 +56,10 @@ def _progress(phase: str, fraction: float) -> None:
 
 
 def talk(args: argparse.Namespace) -> int:
-    tables = open_domain(args)
-    if tables is None:
-        return 1
-    status = domain_options(args, tables)  # --context, before anything else happens
-    if status:
-        return status
-    context = choose_context(tables, args.context)
-    if context is None:
-        return 1
+    opened = open_in_context(args)  # --context, before anything else happens
+    if isinstance(opened, int):
+        return opened
+    tables, context = opened
     domain = tables["DOMAIN"]
     hear = _listener(args, tables)
     if hear is None:

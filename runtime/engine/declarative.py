@@ -140,8 +140,9 @@ class Declarative(Module):
                     held.append(chunk)
                 else:
                     by_slot[pair] = [held, chunk]
-                if is_chunk_value(pair[1]):
-                    fan[pair[1]] += 1
+                value = pair[1]
+                if type(value) is str and value[:1] != ":":  # is_chunk_value, inline on this hot path
+                    fan[value] += 1
 
     def _merge_cleared(self, buffer: Buffer, chunk: Chunk) -> None:
         self.add(chunk)

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 from runtime.body.interface import Body, Motion
-from runtime.domain_cli import choose_context, domain_options, make_runner, open_domain
+from runtime.domain_cli import make_runner, open_in_context
 from runtime.middleware import Middleware
 from runtime.partner import is_question
 from runtime.ros import messages as m
@@ -326,15 +326,10 @@ class Node:
 
 
 def main(args: argparse.Namespace) -> int:
-    tables = open_domain(args)
-    if tables is None:
-        return 1
-    status = domain_options(args, tables)
-    if status:
-        return status
-    context = choose_context(tables, args.context)
-    if context is None:
-        return 1
+    opened = open_in_context(args)
+    if isinstance(opened, int):
+        return opened
+    tables, context = opened
     from runtime.ros.transport_ros1 import Ros1Transport, RosUnavailable
 
     try:
