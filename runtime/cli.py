@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import gc
 import sys
 from pathlib import Path
 
@@ -147,5 +148,15 @@ def main(argv: list[str] | None = None) -> int:
     return run.main(args)
 
 
+def script() -> None:
+    """The `innerspeech` command: `main`, then the process ends. What the command built — a
+    large model's chunks hold reference cycles through their model — is left for the system to
+    reclaim (gc.freeze) rather than traced and freed object by object as Python exits, which
+    took longer than loading the model."""
+    status = main()
+    gc.freeze()
+    sys.exit(status)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    script()
