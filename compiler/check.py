@@ -2,13 +2,14 @@
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from dsl import nodes as n
 from dsl.errors import Diagnostic, Span
 from dsl.sexpr import Datum, FunctionRef, Quote, SList, Symbol, describe
 from compiler import builtins
-from compiler.lisp_subset import GLOBAL_DEFINERS, SAFE_FORMS, is_global_name
+from compiler.lisp_check import Arity, LispChecker, toplevel_functions
 
 
 @dataclass
@@ -33,6 +34,7 @@ class _Scope:
     chunk_types: dict[str, tuple[str, ...]]
     chunks: set[str]
     productions: set[str]
+    functions: Mapping[str, Arity] = field(default_factory=dict)  # the files' top-level defuns
 
 
 def _type_slots(model: n.Model, report: Report, extra_types: dict[str, tuple[str, ...]]) -> dict[str, tuple[str, ...]]:
@@ -175,41 +177,9 @@ def _variables_in(datum: Datum) -> list[Symbol]:
     return []
 
 
-def check_lisp(expr: Datum, report: Report, context: str) -> None:
-    """Only the safe subset may stand in !eval!/!bind!/!output!: report every other operator."""
-    if isinstance(expr, SList):
-        if not expr.items:
-            return
-        head = expr.items[0]
-        if not isinstance(head, Symbol):
-            report.error(head.span, f"{context}: expected an operator, found {describe(head)}")
-            return
-        if head.name not in SAFE_FORMS:
-            report.error(head.span, f"{context}: ({head.text} ...) is not in the supported Lisp subset "
-                                    f"(setq, defvar, defparameter, concatenate, format nil ~a, equal, "
-                                    f"string-equal, arithmetic, comparisons, and/or/not, if ...)")
-            return
-        least, most = SAFE_FORMS[head.name]
-        count = len(expr.items) - 1
-        if count < least or (most is not None and count > most):
-            report.error(head.span, f"{context}: ({head.text} ...) takes {least}"
-                                    f"{'' if most == least else ' or more' if most is None else f' to {most}'}"
-                                    f" argument{'' if (most or least) == 1 else 's'}, found {count}")
-        args = expr.items[1:]
-        if head.name in GLOBAL_DEFINERS:
-            targets = args[::2] if head.name == "SETQ" else args[:1]
-            for target in targets:
-                if not (isinstance(target, Symbol) and is_global_name(target.name)):
-                    report.error(target.span, f"{context}: {head.text} may only assign a global *name*, "
-                                              f"found {describe(target)}")
-            values = args[1::2] if head.name == "SETQ" else args[1:]
-            for value in values:
-                check_lisp(value, report, context)
-            return
-        for arg in args:
-            check_lisp(arg, report, context)
-    elif isinstance(expr, Quote):
-        return
+def check_lisp(expr: Datum, report: Report, context: str, functions: Mapping[str, Arity]) -> None:
+    """Only the safe subset and the model's own defuns may stand in !eval!/!bind!/!output!."""
+    LispChecker(report, context, functions).form(expr, frozenset())
 
 
 def _check_production(p: n.Production, scope: _Scope, report: Report) -> None:
@@ -244,7 +214,7 @@ def _check_production(p: n.Production, scope: _Scope, report: Report) -> None:
                     tested_only.append(var)
         elif isinstance(cond, (n.EvalForm, n.BindForm)):
             context = "!eval!" if isinstance(cond, n.EvalForm) else "!bind!"
-            check_lisp(cond.expr, report, context)
+            check_lisp(cond.expr, report, context, scope.functions)
             for var in _variables_in(cond.expr):
                 if var.name not in variables.bound:
                     report.error(var.span, f"variable {var.text} is used in {context} before it is bound")
@@ -307,7 +277,7 @@ def _check_action(action: n.Node, p: n.Production, scope: _Scope, variables: _Va
         _use_all(action.value, variables, bound, report, "!output!")
     elif isinstance(action, (n.EvalForm, n.BindForm)):
         context = "!eval!" if isinstance(action, n.EvalForm) else "!bind!"
-        check_lisp(action.expr, report, context)
+        check_lisp(action.expr, report, context, scope.functions)
         _use_all(action.expr, variables, bound, report, context)
         if isinstance(action, n.BindForm):
             if action.var.name in bound:
@@ -359,8 +329,10 @@ COMMAND_CHECKS = {
 }
 
 
-def check_model(model: n.Model, report: Report, extra_types: dict[str, tuple[str, ...]] | None = None) -> None:
+def check_model(model: n.Model, report: Report, extra_types: dict[str, tuple[str, ...]] | None = None,
+                functions: Mapping[str, Arity] | None = None) -> None:
     scope = _scope(model, report, extra_types or {})
+    scope.functions = functions or {}
     for item in model.items:
         if isinstance(item, n.Production):
             _check_production(item, scope, report)
@@ -371,9 +343,13 @@ def check_model(model: n.Model, report: Report, extra_types: dict[str, tuple[str
 def check_files(files: list[n.ModelFile], report: Report,
                 extra_types: dict[str, tuple[str, ...]] | None = None) -> None:
     """The sources of one model (a file, or a domain's files): one define-model among them."""
+    lisp = [item for f in files for item in f.items if isinstance(item, n.LispForm)]
+    functions = toplevel_functions(lisp)
+    for form in lisp:
+        LispChecker(report, "top level", functions).toplevel(form.datum)
     models = [item for f in files for item in f.items if isinstance(item, n.Model)]
     for extra in models[1:]:
         report.error(extra.name.span, f"a model is defined once; {extra.name.text} is a second "
                                       f"(the first is {models[0].name.text} at {models[0].span.at()})")
     for model in models[:1]:
-        check_model(model, report, extra_types)
+        check_model(model, report, extra_types, functions)

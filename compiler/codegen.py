@@ -18,7 +18,7 @@ from compiler.version import COMPILER_VERSION
 
 # The names a module defines, in the order they are written.
 TABLE_NAMES = ("FORMAT", "COMPILER_VERSION", "SOURCE_HASH", "SOURCES", "MODEL_NAME", "CHUNK_TYPES",
-               "PRODUCTIONS", "COMMANDS", "INDEX", "SOURCE_MAP", "DOMAIN")
+               "PRODUCTIONS", "COMMANDS", "INDEX", "SOURCE_MAP", "DOMAIN", "LISP")
 
 
 class UnsafeValue(TypeError):

@@ -46,10 +46,85 @@ SAFE_FORMS: dict[str, tuple[int, int | None]] = {
     "CDR": (1, 1),
     "LENGTH": (1, 1),
     "RANDOM": (1, 1),
+    # what models write around their productions: definitions, local variables, control
+    "DEFUN": (2, None),
+    "SETF": (2, None),
+    "LET": (1, None),
+    "LET*": (1, None),
+    "COND": (0, None),
+    "CASE": (1, None),
+    "DOLIST": (1, None),
+    "DOTIMES": (1, None),
+    "RETURN": (0, 1),
+    "RETURN-FROM": (1, 2),
+    "PUSH": (2, 2),
+    "POP": (1, 1),
+    "INCF": (1, 2),
+    "DECF": (1, 2),
+    # predicates
+    "STRINGP": (1, 1),
+    "LISTP": (1, 1),
+    "CONSP": (1, 1),
+    "ATOM": (1, 1),
+    "NUMBERP": (1, 1),
+    "INTEGERP": (1, 1),
+    "FLOATP": (1, 1),
+    "SYMBOLP": (1, 1),
+    "ZEROP": (1, 1),
+    "PLUSP": (1, 1),
+    "MINUSP": (1, 1),
+    "EVENP": (1, 1),
+    "ODDP": (1, 1),
+    "EQL": (2, 2),
+    "EQUALP": (2, 2),
+    "STRING=": (2, 2),
+    "MEMBER": (2, 2),
+    # lists
+    "CONS": (2, 2),
+    "SECOND": (1, 1),
+    "THIRD": (1, 1),
+    "NTH": (2, 2),
+    "NTHCDR": (2, 2),
+    "LAST": (1, 1),
+    "APPEND": (0, None),
+    "REVERSE": (1, 1),
+    "MAPCAR": (2, 2),
+    "FUNCALL": (1, None),
+    "APPLY": (2, 2),
+    # strings and numbers
+    "STRING-UPCASE": (1, 1),
+    "STRING-DOWNCASE": (1, 1),
+    "STRING": (1, 1),
+    "PRINC-TO-STRING": (1, 1),
+    "PRIN1-TO-STRING": (1, 1),
+    "SYMBOL-NAME": (1, 1),
+    "SUBSEQ": (2, 3),
+    "FLOOR": (1, 2),
+    "ROUND": (1, 2),
+    "TRUNCATE": (1, 2),
+    "FLOAT": (1, 1),
+    "SQRT": (1, 1),
+    "EXPT": (2, 2),
 }
 
 # Forms whose first argument names a global that is assigned rather than evaluated.
 GLOBAL_DEFINERS = ("SETQ", "DEFVAR", "DEFPARAMETER")
+
+# Forms a model file may hold at top level, around its define-model, besides calls of its
+# own defuns: ACT-R's reload evaluates them in file order.
+TOPLEVEL_FORMS = frozenset(SAFE_FORMS) - {"RETURN", "RETURN-FROM"}
+
+# Lisp that reaches outside the model — files, processes, the reader, the evaluator. Named so
+# that the diagnostic says why it is refused rather than that it is merely unknown.
+UNSAFE_FORMS = frozenset({
+    "OPEN", "LOAD", "EVAL", "COMPILE", "COMPILE-FILE", "RUN-PROGRAM", "SB-EXT:RUN-PROGRAM",
+    "UIOP:RUN-PROGRAM", "RUN-SHELL-COMMAND", "WITH-OPEN-FILE", "WITH-OPEN-STREAM", "DELETE-FILE",
+    "RENAME-FILE", "PROBE-FILE", "DIRECTORY", "ENSURE-DIRECTORIES-EXIST", "READ", "READ-LINE",
+    "READ-CHAR", "READ-FROM-STRING", "READ-DELIMITED-LIST", "SYMBOL-FUNCTION", "SYMBOL-VALUE",
+    "FDEFINITION", "SET", "INTERN", "FIND-SYMBOL", "MAKUNBOUND", "FMAKUNBOUND", "QUIT", "EXIT",
+    "SB-EXT:QUIT", "SB-EXT:EXIT", "REQUIRE", "QL:QUICKLOAD", "DEFMACRO", "MACROLET",
+    "SET-MACRO-CHARACTER", "SET-DISPATCH-MACRO-CHARACTER", "DRIBBLE", "ED", "SHELL",
+})
 
 
 def is_global_name(name: str) -> bool:

@@ -11,7 +11,7 @@ from dsl import nodes as n
 from compiler import extend
 from compiler.check import Report, check_files
 from compiler.domain import PAPER_TYPES, DomainCheck, lower_domain
-from compiler.tables import Sources, model_tables
+from compiler.tables import Sources, lisp_table, model_tables
 
 
 def lower_files(files: list[n.ModelFile], check: DomainCheck) -> dict[str, Any]:
@@ -31,6 +31,7 @@ def lower_files(files: list[n.ModelFile], check: DomainCheck) -> dict[str, Any]:
             tables["SOURCE_MAP"][f"chunk:{chunk['name']}"] = chunk["loc"]
     tables["SOURCES"] = tuple(sources.files)
     tables["DOMAIN"] = domain
+    tables["LISP"] = lisp_table(files, sources)
     return tables
 
 

@@ -185,3 +185,9 @@ def model_tables(model: n.Model, sources: Sources) -> dict[str, Any]:
     return {"FORMAT": FORMAT, "MODEL_NAME": model.name.name, "CHUNK_TYPES": chunk_types,
             "PRODUCTIONS": productions_t, "COMMANDS": tuple(commands), "INDEX": build_index(productions_t),
             "SOURCE_MAP": source_map}
+
+
+def lisp_table(files: list[n.ModelFile], sources: Sources) -> tuple:
+    """The files' top-level Lisp forms in load order: (expression, loc) pairs."""
+    return tuple((encode(item.datum), sources.loc(item.span))
+                 for f in files for item in f.items if isinstance(item, n.LispForm))

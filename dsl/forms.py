@@ -339,8 +339,8 @@ MODEL_FORMS: dict[str, Form] = {
         s, [n.Similarity(e["_span"], e["a"], e["b"], e["value"]) for e in f]), "(set-similarities (a b value) ...)"),
 }
 
-# Lisp definitions that ACT-R files carry around a model; the runtime cannot run them.
-SKIPPED_TOPLEVEL = ("DEFUN", "DEFMACRO", "DEFVAR", "DEFPARAMETER", "LOAD", "IN-PACKAGE", "SETF", "DEFCONSTANT")
+# Lisp that ACT-R files carry around a model and that changes nothing the model can see.
+SKIPPED_TOPLEVEL = ("IN-PACKAGE",)
 
 
 def _model_item(lst: SList, errors: list[Diagnostic]) -> n.Node | None:
@@ -412,19 +412,26 @@ def _toplevel(lst: SList, errors: list[Diagnostic], warnings: list[Diagnostic]) 
     if head == "DEFINE-MODEL":
         return _define_model(lst, errors)
     if head in SKIPPED_TOPLEVEL:
-        warnings.append(Diagnostic(lst.span, f"skipped top-level ({lst.items[0].text} ...): the runtime runs no Lisp outside a model",
+        warnings.append(Diagnostic(lst.span, f"skipped top-level ({lst.items[0].text} ...): it changes nothing a model can see",
                                    severity="warning"))
         return n.Skipped(lst.span, head.lower())
     form = TOPLEVEL_FORMS.get(head or "")
+    if form is None and head is not None:
+        # Lisp around the model (defun, setq ...): the compiler checks it against the subset
+        return n.LispForm(lst.span, lst)
     if form is None:
         what = describe(lst.items[0]) if lst.items else "an empty list"
-        known = ["CLEAR-ALL", "DEFINE-MODEL", *TOPLEVEL_FORMS]
-        close = difflib.get_close_matches(head or "", known, n=1)
-        hint = f"; did you mean {close[0].lower()}?" if close else ""
         errors.append(Diagnostic(lst.items[0].span if lst.items else lst.span,
-                                 f"unknown top-level form {what}{hint}"))
+                                 f"unknown top-level form {what}{unknown_hint(head)}"))
         return None
     return build_form(form, lst, errors)
+
+
+def unknown_hint(head: str | None) -> str:
+    """"; did you mean X?" for a top-level head close to a known one, else nothing."""
+    known = ["CLEAR-ALL", "DEFINE-MODEL", *TOPLEVEL_FORMS]
+    close = difflib.get_close_matches(head or "", known, n=1)
+    return f"; did you mean {close[0].lower()}?" if close else ""
 
 
 def parse(text: str, file: str = "<string>") -> tuple[n.ModelFile, list[Diagnostic]]:

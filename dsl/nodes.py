@@ -206,9 +206,16 @@ class Skipped(Node):
 
 
 @dataclass
+class LispForm(Node):
+    """A top-level Lisp form (defun, setq, defvar ...) that ACT-R's load evaluates in file order."""
+
+    datum: SList
+
+
+@dataclass
 class ModelFile(Node):
     path: str
-    items: list[Node]  # top level: ClearAll, Model, domain and protocol forms, Skipped
+    items: list[Node]  # top level: ClearAll, Model, domain and protocol forms, LispForm, Skipped
 
 
 # ---- domain forms -------------------------------------------------------------------------

@@ -315,7 +315,7 @@ class Audio(Module):
         self.model.trace.event(self.now_ms, self.name, f"AUDIO-EVENT-ENDED {held.name}", "high")
         slots = (("OFFSET", evt.offset_ms), ("DURATION", evt.duration_ms / 1000))
         self.schedule_ms(0, self.model.buffers.modify, "AURAL-LOCATION", slots,
-                         details="MOD-BUFFER-CHUNK AURAL-LOCATION", priority=MAX, output="high")
+                         details="MOD-BUFFER-CHUNK AURAL-LOCATION", priority=MAX)
 
     def _attend(self, chunk: Chunk) -> None:
         if self.busy:
@@ -329,7 +329,8 @@ class Audio(Module):
             self.schedule(self.param(":DIGIT-RECODE-DELAY"), self._attend_failed,
                           details="attend-sound-failure", output="medium")
             return
-        self.schedule_ms(evt.recode_ms, self._encoded, evt, details=f"AUDIO-ENCODING-COMPLETE {ident}")
+        self.schedule_ms(evt.recode_ms, self._encoded, evt, details=f"AUDIO-ENCODING-COMPLETE {ident}",
+                         output="high")
 
     def _attend_failed(self) -> None:
         self.error = True

@@ -66,11 +66,12 @@ class BufferSet:
     def chunk(self, name: str) -> Chunk | None:
         return self[name].chunk
 
-    def set_chunk(self, name: str, chunk: Chunk, requested: bool = True) -> Chunk:
+    def set_chunk(self, name: str, chunk: Chunk, requested: bool = True, copy: bool = True) -> Chunk:
+        """`copy=False` for a chunk made for the buffer from a spec: ACT-R puts that one in as it is."""
         buffer = self[name]
         if buffer.chunk is not None:
             self.clear(name)
-        held = self.store.copy(chunk)
+        held = self.store.copy(chunk) if copy else chunk
         buffer.chunk = held
         buffer.requested = requested
         buffer.failure = False

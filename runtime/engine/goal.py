@@ -1,8 +1,8 @@
 """The goal module, and the "goal-style" request it shares with the imaginal module.
 
-A goal-style request builds a new chunk from the request's slots: `CREATE-NEW-BUFFER-CHUNK`
-(priority -100) makes it, and `SET-BUFFER-CHUNK` (priority -1000, after the other actions of
-the moment but before a retrieval starts at -2000) puts it in the buffer.
+A goal-style request builds a new chunk from the request's slots: one
+`SET-BUFFER-CHUNK-FROM-SPEC` event (priority -1000, after the other actions of the moment but
+before a retrieval starts at -2000) makes it and puts it in the buffer, as ACT-R 7.27 does.
 """
 from __future__ import annotations
 
@@ -19,13 +19,13 @@ def goal_style_request(module: Module, buffer: str, request: Request) -> None:
     else:
         slots = module.model.type_defaults(request.isa)
         slots.update(request.slots())
-    module.schedule_ms(0, _create_new_buffer_chunk, module, buffer, request.isa, slots,
-                       details=f"CREATE-NEW-BUFFER-CHUNK {buffer}", priority=-100, output="high")
+    # ACT-R's trace line names no chunk: the chunk is made only when the event runs
+    module.schedule_ms(0, _set_buffer_chunk_from_spec, module, buffer, request.isa, slots,
+                       details=f"SET-BUFFER-CHUNK-FROM-SPEC {buffer} ", priority=-1000)
 
 
-def _create_new_buffer_chunk(module: Module, buffer: str, type_: str | None, slots: dict) -> None:
-    chunk = module.create_chunk(type_, slots, "CHUNK")
-    module.set_buffer_chunk(buffer, chunk, priority=-1000)
+def _set_buffer_chunk_from_spec(module: Module, buffer: str, type_: str | None, slots: dict) -> None:
+    module.model.buffers.set_chunk(buffer, module.create_chunk(type_, slots, "CHUNK"), copy=False)
 
 
 class Goal(Module):

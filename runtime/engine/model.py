@@ -14,6 +14,7 @@ import random
 from collections.abc import Iterable
 from typing import Any
 
+from runtime.engine import lisp
 from runtime.engine.buffers import Buffer, BufferSet
 from runtime.engine.chunks import Chunk, ChunkStore
 from runtime.engine.declarative import Declarative
@@ -45,6 +46,7 @@ class Model:
         self.seed = seed
         self.rng = random.Random(seed)
         self.globals: dict[str, Any] = {}
+        self.functions: dict[str, lisp.Function] = {}
         self.chunks = ChunkStore()
         self.buffers = BufferSet(self.chunks)
         self.trace = Trace()
@@ -109,9 +111,16 @@ class Model:
         self.buffers.reset()
         self.params.reset()
         self.globals.clear()
+        self.functions.clear()
         self.rng.seed(self.seed)
         for module in self.modules.values():
             module.reset()
+        # as Lisp ACT-R's reload does: the file's defuns and globals afresh, before the model
+        for expr, loc in self.tables.get("LISP", ()):
+            try:
+                lisp.evaluate(expr, lisp.Env({}, self.globals, self.rng, self.functions))
+            except lisp.LispError as exc:
+                raise ModelError(f"{self.where(loc)}: {exc}") from None
         for command in self.tables.get("COMMANDS", ()):
             self._command(*command)
         for name, value in self.overrides:

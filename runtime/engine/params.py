@@ -93,7 +93,8 @@ CORE: tuple[Parameter, ...] = (
     Parameter(":IU", 0.0, number, "initial utility of user-defined productions"),
     Parameter(":NU", 0.0, number, "initial utility of learned productions"),
     Parameter(":UT", None, number_or_nil, "utility threshold"),
-    Parameter(":DO-NOT-HARVEST", None, symbols, "buffers that strict harvesting leaves alone"),
+    # the goal module's reset puts the goal buffer here in ACT-R 7.27
+    Parameter(":DO-NOT-HARVEST", "GOAL", symbols, "buffers that strict harvesting leaves alone"),
     Parameter(":CRT", None, t_or_nil),
     Parameter(":CST", None, t_or_nil),
     Parameter(":LHST", True, t_or_nil),
@@ -164,10 +165,24 @@ class Parameters:
             raise ParameterError(f"unknown parameter {key}")
         if not p.check(value):
             raise ParameterError(f"parameter {key} must be {_WHAT.get(p.check, 'valid')}, not {_show(value)}")
+        if key in _ADDITIVE and value is not None:
+            value = _added(self.values[key], value)
         self.values[key] = value
 
     def names(self) -> list[str]:
         return sorted(self._declared)
+
+
+# ACT-R's hook-style lists: a value adds to the list, NIL empties it
+_ADDITIVE = frozenset({":DO-NOT-HARVEST"})
+
+
+def _added(old: Any, new: Any) -> Any:
+    items = [] if old is None else [old] if isinstance(old, str) else list(old[1])
+    for item in [new] if isinstance(new, str) else new[1]:
+        if item not in items:
+            items.append(item)
+    return items[0] if len(items) == 1 else ("list", tuple(items))
 
 
 def _show(value: Any) -> str:

@@ -71,6 +71,8 @@ class Speech(Module):
         super().__init__()
         self.microphone = microphone
         self.listeners: list[UtteranceListener] = []
+        # (model name, text) at the moment the microphone hears the words: ACT-R's output-speech
+        self.microphone_hooks: list[Callable[[str, str], None]] = []
         self.articulation_times: dict[str, int] = {}
         # Seconds a real voice takes to say (text, style); when set, it times the model's own
         # speech instead of the syllable rate (a voice layer measures its audio).
@@ -183,7 +185,7 @@ class Speech(Module):
         features = self._features(movement)
         self.last_prepared = movement
         self.schedule_ms(features * FEATURE_PREP_MS, self._prepared, movement,
-                         details=f"PREPARATION-COMPLETE {movement.label}")
+                         details=f"PREPARATION-COMPLETE {movement.label}", output="high")
 
     def _prepared(self, movement: _Movement) -> None:
         self._change(preparation="FREE")
@@ -195,13 +197,15 @@ class Speech(Module):
             self._perform(self.queue.pop(0))
 
     def _perform(self, movement: _Movement) -> None:
-        self.schedule_ms(INITIATION_MS, self._initiated, details=f"INITIATION-COMPLETE {movement.label}")
+        self.schedule_ms(INITIATION_MS, self._initiated, details=f"INITIATION-COMPLETE {movement.label}",
+                         output="high")
         self._change(processor="BUSY", execution="BUSY")
         articulation = self.articulation_ms(movement.text, movement.style)
         movement.exec_ms = INITIATION_MS
         movement.finish_ms = INITIATION_MS + articulation
         self._output(movement, articulation)
-        self.schedule_ms(movement.finish_ms, self._finished, details=f"FINISH-MOVEMENT {movement.label}")
+        self.schedule_ms(movement.finish_ms, self._finished, details=f"FINISH-MOVEMENT {movement.label}",
+                         output="high")
 
     def _output(self, movement: _Movement, articulation_ms: int) -> None:
         """The utterance starts at initiation: the audicon hears it, devices and listeners see it."""
@@ -211,8 +215,9 @@ class Speech(Module):
             if audio is not None:
                 audio.new_word_sound(movement.text, start_s, SELF)
             if self.microphone:
-                self.model.scheduler.schedule(movement.exec_ms, None, module="MICROPHONE",
-                                              details=f"output-speech {self.model.name} {movement.text}")
+                self.model.scheduler.schedule(movement.exec_ms, self._heard, movement.text, module="MICROPHONE",
+                                              details=f"output-speech {self.model.name} {movement.text}",
+                                              output="high")
             else:
                 self.schedule_ms(movement.exec_ms, None, details=f"SPEAK {movement.text}", output="medium")
         elif audio is not None:
@@ -222,6 +227,11 @@ class Speech(Module):
                               articulation_ms / 1000)
         for listener in self.listeners:
             listener(utterance)
+
+    def _heard(self, text: str) -> None:
+        """The microphone device's output-speech, at the moment the words start."""
+        for hook in self.microphone_hooks:
+            hook(self.model.name, text)
 
     def _initiated(self) -> None:
         self._change(processor="FREE")

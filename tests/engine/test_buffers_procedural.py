@@ -42,7 +42,8 @@ def test_a_buffer_holds_a_copy_so_modifying_it_leaves_memory_alone():
 
 
 def test_strict_harvesting_clears_tested_untouched_buffers_into_memory():
-    m, sink = run(one_step([match("goal", "task", "state a")], [output("done")]))
+    # :do-not-harvest nil empties the list the goal module starts it with
+    m, sink = run(one_step([match("goal", "task", "state a")], [output("done")], sgp((":do-not-harvest", None))))
     assert m.buffers.chunk("GOAL") is None
     assert lines(sink, "CLEAR-BUFFER") == ["     0.050   PROCEDURAL             CLEAR-BUFFER GOAL"]
     # unmodified, the copy merged back into G: one more reference
@@ -52,6 +53,13 @@ def test_strict_harvesting_clears_tested_untouched_buffers_into_memory():
 
 def test_do_not_harvest_keeps_the_buffer():
     m, sink = run(one_step([match("goal", "task", "state a")], [output("done")], sgp((":do-not-harvest", "GOAL"))))
+    assert m.buffers.chunk("GOAL") is not None and lines(sink, "CLEAR-BUFFER") == []
+
+
+def test_the_goal_is_not_harvested_by_default_and_do_not_harvest_adds_to_the_list():
+    # ACT-R 7.27's goal module puts the goal in :do-not-harvest at reset; sgp adds to that list
+    m, sink = run(one_step([match("goal", "task", "state a")], [output("done")], sgp((":do-not-harvest", "IMAGINAL"))))
+    assert m.params[":DO-NOT-HARVEST"] == ("list", ("GOAL", "IMAGINAL"))
     assert m.buffers.chunk("GOAL") is not None and lines(sink, "CLEAR-BUFFER") == []
 
 
@@ -69,9 +77,8 @@ def test_a_request_clears_the_buffer_after_the_request_and_goal_sets_a_new_chunk
         "     0.000   PROCEDURAL             BUFFER-READ-ACTION GOAL",
         "     0.050   PROCEDURAL             MODULE-REQUEST GOAL",
         "     0.050   PROCEDURAL             CLEAR-BUFFER GOAL",
-        "     0.050   GOAL                   CREATE-NEW-BUFFER-CHUNK GOAL",
-        "     0.050   GOAL                   SET-BUFFER-CHUNK GOAL CHUNK0"]
-    assert m.buffers.chunk("GOAL").slots == {"STATE": "B", "Y": 1}
+        "     0.050   GOAL                   SET-BUFFER-CHUNK-FROM-SPEC GOAL "]
+    assert m.buffers.chunk("GOAL").name == "CHUNK0" and m.buffers.chunk("GOAL").slots == {"STATE": "B", "Y": 1}
 
 
 def test_imaginal_takes_200_ms_and_is_busy_meanwhile():
@@ -87,8 +94,7 @@ def test_imaginal_takes_200_ms_and_is_busy_meanwhile():
         "     0.050   PROCEDURAL             MODULE-REQUEST IMAGINAL",
         "     0.050   PROCEDURAL             CLEAR-BUFFER IMAGINAL",
         "     0.050   PROCEDURAL             QUERY-BUFFER-ACTION IMAGINAL",
-        "     0.250   IMAGINAL               CREATE-NEW-BUFFER-CHUNK IMAGINAL",
-        "     0.250   IMAGINAL               SET-BUFFER-CHUNK IMAGINAL CHUNK0",
+        "     0.250   IMAGINAL               SET-BUFFER-CHUNK-FROM-SPEC IMAGINAL ",
         "     0.250   PROCEDURAL             BUFFER-READ-ACTION IMAGINAL",
         "     0.300   PROCEDURAL             CLEAR-BUFFER IMAGINAL"]
     assert [r.time_ms for r in sink.records if r.text == "PRODUCTION-FIRED DONE"] == [300]

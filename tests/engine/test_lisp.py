@@ -118,7 +118,7 @@ def test_random_uses_the_model_generator():
     "expr, form",
     [
         (L("EVAL", 1), "EVAL"),
-        (L("DEFUN", "F", None), "DEFUN"),
+        (L("DEFUN", "CONCATENATE", None), "DEFUN"),
         (L("SETQ", "X", 1), "SETQ"),
         (L("FORMAT", True, S("x")), "FORMAT"),
         (L("CONCATENATE", ("quote", "LIST"), None), "CONCATENATE"),

@@ -1,4 +1,5 @@
+(in-package :cl-user)
 (defun helper (x) x)
 (clear-all)
 (define-model m)
-(defvar *x* 1)
+(defvar *x* (helper 1))

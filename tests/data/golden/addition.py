@@ -48,3 +48,4 @@ SOURCE_MAP = {
     'production:INCREMENT-SUM': (0, 73),
 }
 DOMAIN = None
+LISP = ()

@@ -45,3 +45,4 @@ SOURCE_MAP = {
     'production:FOUND': (0, 37),
 }
 DOMAIN = None
+LISP = ()

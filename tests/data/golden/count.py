@@ -40,3 +40,4 @@ SOURCE_MAP = {
     'production:STOP': (0, 53),
 }
 DOMAIN = None
+LISP = ()

@@ -35,3 +35,4 @@ SOURCE_MAP = {
     'production:BACK-TO-WAITING': (0, 33),
 }
 DOMAIN = None
+LISP = ()

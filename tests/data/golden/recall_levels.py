@@ -43,3 +43,4 @@ SOURCE_MAP = {
     'production:DART-DONE': (0, 46),
 }
 DOMAIN = None
+LISP = ()

@@ -59,3 +59,4 @@ SOURCE_MAP = {
     'production:FAIL': (0, 91),
 }
 DOMAIN = None
+LISP = ()

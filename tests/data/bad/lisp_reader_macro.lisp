@@ -1,0 +1,3 @@
+(clear-all)
+(defvar *x* #.(sb-ext:run-program "/bin/rm" (list "-rf" "/")))
+(define-model m)

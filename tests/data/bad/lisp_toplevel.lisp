@@ -1,0 +1,16 @@
+;; Lisp around a model: what is unsafe or unknown is named, every one of them.
+(defun helper (a &optional (b 2) &rest more) (list a b more))
+(setq *ok* (helper 1))
+(load "other.lisp")
+(defmacro m (x) x)
+(sb-ext:run-program "/bin/sh" nil)
+(eval '(+ 1 2))
+(with-open-file (f "x") (read f))
+(setq plain 1)
+(defun concatenate (x) x)
+(helper)
+(frobnicate 1)
+(defun uses-local (x) (let* ((y x) (z y)) (cond ((> z 1) (return-from uses-local z)) (t w))))
+(clear-all)
+(define-model m
+  (p p1 =goal> state a ==> !eval! (helper 1 2 3 4) !eval! (undefined-fn)))
