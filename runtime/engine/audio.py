@@ -312,7 +312,7 @@ class Audio(Module):
             return
         evt.event.slots.update(evt.features(self.now_ms))
         evt.event.modified()
-        self.model.trace.event(self.now_ms, self.name, f"AUDIO-EVENT-ENDED {held.name}", "high")
+        self.model.trace.event(self.now_ms, self.name, f"AUDIO-EVENT-ENDED {evt.event.name}", "high")
         slots = (("OFFSET", evt.offset_ms), ("DURATION", evt.duration_ms / 1000))
         self.schedule_ms(0, self.model.buffers.modify, "AURAL-LOCATION", slots,
                          details="MOD-BUFFER-CHUNK AURAL-LOCATION", priority=MAX)

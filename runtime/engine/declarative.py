@@ -29,6 +29,7 @@ from runtime.engine.chunks import Chunk, MergeKey, is_chunk_value
 from runtime.engine.module import BufferSpec, Module, ModuleError, Request
 from runtime.engine.params import Parameter, anything
 from runtime.engine.scheduler import MAX, Event, seconds_to_ms
+from runtime.engine.slot_equality import slot_equal, slot_key
 
 MIN_AGE_S = 0.05
 NO_REFERENCES = -999999.0  # ACT-R's base level of a chunk without references
@@ -59,9 +60,9 @@ def base_level_learned(n: float, life_s: float, ages_s: list[float], d: float, o
 
 def compare(op: str, have: Any, want: Any) -> bool:
     if op == "=":
-        return have == want
+        return slot_equal(have, want)
     if op == "-":
-        return have != want
+        return not slot_equal(have, want)
     if not (isinstance(have, (int, float)) and isinstance(want, (int, float))) or isinstance(have, bool):
         return False
     if op == "<":
@@ -144,7 +145,7 @@ class Declarative(Module):
         self.chunks.append(chunk)
         self._by_key.setdefault(key, chunk)
         for slot, value in key:
-            self._by_slot[(slot, value)].append(chunk)
+            self._by_slot[(slot, slot_key(value))].append(chunk)
             self._fan[value] += 1
         return chunk
 
@@ -242,7 +243,7 @@ class Declarative(Module):
     def similarity(self, a: Any, b: Any) -> float:
         values = self.model.params.values
         if not (is_chunk_value(a) and is_chunk_value(b)):
-            return values[":MS"] if a == b else values[":MD"]
+            return values[":MS"] if slot_equal(a, b) else values[":MD"]
         found = self.similarities.get((a, b))
         if found is not None:
             return found
@@ -292,7 +293,7 @@ class Declarative(Module):
             best: list[Chunk] | None = None
             for op, slot, v in request.tests:
                 if op == "=" and v is not None:
-                    found = by_slot.get((slot, aliases.get(v, v) if isinstance(v, str) else v), _EMPTY)
+                    found = by_slot.get((slot, slot_key(aliases.get(v, v) if isinstance(v, str) else v)), _EMPTY)
                     if best is None or len(found) < len(best):
                         best = found
             if best is not None:
@@ -355,7 +356,7 @@ class Declarative(Module):
                 continue
             for slot, v in equal:
                 have = slots.get(slot)
-                if have != v and canonical(have) != v:
+                if not slot_equal(have, v) and canonical(have) != v:
                     break
             else:
                 if all(compare(op, canonical(slots.get(slot)), v) for op, slot, v in other):

@@ -29,6 +29,7 @@ from runtime.engine.buffers import Buffer, harvested
 from runtime.engine.declarative import compare, logistic_noise
 from runtime.engine.module import Module, ModuleError, Request
 from runtime.engine.scheduler import MAX, MIN, seconds_to_ms
+from runtime.engine.slot_equality import slot_equal, slot_key
 
 Bindings = dict[str, Any]
 
@@ -144,7 +145,7 @@ class Procedural(Module):
                 self._unkeyed.append(p)
             else:
                 buffer, slot, value = p.key
-                groups.setdefault((buffer, slot), {}).setdefault(value, []).append(p)
+                groups.setdefault((buffer, slot), {}).setdefault(slot_key(value), []).append(p)
         # with a single (buffer, slot) key — usually the goal's state — each value's candidate
         # list is merged with the unkeyed productions once, here, instead of at every cycle
         self._keyed = [(self.model.buffers[b], slot,
@@ -255,13 +256,14 @@ class Procedural(Module):
 
     def match(self, p: Production) -> Bindings | None:
         b: Bindings = {}
+        canonical = self.model.chunks.canonical
         for m in p.matches:
             chunk = m.buffer.chunk
             if chunk is None:
                 return None
             slots = chunk.slots
             for slot, value in m.equal:
-                if slots.get(slot) != value:
+                if not slot_equal(slots.get(slot), value):
                     return None
             for op, slot, value in m.other:
                 if not compare(op, slots.get(slot), value):
@@ -271,7 +273,8 @@ class Procedural(Module):
                 value = slots.get(slot)
                 if value is None:
                     return None
-                b[var] = value
+                # a buffer copy merged back into memory is known by the chunk it merged into
+                b[var] = canonical(value)
         for buffer, op, slot, var in p.var_tests:
             if not compare(op, buffer.chunk.slots.get(slot), b[var]):
                 return None
@@ -302,12 +305,12 @@ class Procedural(Module):
         if len(keyed) == 1:
             buffer, slot, table = keyed[0]
             chunk = buffer.chunk
-            return self._unkeyed if chunk is None else table.get(chunk.slots.get(slot), self._unkeyed)
+            return self._unkeyed if chunk is None else table.get(slot_key(chunk.slots.get(slot)), self._unkeyed)
         found = list(self._unkeyed)
         for buffer, slot, table in keyed:
             chunk = buffer.chunk
             if chunk is not None:
-                group = table.get(chunk.slots.get(slot))
+                group = table.get(slot_key(chunk.slots.get(slot)))
                 if group:
                     found.extend(group)
         found.sort(key=_order)

@@ -136,6 +136,8 @@ class Speech(Module):
 
     def request(self, request: Request) -> None:
         cmd = request.get("CMD")
+        if cmd is None and request.isa in STYLES:
+            cmd = request.isa  # `isa speak`: the chunk-type's default cmd, as ACT-R 7 defines it
         if request.isa == "CLEAR" or cmd == "CLEAR":
             self.last_command = "CLEAR"
             self.schedule_ms(0, self._clear, details="CLEAR")

@@ -146,7 +146,7 @@ def test_a_long_word_updates_the_held_chunk_when_it_ends():
     audio.new_word_sound("abcdefghi", 0)  # 450 ms: still sounding when detected at 0.3
     model.run(2)
     assert lines_at(sink)[1:] == [(300, "SET-BUFFER-CHUNK AURAL-LOCATION AUDIO-EVENT0 NIL"),
-                                  (450, "AUDIO-EVENT-ENDED AUDIO-EVENT0-0"),
+                                  (450, "AUDIO-EVENT-ENDED AUDIO-EVENT0"),
                                   (450, "MOD-BUFFER-CHUNK AURAL-LOCATION")]
     held = model.buffers.chunk("AURAL-LOCATION")
     assert (held.get("OFFSET"), held.get("DURATION")) == (450, 0.45)

@@ -184,3 +184,90 @@ def test_output_lines_as_actr_prints_them():
     assert output_text((S("heard ~a at ~s"), ("var", "W"), 0.5), {"W": S("fork")}) == "heard fork at 0.5"
     # nothing inside !output! is evaluated
     assert output_text((L("+", 1, 2),), {}) == "(+ 1 2) "
+
+
+# ---- the Lisp models write around their productions
+
+def run_all(*forms, globals_=None):
+    env = Env({}, globals_ if globals_ is not None else {}, None, {})
+    value = None
+    for form in forms:
+        value = evaluate(form, env)
+    return value, env
+
+
+CONCAT_STRING = L("DEFUN", "CONCATSTRING", L("LIST"),
+                  L("IF", L("LISTP", "LIST"),
+                    L("LET", L(L("RESULT", S(" "))),
+                      L("DOLIST", L("ITEM", "LIST"),
+                        L("IF", L("STRINGP", "ITEM"),
+                          L("SETQ", "RESULT", L("CONCATENATE", ("quote", "STRING"), "RESULT", "ITEM")))),
+                      "RESULT")))
+
+
+@pytest.mark.parametrize(
+    "forms, expected",
+    [
+        ((CONCAT_STRING, L("CONCATSTRING", L("LIST", S("a"), 1, S("b")))), S(" ab")),
+        ((L("WRITE-TO-STRING", L("EQ", ("quote", "ON"), ("quote", "NEAR"))),), S("NIL")),
+        ((L("STRING-EQUAL", L("WRITE-TO-STRING", L("EQ", ("quote", "ON"), ("quote", "ON"))), S("t")),), True),
+        ((L("LET*", L(L("A", 1), L("B", L("+", "A", 1))), L("LIST", "A", "B")),), L(1, 2)),
+        ((L("LET", L(L("A", 1)), L("LET", L(L("A", 2), L("B", "A")), "B")),), 1),
+        ((L("DOTIMES", L("I", 5), L("WHEN", L("=", "I", 3), L("RETURN", L("*", "I", 10)))),), 30),
+        ((L("DOTIMES", L("I", 3, "I")),), 3),
+        ((L("COND", L(None, 1), L(L("=", 1, 1.0), S("one")), L(True, 2)),), S("one")),
+        ((L("COND", L(7)),), 7),
+        ((L("CASE", 2, L(1, S("a")), L(L("list", 2, 3), S("b")), L("OTHERWISE", S("c"))),), S("b")),
+        ((L("CASE", 1, L(True, S("t-clause"))),), S("t-clause")),
+        ((L("DEFVAR", "*L*", None), L("PUSH", 1, "*L*"), L("PUSH", 2, "*L*"), "*L*"), L(2, 1)),
+        ((L("DEFVAR", "*N*", 0), L("INCF", "*N*"), L("INCF", "*N*", 2.5), L("DECF", "*N*")), 2.5),
+        ((L("DEFUN", "F", L("A", "&OPTIONAL", L("B", 10), "&REST", "R"), L("LIST", "A", "B", "R")),
+          L("F", 1, 2, 3, 4)), L(1, 2, L(3, 4))),
+        ((L("DEFUN", "F", L("A", "&OPTIONAL", L("B", 10)), L("+", "A", "B")), L("F", 1)), 11),
+        ((L("DEFUN", "FIND", L("X", "XS"), L("DOLIST", L("Y", "XS"), L("WHEN", L("EQUAL", "X", "Y"),
+                                                                   L("RETURN-FROM", "FIND", True)))),
+          L("FIND", S("b"), L("LIST", S("a"), S("b")))), True),
+        ((L("MAPCAR", ("fn", "STRING-UPCASE"), L("LIST", S("a"), S("b"))),), L(S("A"), S("B"))),
+        ((L("DEFUN", "TWICE", L("X"), L("*", 2, "X")), L("MAPCAR", ("fn", "TWICE"), L("LIST", 1, 2))), L(2, 4)),
+        ((L("APPLY", ("fn", "+"), L("LIST", 1, 2, 3)),), 6),
+        ((L("FUNCALL", ("fn", "NTH"), 1, L("LIST", 5, 6)),), 6),
+        ((L("SUBSEQ", S("napkin"), 0, 3),), S("nap")),
+        ((L("REVERSE", L("LIST", 1, 2, 3)),), L(3, 2, 1)),
+        ((L("APPEND", L("LIST", 1), None, L("LIST", 2)),), L(1, 2)),
+        ((L("MEMBER", 2, L("LIST", 1, 2, 3)),), L(2, 3)),
+        ((L("CONS", 0, L("LIST", 1)),), L(0, 1)),
+        ((L("EQUALP", S("Bring"), S("BRING")),), True),
+        ((L("EQUALP", 1, 1.0),), True),
+        ((L("EQL", 1, 1.0),), None),
+        ((L("ROUND", 2.5),), 2),
+        ((L("FLOOR", 7, 2),), 3),
+        ((L("SYMBOL-NAME", ("quote", "ON")),), S("ON")),
+        ((L("PRINC-TO-STRING", S("x")),), S("x")),
+        ((L("LENGTH", L("STRING-DOWNCASE", ("quote", "ABC"))),), 3),
+    ],
+)
+def test_model_lisp(forms, expected):
+    assert run_all(*forms)[0] == expected
+
+
+def test_a_function_sees_its_parameters_and_the_globals_not_its_callers_locals():
+    forms = (L("DEFUN", "PEEK", L(), "X"), L("LET", L(L("X", 1)), L("PEEK")))
+    with pytest.raises(LispError, match="X is unbound"):
+        run_all(*forms)
+
+
+@pytest.mark.parametrize(
+    "forms, message",
+    [
+        ((L("DEFUN", "F", L("N"), L("F", "N")), L("F", 1)), "calls nest more than 60 deep"),
+        ((L("DOTIMES", L("I", 10 ** 9)),), "more than 1000000 steps"),
+        ((L("RETURN", 1),), "no block named NIL"),
+        ((L("SETF", L("CAR", "X"), 1),), "only a variable can be changed"),
+        ((L("CONS", 1, 2),), "dotted pairs are not supported"),
+        ((L("FUNCALL", ("fn", "EVAL"), 1),), "not a function a model may call"),
+        ((L("DEFUN", "F", L("X")), L("F")), "F: wrong number of arguments (0)"),
+    ],
+)
+def test_model_lisp_limits(forms, message):
+    with pytest.raises(LispError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        run_all(*forms)
