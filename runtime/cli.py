@@ -57,6 +57,15 @@ def _parser() -> argparse.ArgumentParser:
     probe.add_argument("source", metavar="DIR")
     probe.add_argument("--mode", default="kinematic", metavar="kinematic|dynamic")
 
+    serve = sub.add_parser("serve", help="ACT-R 7's remote interface (actr.py clients) over this engine")
+    serve.add_argument("source", nargs="?", default=None, metavar="FILE|DIR",
+                       help="a model to load at once (clients may load others)")
+    serve.add_argument("--port", default=None, metavar="N", help="the TCP port (default 2650; 0: any free one)")
+    serve.add_argument("--host", default=None, metavar="ADDRESS", help="the address to listen on (default 127.0.0.1)")
+    serve.add_argument("--root", default=None, metavar="ACT-R-FOLDER",
+                       help="where ACT-R logical pathnames (ACT-R:tutorial;unit1;count.lisp) point")
+    serve.add_argument("--seed", default=None, metavar="N")
+
     exp = sub.add_parser("experiment", help="run both blocks of a domain's protocol")
     exp.add_argument("source", metavar="DIR")
     exp.add_argument("--trials", metavar="FILE", help="a protocol file to run instead of the domain's own")
@@ -97,6 +106,10 @@ def main(argv: list[str] | None = None) -> int:
         from runtime import domain_cli
 
         return domain_cli.experiment(args)
+    if args.command == "serve":
+        from runtime.serve import server
+
+        return server.main(args)
     if Path(args.source).is_dir():
         from runtime import domain_cli
 

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import errno
+import ipaddress
 import math
 import os
 import stat
@@ -80,6 +81,31 @@ def seed(text: str) -> int:
     if not 0 <= value < SEED_LIMIT:
         raise Invalid(f"must be an integer from 0 to {SEED_LIMIT - 1}, not {shown(text)}")
     return value
+
+
+def port(text: str) -> int:
+    try:
+        value = int(text, 10)
+    except ValueError:
+        value = -1
+    if not 0 <= value <= 65535:
+        raise Invalid(f"must be a TCP port from 0 (any free one) to 65535, not {shown(text)}")
+    return value
+
+
+def host(text: str) -> str:
+    try:
+        ipaddress.ip_address(text)
+    except ValueError:
+        raise Invalid(f"must be an IP address to listen on, such as 127.0.0.1, not {shown(text)}") from None
+    return text
+
+
+def existing_dir(text: str) -> str:
+    kind = _kind(Path(text))
+    if kind != "dir":
+        raise Invalid(f"must be an existing folder, not {shown(text)} ({_NOT.get(kind, 'a file')})")
+    return text
 
 
 def choice(*choices: str) -> Callable[[str], str]:
@@ -356,7 +382,7 @@ RULES: tuple[Rule, ...] = (
     _rule("NAME", "name", "new", domain_name),
     _rule("-o", "output", "compile", compile_output),
     _rule("--time", "time", RUN_FILE, seconds),
-    _rule("--seed", "seed", "run FILE, run DIR, talk, experiment", seed),
+    _rule("--seed", "seed", "run FILE, run DIR, talk, experiment, serve", seed),
     _rule("--sgp", "sgp", RUN_FILE, sgp),
     _rule("--word", "word", RUN_FILE, _reread(parse_word)),
     _rule("--trace", "trace", "run FILE, run DIR", choice(*TRACES)),
@@ -377,11 +403,15 @@ RULES: tuple[Rule, ...] = (
     _rule("--resume", "resume", "experiment"),  # a flag: the journal it reads is checked by the experiment
     _rule("--mic", "mic", "talk"),
     _rule("--dir", "dir", "new", new_dir),
+    _rule("FILE|DIR", "source", "serve", source),
+    _rule("--port", "port", "serve", port),
+    _rule("--host", "host", "serve", host),
+    _rule("--root", "root", "serve", existing_dir),
 )
 
 # What a command does when an option is not given (the parser leaves it None so that a value
 # given to a command that has no use for it can be told from no value).
-DEFAULTS = {(RUN_DIR, "mode"): "dynamic"}
+DEFAULTS = {(RUN_DIR, "mode"): "dynamic", ("serve", "port"): 2650, ("serve", "host"): "127.0.0.1"}
 
 
 def command_of(args: argparse.Namespace) -> str:

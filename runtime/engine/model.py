@@ -138,6 +138,11 @@ class Model:
         self.trace.detail = self.params[":TRACE-DETAIL"].lower()
         self.trace.enabled = self.params[":V"] is True
 
+    def command(self, name: str, args: Any) -> None:
+        """One model command in the tables' encoding (docs/tables.md), given from outside the
+        sources: a remote client's add-dm or define-chunks."""
+        self._command(name, args, None)
+
     def _command(self, name: str, args: Any, loc: tuple[int, int] | None) -> None:
         try:
             if name == "sgp":

@@ -125,6 +125,7 @@ class Procedural(Module):
         self._waiting = None  # conflict resolution waiting for a change
         self._due = None  # conflict resolution scheduled after a firing
         self._fired_since_reward: list[tuple[Production, int]] = []
+        self.disabled: set[str] = set()  # production names pdisable took out of conflict resolution
         self.firings = 0  # productions fired since reset, for statistics
         self.last_fired: Production | None = None  # for fault reports: what ran last
         self._lhs_trace = True
@@ -324,7 +325,10 @@ class Procedural(Module):
         threshold = values[":UT"]
         best: list[tuple[Production, Bindings]] = []
         best_u = -math.inf
+        disabled = self.disabled
         for p in self.candidates():
+            if disabled and p.name in disabled:
+                continue
             b = self.match(p)
             if b is None:
                 continue

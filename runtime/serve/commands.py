@@ -1,0 +1,494 @@
+"""The ACT-R commands a remote client calls, over one model at a time.
+
+These are the commands ACT-R's own Python client (tutorial/python/actr.py) exposes for models
+without a visual device, with ACT-R's names, parameters and results: names come back as their
+print names, slot values that are strings in single quotes, times from `get-time` in ms.
+What a command prints (pprint-chunks, buffer-status, whynot ...) goes to the `command-trace`
+monitors, the model's trace to `model-trace`, warnings to `warning-trace` and `act-r-output`
+to `general-trace`, one line at a time, as ACT-R sends them.
+
+Loading, resetting and running take the top-level lock without waiting: a second client that
+asks for a run while one is going gets an error reply, never a second model running at once.
+Commands that only look or schedule (get-time, buffer-read, new-word-sound ...) need no lock,
+so a client's monitor can call them while the run waits for it.
+"""
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path, PurePosixPath
+from typing import Any
+
+from runtime.engine.chunks import Chunk
+from runtime.engine.lisp import lisp_princ, lisp_repr
+from runtime.engine.model import Model
+from runtime.engine.scheduler import BREAK, seconds_to_ms
+from runtime.engine.trace import actr_line
+from runtime.serve.dispatcher import CommandError, Dispatcher
+from runtime.serve.values import decode, encode, name
+
+TRACES = ("model-trace", "command-trace", "warning-trace", "general-trace")
+DEVICES = ("SPEECH", "MICROPHONE")
+
+
+def resolve_path(text: str, root: Path | None) -> Path:
+    """A file a client names: `ACT-R:dir;dir;file.lisp` under the root, `~/...`, or a path."""
+    if text[:6].upper() == "ACT-R:":
+        if root is None:
+            raise CommandError(f"{text} is an ACT-R logical pathname; start the server with --root ACT-R-FOLDER")
+        parts = [p for p in text[6:].split(";") if p]
+        if any(p in ("..", ".") or "/" in p or "\\" in p for p in parts):
+            raise CommandError(f"{text}: a logical pathname names folders under the ACT-R root only")
+        return root.joinpath(*PurePosixPath(*parts).parts) if parts else root
+    return Path(text).expanduser()
+
+
+@dataclass
+class Session:
+    """The model the clients share, and how it was made."""
+
+    dispatcher: Dispatcher
+    root: Path | None = None
+    seed: int = 0
+    model: Model | None = None
+    source: Path | None = None
+    microphone: bool = False
+    top_level: threading.Lock = field(default_factory=threading.Lock)
+    _holder: str | None = None
+    load: Callable[[Path], dict[str, Any]] | None = None  # compile a source into tables
+
+    # ---- helpers
+
+    def current(self) -> Model:
+        if self.model is None:
+            raise CommandError("there is no current model: load one with load-act-r-model")
+        return self.model
+
+    @contextmanager
+    def exclusive(self, what: str) -> Iterator[None]:
+        if not self.top_level.acquire(blocking=False):
+            raise CommandError(f"{what} cannot be called while {self._holder} is running")
+        self._holder = what
+        try:
+            yield
+        finally:
+            self._holder = None
+            self.top_level.release()
+
+    def say(self, stream: str, text: str) -> None:
+        """Send printed output to whoever monitors `stream`, a line at a time."""
+        if self.dispatcher.monitored(stream):
+            model = self.model.name if self.model is not None else None
+            for line in text.splitlines():
+                self.dispatcher.evaluate(stream, model, [line + "\n"])
+
+    def warn(self, text: str) -> None:
+        self.say("warning-trace", f"#|Warning: {text} |#")
+
+    def _chunk(self, text: Any) -> Chunk:
+        model = self.current()
+        chunk = model.chunks.get(model.chunks.canonical(name(text)))
+        if chunk is None:
+            raise CommandError(f"{text!r} does not name a chunk in the current model.")
+        return chunk
+
+    def _buffer_name(self, text: Any) -> str:
+        buffer = name(text)
+        if buffer not in self.current().buffers:
+            raise CommandError(f"{text!r} does not name a buffer.")
+        return buffer
+
+    # ---- models
+
+    def load_model(self, path_text: Any) -> list[Any]:
+        if not isinstance(path_text, str) or not path_text:
+            raise CommandError(f"load-act-r-model takes a file name, not {path_text!r}")
+        path = resolve_path(path_text, self.root)
+        with self.exclusive("load-act-r-model"):
+            self._build(path)
+        return [True]
+
+    def _build(self, path: Path) -> None:
+        from dsl.errors import DiagnosticError
+
+        try:
+            tables = self.load(path)
+        except DiagnosticError as exc:
+            raise CommandError(exc.render()) from None
+        except OSError as exc:
+            raise CommandError(f"{path}: {exc.strerror or exc}") from None
+        if tables.get("MODEL_NAME") is None:
+            raise CommandError(f"{path} defines no model")
+        model = Model(tables, seed=self.seed, sinks=[_TraceSink(self)])
+        speech = model.modules.get("SPEECH")
+        if speech is not None:
+            speech.microphone = self.microphone
+            speech.microphone_hooks.append(self._output_speech)
+        self.model, self.source = model, path
+
+    def _output_speech(self, model_name: str, text: str) -> None:
+        # the microphone device's call, evaluated as ACT-R's is: its monitors hear the words now
+        self.dispatcher.evaluate("output-speech", model_name, [model_name, text])
+
+    def reset(self) -> list[Any]:
+        with self.exclusive("reset"):
+            self.current().reset()
+        return [True]
+
+    def reload(self, _compile: Any = None) -> list[Any]:
+        if self.source is None:
+            raise CommandError("there is no model to reload")
+        with self.exclusive("reload"):
+            self._build(self.source)
+        return [True]
+
+    def current_model(self) -> list[Any]:
+        return [self.model.name if self.model is not None else None]
+
+    def mp_models(self) -> list[Any]:
+        return [[self.model.name] if self.model is not None else None]
+
+    # ---- running
+
+    def _run(self, what: str, seconds: float, full: bool) -> list[Any]:
+        model = self.current()
+        if seconds < 0:
+            raise CommandError(f"{what}: the time must not be negative, not {seconds}")
+        with self.exclusive(what):
+            start = model.time
+            end_ms = model.scheduler.now_ms + seconds_to_ms(seconds)
+            # run-full-time runs the clock to the end even when no event is left: an empty event
+            # just after it keeps the queue from running dry
+            keep = model.schedule((end_ms + 1) / 1000, None, module="------", details=None, output=None) \
+                if full else None
+            try:
+                reason = model.run(seconds)
+            finally:
+                if keep is not None:
+                    keep.cancel()
+            # ACT-R answers (seconds run, events processed, whether a break ended it); the
+            # number of events is not counted here
+            return [round(model.time - start, 3), None, reason == BREAK]
+
+    def run(self, seconds: Any, real_time: Any = None) -> list[Any]:
+        return self._run("run", self._seconds("run", seconds, real_time), full=False)
+
+    def run_full_time(self, seconds: Any, real_time: Any = None) -> list[Any]:
+        return self._run("run-full-time", self._seconds("run-full-time", seconds, real_time), full=True)
+
+    def run_until_time(self, at: Any, real_time: Any = None) -> list[Any]:
+        at_s = self._seconds("run-until-time", at, real_time)
+        return self._run("run-until-time", max(0.0, at_s - self.current().time), full=True)
+
+    @staticmethod
+    def _seconds(what: str, value: Any, real_time: Any) -> float:
+        if real_time not in (None, False):
+            raise CommandError(f"{what}: real-time runs are not supported; model time only")
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise CommandError(f"{what}: the time must be a number of seconds, not {value!r}")
+        return float(value)
+
+    def get_time(self, model_time: Any = True) -> list[Any]:
+        if model_time is False:
+            return [round(time.monotonic() * 1000)]
+        return [self.current().scheduler.now_ms]
+
+    # ---- parameters and devices
+
+    def set_parameter_value(self, param: Any, value: Any) -> list[Any]:
+        model = self.current()
+        key = name(param)
+        try:
+            model.sgp(key, decode(value))
+        except Exception as exc:
+            raise CommandError(str(exc)) from None
+        return [encode(model.params[key], True)]
+
+    def get_parameter_value(self, param: Any) -> list[Any]:
+        model = self.current()
+        key = name(param)
+        if key not in model.params:
+            raise CommandError(f"Parameter {key} is not the name of an available parameter")
+        return [encode(model.params[key], True)]
+
+    def install_device(self, device: Any) -> list[Any]:
+        items = [decode(d) for d in device] if isinstance(device, list) else [decode(device)]
+        names = [i for i in items if isinstance(i, str)]
+        if not names or names[0] not in DEVICES:
+            raise CommandError(f"install-device: only the speech microphone can be installed here "
+                               f"(this engine has no visual or motor devices), not {device!r}")
+        self.microphone = True
+        model = self.current()
+        speech = model.modules.get("SPEECH")
+        if speech is not None:
+            speech.microphone = True
+        return [device]
+
+    # ---- sounds
+
+    def _audio(self):
+        audio = self.current().find("new_word_sound")
+        if audio is None:
+            raise CommandError("the model has no aural module")
+        return audio
+
+    def _onset(self, onset: Any, time_in_ms: Any) -> float | None:
+        if onset is None or onset is False:
+            return None
+        if isinstance(onset, bool) or not isinstance(onset, (int, float)):
+            raise CommandError(f"the onset must be a number, not {onset!r}")
+        return onset / 1000 if time_in_ms not in (None, False) else float(onset)
+
+    def new_word_sound(self, word: Any, onset: Any = None, location: Any = "external",
+                       time_in_ms: Any = None) -> list[Any]:
+        if not isinstance(word, str):
+            raise CommandError(f"new-word-sound takes a string, not {word!r}")
+        where = decode(location) if location not in (None, False) else "EXTERNAL"
+        self._audio().new_word_sound(word, self._onset(onset, time_in_ms), where)
+        return [True]
+
+    def new_digit_sound(self, digit: Any, onset: Any = None, time_in_ms: Any = None) -> list[Any]:
+        if isinstance(digit, bool) or not isinstance(digit, (int, float)):
+            raise CommandError(f"new-digit-sound takes a number, not {digit!r}")
+        self._audio().new_digit_sound(digit, self._onset(onset, time_in_ms))
+        return [True]
+
+    def new_tone_sound(self, frequency: Any, duration: Any, onset: Any = None, time_in_ms: Any = None) -> list[Any]:
+        for value, what in ((frequency, "frequency"), (duration, "duration")):
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise CommandError(f"new-tone-sound: the {what} must be a number, not {value!r}")
+        seconds = duration / 1000 if time_in_ms not in (None, False) else duration
+        self._audio().new_tone_sound(frequency, seconds, self._onset(onset, time_in_ms))
+        return [True]
+
+    # ---- buffers and chunks
+
+    def goal_focus(self, chunk: Any = None) -> list[Any]:
+        model = self.current()
+        if chunk is None or chunk is False:
+            held = model.buffers.chunk("GOAL")
+            self.say("command-trace", f"Goal buffer holds {held.name if held else 'nothing'}")
+            return [held.name if held else None]
+        target = self._chunk(chunk)
+        model.goal.focus(target.name)
+        return [target.name]
+
+    def buffer_read(self, buffer: Any) -> list[Any]:
+        held = self.current().buffers.chunk(self._buffer_name(buffer))
+        return [held.name if held else None]
+
+    def buffer_chunk(self, *buffers: Any) -> list[Any]:
+        model = self.current()
+        names = [self._buffer_name(b) for b in buffers] or sorted(model.buffers.buffers)
+        out = []
+        for buffer in names:
+            held = model.buffers.chunk(buffer)
+            self.say("command-trace", f"{buffer}: {held.name if held else 'NIL'}"
+                     + (f" [{held.origin.name if held.origin else held.name}]" if held else ""))
+            if held:
+                self.say("command-trace", chunk_text(held))
+            out.append([buffer, held.name if held else None])
+        return [out]
+
+    def buffer_status(self, *buffers: Any) -> list[Any]:
+        model = self.current()
+        names = [self._buffer_name(b) for b in buffers] or sorted(model.buffers.buffers)
+        for buffer in names:
+            query = model.buffers.query
+            lines = [f"{buffer}:"]
+            for q, v in (("BUFFER", "EMPTY"), ("BUFFER", "FULL"), ("BUFFER", "FAILURE"), ("BUFFER", "REQUESTED"),
+                         ("BUFFER", "UNREQUESTED"), ("STATE", "FREE"), ("STATE", "BUSY"), ("STATE", "ERROR")):
+                lines.append(f"  {q.lower()} {v.lower():<13}: {'T' if query(buffer, q, v) else 'NIL'}")
+            self.say("command-trace", "\n".join(lines))
+        return [names]
+
+    def clear_buffer(self, buffer: Any) -> list[Any]:
+        cleared = self.current().buffers.clear(self._buffer_name(buffer))
+        return [cleared.name if cleared else None]
+
+    def chunk_slot_value(self, chunk: Any, slot: Any) -> list[Any]:
+        return [encode(self._chunk(chunk).slots.get(name(slot)), True)]
+
+    def buffer_slot_value(self, buffer: Any, slot: Any) -> list[Any]:
+        held = self.current().buffers.chunk(self._buffer_name(buffer))
+        if held is None:
+            raise CommandError(f"the {buffer} buffer is empty")
+        return [encode(held.slots.get(name(slot)), True)]
+
+    def mod_chunk(self, chunk: Any, *mods: Any) -> list[Any]:
+        target = self._chunk(chunk)
+        target.slots.update(self._mods("mod-chunk", mods))
+        target.modified()
+        return [target.name]
+
+    def mod_focus(self, *mods: Any) -> list[Any]:
+        model = self.current()
+        if model.buffers.chunk("GOAL") is None:
+            raise CommandError("mod-focus: the goal buffer is empty")
+        model.buffers.modify("GOAL", list(self._mods("mod-focus", mods).items()))
+        return [model.buffers.chunk("GOAL").name]
+
+    @staticmethod
+    def _mods(what: str, mods: tuple[Any, ...]) -> dict[str, Any]:
+        if len(mods) % 2:
+            raise CommandError(f"{what}: a slot without a value in {list(mods)!r}")
+        return {name(slot): decode(value) for slot, value in zip(mods[::2], mods[1::2])}
+
+    def _specs(self, what: str, definitions: tuple[Any, ...]) -> list[dict[str, Any]]:
+        specs = []
+        for definition in definitions:
+            if not isinstance(definition, list) or not definition:
+                raise CommandError(f"{what}: a chunk is a list (name isa type slot value ...), not {definition!r}")
+            items = list(definition)
+            chunk_name = None
+            if not (isinstance(items[0], str) and items[0].upper() == "ISA"):
+                chunk_name = name(items.pop(0))
+            type_name = None
+            if items and isinstance(items[0], str) and items[0].upper() == "ISA":
+                if len(items) < 2:
+                    raise CommandError(f"{what}: isa without a chunk-type in {definition!r}")
+                type_name = name(items[1])
+                items = items[2:]
+            slots = self._mods(what, tuple(items))
+            model = self.current()
+            if chunk_name is None:
+                chunk_name = model.chunks.new_name(type_name or "CHUNK")
+            specs.append({"name": chunk_name, "type": type_name, "slots": tuple(slots.items())})
+        return specs
+
+    def add_dm(self, *definitions: Any) -> list[Any]:
+        specs = self._specs("add-dm", definitions)
+        self.current().command("add-dm", tuple(specs))
+        return [[s["name"] for s in specs]]
+
+    def define_chunks(self, *definitions: Any) -> list[Any]:
+        specs = self._specs("define-chunks", definitions)
+        self.current().command("define-chunks", tuple(specs))
+        return [[s["name"] for s in specs]]
+
+    def pprint_chunks(self, *chunks: Any) -> list[Any]:
+        model = self.current()
+        found = [self._chunk(c) for c in chunks] if chunks else list(model.declarative.chunks)
+        for chunk in found:
+            self.say("command-trace", chunk_text(chunk))
+        return [[c.name for c in found]]
+
+    # ---- productions and memory
+
+    def _productions(self, names: tuple[Any, ...]):
+        procedural = self.current().procedural
+        by_name = {p.name: p for p in procedural.productions}
+        wanted = [name(n) for n in names] or list(by_name)
+        unknown = [n for n in wanted if n not in by_name]
+        if unknown:
+            raise CommandError(f"no production named {', '.join(unknown)}")
+        return [by_name[n] for n in wanted]
+
+    def whynot(self, *productions: Any) -> list[Any]:
+        model = self.current()
+        matching = []
+        for p in self._productions(productions):
+            bindings = None if p.name in model.procedural.disabled else model.procedural.match(p)
+            if bindings is None:
+                why = "is disabled" if p.name in model.procedural.disabled else "does NOT match"
+                self.say("command-trace", f"Production {p.name} {why}.")
+            else:
+                matching.append(p.name)
+                values = " ".join(f"={v.lower()} {lisp_repr(x)}" for v, x in bindings.items())
+                self.say("command-trace", f"Production {p.name} matches: {values}")
+        return [matching or None]
+
+    def whynot_dm(self, *chunks: Any) -> list[Any]:
+        model = self.current()
+        found = [self._chunk(c) for c in chunks] if chunks else list(model.declarative.chunks)
+        for chunk in found:
+            where = "is in declarative memory" if chunk.in_dm else "is not in declarative memory"
+            self.say("command-trace", f"{chunk_text(chunk)}\n{chunk.name} {where}")
+        return [[c.name for c in found if c.in_dm] or None]
+
+    def penable(self, *productions: Any) -> list[Any]:
+        names = [p.name for p in self._productions(productions)]
+        self.current().procedural.disabled.difference_update(names)
+        return [True]
+
+    def pdisable(self, *productions: Any) -> list[Any]:
+        names = [p.name for p in self._productions(productions)]
+        self.current().procedural.disabled.update(names)
+        return [True]
+
+    # ---- output
+
+    def act_r_output(self, text: Any) -> list[Any]:
+        self.say("general-trace", text if isinstance(text, str) else lisp_princ(decode(text)))
+        return [None]
+
+    def print_warning(self, text: Any) -> list[Any]:
+        self.warn(text if isinstance(text, str) else lisp_princ(decode(text)))
+        return [None]
+
+    def act_r_random(self, limit: Any) -> list[Any]:
+        if isinstance(limit, bool) or not isinstance(limit, (int, float)) or limit <= 0:
+            raise CommandError(f"act-r-random takes a positive number, not {limit!r}")
+        rng = self.current().rng
+        return [rng.randrange(limit) if isinstance(limit, int) else rng.random() * limit]
+
+    def running(self) -> list[Any]:
+        return [self.top_level.locked()]
+
+    def table(self) -> dict[str, Callable[..., list[Any]]]:
+        """ACT-R's command names, and what serves each."""
+        return {
+            "load-act-r-model": self.load_model, "load-act-r-code": self.load_model, "reset": self.reset,
+            "reload": self.reload, "current-model": self.current_model, "mp-models": self.mp_models,
+            "run": self.run, "run-full-time": self.run_full_time, "run-until-time": self.run_until_time,
+            "get-time": self.get_time, "mp-time-ms": lambda: self.get_time(True),
+            "set-parameter-value": self.set_parameter_value, "get-parameter-value": self.get_parameter_value,
+            "install-device": self.install_device, "new-word-sound": self.new_word_sound,
+            "new-digit-sound": self.new_digit_sound, "new-tone-sound": self.new_tone_sound,
+            "goal-focus": self.goal_focus, "buffer-read": self.buffer_read, "buffer-chunk": self.buffer_chunk,
+            "buffer-status": self.buffer_status, "clear-buffer": self.clear_buffer,
+            "chunk-slot-value": self.chunk_slot_value, "buffer-slot-value": self.buffer_slot_value,
+            "mod-chunk": self.mod_chunk, "mod-focus": self.mod_focus, "add-dm": self.add_dm,
+            "define-chunks": self.define_chunks, "pprint-chunks": self.pprint_chunks, "whynot": self.whynot,
+            "whynot-dm": self.whynot_dm, "penable": self.penable, "pdisable": self.pdisable,
+            "act-r-output": self.act_r_output, "print-warning": self.print_warning,
+            "act-r-random": self.act_r_random, "act-r-running-p": self.running,
+        }
+
+
+def chunk_text(chunk: Chunk) -> str:
+    """A chunk as pprint-chunks prints it: its name, then a slot and its value a line."""
+    lines = [chunk.name]
+    width = max((len(s) for s in chunk.slots), default=0)
+    for slot, value in chunk.slots.items():
+        if value is not None:
+            lines.append(f"  {slot:<{width}}  {lisp_repr(value)}")
+    return "\n".join(lines)
+
+
+class _TraceSink:
+    """The model's trace, to the `model-trace` monitors a line at a time (Lisp ACT-R's format)."""
+
+    def __init__(self, session: Session) -> None:
+        self.session = session
+
+    def event(self, time_ms: int, module: str, details: str) -> None:
+        if self.session.dispatcher.monitored("model-trace"):
+            self.session.say("model-trace", actr_line(time_ms, module, details))
+
+    def output(self, time_ms: int, text: str) -> None:
+        if self.session.dispatcher.monitored("model-trace"):
+            self.session.say("model-trace", text)
+
+
+def define_all(dispatcher: Dispatcher, session: Session) -> None:
+    for command, function in session.table().items():
+        doc = (function.__doc__ or "").strip().splitlines()[0] if getattr(function, "__doc__", None) else ""
+        dispatcher.define(command, function, doc or f"ACT-R's {command}")
+    for stream in TRACES:
+        dispatcher.define(stream, None, f"Output of {stream.split('-')[0]} for monitoring - shouldn't be evaluated.")
+    dispatcher.define("output-speech", None, "What the model says, when its microphone hears it. Params: model string")
+
