@@ -64,6 +64,10 @@ class Server:
 
     def shutdown(self) -> None:
         if self._listener is not None:
+            try:
+                self._listener.shutdown(socket.SHUT_RDWR)  # wakes the accept() of serve_forever
+            except OSError:
+                pass
             self._listener.close()
         for connection in list(self.dispatcher.connections):
             connection.close()

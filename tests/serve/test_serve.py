@@ -1,0 +1,253 @@
+"""`innerspeech serve` driven by a client that speaks the protocol from its documentation:
+what Lisp ACT-R would print and say, at the times it would, and bad input answered, not fatal."""
+from __future__ import annotations
+
+import json
+import socket
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from remote_client import Client, RemoteError
+from runtime.cli import main
+from runtime.serve.server import make_server
+
+ROOT = Path(__file__).resolve().parents[2]
+REFERENCE = ROOT / "tests" / "data" / "reference"
+GATHER = REFERENCE / "gather_words.lisp"
+
+
+@pytest.fixture
+def server():
+    srv = make_server(None, "127.0.0.1", 0, ROOT / "tests" / "data", 0)
+    srv.bind()
+    thread = threading.Thread(target=srv.serve_forever, daemon=True)
+    thread.start()
+    yield srv
+    srv.shutdown()
+    thread.join(5)
+
+
+@pytest.fixture
+def client(server):
+    c = Client("127.0.0.1", server.port)
+    yield c
+    c.close()
+
+
+def gather(client: Client, path: str = str(GATHER)) -> None:
+    client.evaluate("load-act-r-model", path)
+    client.evaluate("install-device", ["speech", "microphone"])
+    for word, onset in (("bring", 0), ("it", 1), ("here", 2)):
+        client.evaluate("new-word-sound", word, onset)
+
+
+def test_a_client_hears_what_the_model_says_when_lisp_actr_says_it(client):
+    heard = []
+    client.add_command("speech-heard", lambda model, text: heard.append((model, text, client.evaluate("get-time")[0])))
+    gather(client)
+    assert client.evaluate("set-parameter-value", ":sound-decay-time", 0.4) == [0.4]
+    assert client.evaluate("get-parameter-value", ":sound-decay-time") == [0.4]
+    assert client.call("monitor", "output-speech", "speech-heard") == ["speech-heard"]
+    assert client.evaluate("run", 10) == [4.0, None, False]
+    # Lisp ACT-R: MICROPHONE output-speech GATHER-WORDS BRING IT HERE (3 words) at 2.850
+    assert heard == [("GATHER-WORDS", "BRING IT HERE (3 words)", 2850)]
+    assert client.evaluate("get-time", True) == [4000]
+
+
+def test_the_model_trace_reaches_its_monitor_line_for_line(client):
+    lines = []
+    client.add_command("trace-line", lambda text: lines.append(text))
+    client.call("monitor", "model-trace", "trace-line")
+    gather(client)
+    client.evaluate("run", 10)
+    assert all(line.endswith("\n") for line in lines)
+    assert [line[:-1] for line in lines] == (REFERENCE / "gather_words.trace").read_text().splitlines()
+
+
+def test_the_authors_demo_sequence_with_a_logical_pathname(client):
+    # demo.py's calls, the model named as ACT-R names files under its folder (--root tests/data)
+    client.evaluate("load-act-r-model", "ACT-R:reference;gather_words.lisp")
+    assert client.evaluate("current-model") == ["GATHER-WORDS"]
+    client.call("set-name", "demo")
+    assert client.call("check", "speech-heard") == [None]
+    client.add_command("speech-heard", lambda model, text: True)
+    assert client.call("check", "speech-heard") == [True, True, "speech-heard, a test client's command"]
+    client.call("monitor", "output-speech", "speech-heard")
+    client.evaluate("install-device", ["speech", "microphone"])
+    for word, onset in (("bring", 0), ("it", 1), ("here", 2)):
+        client.evaluate("new-word-sound", word, onset)
+    client.evaluate("run", 30)
+    goal = client.evaluate("buffer-read", "goal")[0]
+    assert client.evaluate("chunk-slot-value", goal, "state") == ["DONE"]
+    assert client.evaluate("chunk-slot-value", goal, "said") == ["'BRING IT HERE'"]
+    assert client.evaluate("buffer-slot-value", "goal", "n") == [3]
+    client.call("remove-monitor", "output-speech", "speech-heard")
+    assert client.call("remove", "speech-heard") == ["speech-heard"]
+
+
+def test_reset_and_reload_run_the_same_again(client):
+    lines = []
+    client.add_command("trace-line", lambda text: lines.append(text))
+    client.call("monitor", "model-trace", "trace-line")
+    gather(client)
+    client.evaluate("run", 10)
+    first, lines[:] = list(lines), []
+    for again in ("reset", "reload"):
+        client.evaluate(again)
+        for word, onset in (("bring", 0), ("it", 1), ("here", 2)):
+            client.evaluate("new-word-sound", word, onset)
+        client.evaluate("run", 10)
+        assert lines == first, again
+        lines[:] = []
+
+
+def test_memory_and_buffers(client):
+    client.evaluate("load-act-r-model", str(GATHER))
+    assert client.evaluate("add-dm", ["m9", "isa", "meaning", "word", "'again'", "sense", "again", "level", 9]) == [["M9"]]
+    assert client.evaluate("chunk-slot-value", "m9", "word") == ["'again'"]
+    assert client.evaluate("mod-chunk", "m9", "level", 10) == ["M9"]
+    assert client.evaluate("chunk-slot-value", "m9", "level") == [10]
+    assert client.evaluate("define-chunks", ["isa", "listen", "state", "waiting"])[0][0].startswith("LISTEN")
+    printed = []
+    client.add_command("printed", lambda text: printed.append(text))
+    client.call("monitor", "command-trace", "printed")
+    assert client.evaluate("pprint-chunks", "m9") == [["M9"]]
+    assert printed[0] == "M9\n" and '  WORD   "again"\n' in printed
+    client.evaluate("run", 0.05)
+    assert client.evaluate("buffer-read", "goal")[0] is not None
+    assert client.evaluate("mod-focus", "state", "hearing") == [client.evaluate("buffer-read", "goal")[0]]
+    assert client.evaluate("buffer-slot-value", "goal", "state") == ["HEARING"]
+    client.evaluate("buffer-status", "goal")
+    assert "  state free         : T\n" in printed
+    assert client.evaluate("whynot", "say-it") == [None]
+    assert "Production SAY-IT does NOT match.\n" in printed
+    assert client.evaluate("pdisable", "attend") == [True]
+    assert client.evaluate("penable", "attend") == [True]
+
+
+def test_bad_messages_get_error_replies_and_the_server_goes_on(server, client):
+    client.send_raw(b'{"method": "evaluate", "params": ["get-time"' + b"\x04")
+    client.send_raw(b"[1, 2]\x04")
+    client.send_raw(b"\xff\xfe\x04")
+    deadline = time.time() + 5
+    while len(client.unmatched) < 3 and time.time() < deadline:
+        time.sleep(0.01)
+    assert [m["id"] for m in client.unmatched] == [None, None, None]
+    assert "not JSON" in client.unmatched[0]["error"]["message"]
+    assert "not UTF-8" in client.unmatched[2]["error"]["message"]
+    for method, params, message in [
+        ("frobnicate", [], "Invalid method 'frobnicate'"),
+        ("evaluate", [], "Invalid form for 'evaluate' method"),
+        ("remove", ["a", "b"], "Invalid form for 'remove' method"),
+        ("evaluate", ["no-such-command", None], "Command 'no-such-command' not found"),
+        ("evaluate", ["get-time", None, True, 1, 2], "get-time: wrong parameters (3 given)"),
+        ("evaluate", ["chunk-slot-value", None, "nobody", "state"], "there is no current model"),
+        ("monitor", ["output-speech", "nobody"], "does not exist thus it cannot monitor"),
+    ]:
+        with pytest.raises(RemoteError, match=message.replace("(", r"\(").replace(")", r"\)")):
+            client.call(method, *params)
+    client.evaluate("load-act-r-model", str(GATHER))
+    with pytest.raises(RemoteError, match="does not name a chunk"):
+        client.evaluate("chunk-slot-value", "nobody", "state")
+    with pytest.raises(RemoteError, match="real-time runs are not supported"):
+        client.evaluate("run", 1, True)
+    assert client.evaluate("get-time") == [0]
+
+
+def test_a_client_command_that_raises_is_an_error_reply(client):
+    def broken(*args):
+        raise ValueError("the client's own bug")
+    client.add_command("broken", broken)
+    with pytest.raises(RemoteError, match="ValueError: the client's own bug"):
+        client.evaluate("broken", 1)
+    # as a monitor its failure is a warning: the run goes on
+    warnings = []
+    client.add_command("warned", lambda text: warnings.append(text))
+    client.call("monitor", "warning-trace", "warned")
+    client.call("monitor", "output-speech", "broken")
+    gather(client)
+    assert client.evaluate("run", 10)[0] == 4.0
+    assert any("'broken' as a monitor for 'output-speech'" in w for w in warnings)
+
+
+def test_a_client_that_vanishes_mid_run_leaves_the_server_serving(server, client):
+    leaver = Client("127.0.0.1", server.port)
+    gone = threading.Event()
+
+    def vanish(model, text):
+        gone.set()
+        leaver.close()
+        time.sleep(10)  # never answers: the server must notice the closed socket
+
+    leaver.add_command("vanish", vanish)
+    leaver.call("monitor", "output-speech", "vanish")
+    gather(client)
+    started = time.time()
+    assert client.evaluate("run", 10)[0] == 4.0
+    assert gone.is_set() and time.time() - started < 5
+    assert client.call("check", "vanish") == [None]  # its commands went with it
+    assert client.evaluate("get-time") == [4000]
+
+
+def test_one_model_runs_at_a_time(server, client):
+    other = Client("127.0.0.1", server.port)
+    refused = []
+
+    def meanwhile(model, text):
+        try:
+            other.evaluate("run", 1)
+        except RemoteError as exc:
+            refused.append(str(exc))
+        return True
+
+    client.add_command("meanwhile", meanwhile)
+    client.call("monitor", "output-speech", "meanwhile")
+    gather(client)
+    client.evaluate("run", 10)
+    other.close()
+    assert refused == ["run cannot be called while run is running"]
+
+
+def test_unsafe_lisp_in_a_model_file_is_diagnosed_not_run(client, tmp_path):
+    marker = tmp_path / "ran"
+    source = tmp_path / "unsafe.lisp"
+    source.write_text(f'(clear-all)\n(defvar *x* (open "{marker}" :direction :output))\n(define-model m)\n')
+    with pytest.raises(RemoteError, match=r"unsafe.lisp:2:14: top level: \(open \.\.\.\) is not allowed"):
+        client.evaluate("load-act-r-model", str(source))
+    assert not marker.exists()
+    with pytest.raises(RemoteError, match="ACT-R logical pathname|under the ACT-R root"):
+        client.evaluate("load-act-r-model", "ACT-R:..;secret.lisp")
+
+
+def test_the_address_files_say_where_the_server_is(server, tmp_path):
+    server.write_address_files(tmp_path)
+    assert (tmp_path / "act-r-address.txt").read_text() == "127.0.0.1"
+    assert (tmp_path / "act-r-port-num.txt").read_text() == str(server.port)
+
+
+def test_several_clients_and_raw_protocol_framing(server):
+    # two requests in one packet and one request split over two: the ASCII 4 frames them
+    sock = socket.create_connection(("127.0.0.1", server.port), timeout=5)
+    sock.sendall(b'{"method": "set-name", "params": ["raw"], "id": 1}\x04{"method": "check", "params": ["run"], "id": 2}\x04{"method": "che')
+    sock.sendall(b'ck", "params": ["nothing"], "id": 3}\x04')
+    data = b""
+    while data.count(b"\x04") < 3:
+        data += sock.recv(4096)
+    replies = sorted((json.loads(m) for m in data.split(b"\x04") if m), key=lambda m: m["id"])
+    assert replies[0] == {"result": ["raw"], "error": None, "id": 1}
+    assert replies[1]["result"][0] is True and replies[1]["result"][1] is False
+    assert replies[2] == {"result": [None], "error": None, "id": 3}
+    sock.close()
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["serve", "--port", "70000"], "--port: must be a TCP port from 0 (any free one) to 65535, not 70000"),
+    (["serve", "--host", "example"], "--host: must be an IP address to listen on"),
+    (["serve", "--root", "/no/such/folder"], "--root: must be an existing folder"),
+])
+def test_bad_options_are_one_line_and_status_2(capsys, argv, message):
+    assert main(argv) == 2
+    assert message in capsys.readouterr().err
