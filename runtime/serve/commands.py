@@ -310,7 +310,12 @@ class Session:
         return [cleared.name if cleared else None]
 
     def chunk_slot_value(self, chunk: Any, slot: Any) -> list[Any]:
-        return [encode(self._chunk(chunk).slots.get(name(slot)), True)]
+        model = self.current()
+        found = model.chunks.get(model.chunks.canonical(decode(chunk))) if isinstance(decode(chunk), str) else None
+        if found is None:  # as ACT-R answers it: a warning and NIL, not an error
+            self.warn(f"{lisp_princ(decode(chunk))} does not name a chunk in the current model.")
+            return [None]
+        return [encode(found.slots.get(name(slot)), True)]
 
     def buffer_slot_value(self, buffer: Any, slot: Any) -> list[Any]:
         held = self.current().buffers.chunk(self._buffer_name(buffer))

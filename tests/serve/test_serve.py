@@ -150,8 +150,13 @@ def test_bad_messages_get_error_replies_and_the_server_goes_on(server, client):
         with pytest.raises(RemoteError, match=message.replace("(", r"\(").replace(")", r"\)")):
             client.call(method, *params)
     client.evaluate("load-act-r-model", str(GATHER))
-    with pytest.raises(RemoteError, match="does not name a chunk"):
-        client.evaluate("chunk-slot-value", "nobody", "state")
+    warnings = []
+    client.add_command("warned", lambda text: warnings.append(text))
+    client.call("monitor", "warning-trace", "warned")
+    assert client.evaluate("chunk-slot-value", None, "state") == [None]  # as demo.py meets it
+    assert warnings == ["#|Warning: NIL does not name a chunk in the current model. |#\n"]
+    with pytest.raises(RemoteError, match="does not name a buffer"):
+        client.evaluate("buffer-read", "nowhere")
     with pytest.raises(RemoteError, match="real-time runs are not supported"):
         client.evaluate("run", 1, True)
     assert client.evaluate("get-time") == [0]
