@@ -172,13 +172,25 @@ _SHAPES = {
 
 
 def make_server(source: Path | None, host: str, port: int, root: Path | None, seed: int,
-                log: TextIO | None = None) -> Server:
-    """A server with ACT-R's commands defined and, when `source` is given, its model loaded."""
+                log: TextIO | None = None, mode: str = "kinematic") -> Server:
+    """A server with ACT-R's commands defined and, when `source` is given, its model loaded;
+    a domain directory also gets the commands of runtime.serve.domain (trials in the body)."""
     from compiler.build import load_model
 
     session = Session(Dispatcher(), root=root, seed=seed, load=load_model)
     session.dispatcher.on_warning = session.warn
     define_all(session.dispatcher, session)
+    if source is not None and source.is_dir():
+        from dsl.errors import DiagnosticError
+        from runtime.serve.domain import define_domain
+
+        try:
+            tables = load_model(source)
+        except DiagnosticError as exc:
+            raise CommandError(exc.render()) from None
+        if not (tables.get("DOMAIN") or {}).get("scene"):
+            raise CommandError(f"{source}: not a domain (no scene, objects and protocol forms)")
+        define_domain(session.dispatcher, tables, mode, seed)
     if source is not None:
         session.load_model(str(source))
     return Server(session, host, port, log)
