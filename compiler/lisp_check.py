@@ -15,7 +15,7 @@ from typing import Protocol
 from dsl import nodes as n
 from dsl.errors import Span
 from dsl.forms import unknown_hint
-from dsl.sexpr import Datum, FunctionRef, Quote, SList, Symbol, describe
+from dsl.sexpr import Datum, FunctionRef, SList, String, Symbol, describe
 from compiler.lisp_subset import GLOBAL_DEFINERS, SAFE_FORMS, TOPLEVEL_FORMS, UNSAFE_FORMS, is_global_name
 
 Arity = tuple[int, "int | None"]
@@ -100,6 +100,9 @@ class LispChecker:
 
     def _call(self, expr: SList, scope: frozenset[str], toplevel: bool) -> None:
         head, args = expr.items[0], expr.items[1:]
+        if isinstance(head, String):  # ("command" ...): an ACT-R command, known only when it runs
+            self.body(args, scope)
+            return
         if not isinstance(head, Symbol):
             self.report.error(head.span, f"{self.context}: expected an operator, found {describe(head)}")
             return

@@ -88,10 +88,12 @@ class Env:
     frame: _Frame | None = None
     depth: int = 0
     budget: _Budget = field(default_factory=_Budget)
+    # ("command" args...): an ACT-R command of the dispatcher, e.g. one a remote client added
+    dispatch: Callable[[str, list[Any]], Any] | None = None
 
     def within(self, values: dict[str, Any], depth: int | None = None) -> Env:
         return Env(self.variables, self.globals, self.rng, self.functions, _Frame(values, self.frame),
-                   self.depth if depth is None else depth, self.budget)
+                   self.depth if depth is None else depth, self.budget, self.dispatch)
 
 
 class _Return(Exception):
@@ -242,6 +244,8 @@ def _call(items: tuple[Any, ...], env: Env) -> Any:
         return None
     _tick(env)
     head, args = items[0], items[1:]
+    if is_tagged(head, "str"):
+        return _dispatch(head[1], [_evaluate(arg, env) for arg in args], env)
     if isinstance(head, str) and head not in SAFE_FORMS and head in env.functions:
         return _apply_defun(env.functions[head], [_evaluate(arg, env) for arg in args], env)
     if not isinstance(head, str) or head not in SAFE_FORMS:
@@ -255,6 +259,14 @@ def _call(items: tuple[Any, ...], env: Env) -> Any:
         return special(args, env)
     values = [_evaluate(arg, env) for arg in args]
     return _FUNCTIONS[head](head, values, env)
+
+
+def _dispatch(command: str, values: list[Any], env: Env) -> Any:
+    """ACT-R's dispatch-eval: a list headed by a string calls that command of the dispatcher."""
+    if env.dispatch is None:
+        raise LispError(f'the ACT-R command "{command}" is not available: commands come from the clients of '
+                        f"innerspeech serve", command)
+    return env.dispatch(command, values)
 
 
 def _tick(env: Env) -> None:
@@ -271,7 +283,7 @@ def _apply_defun(fn: Function, values: list[Any], env: Env) -> Any:
     if env.depth >= MAX_DEPTH:
         raise LispError(f"{fn.name}: calls nest more than {MAX_DEPTH} deep (an endless recursion?)", fn.name)
     # the body sees only its parameters and the globals, not the caller's locals
-    inner = Env(env.variables, env.globals, env.rng, env.functions, None, env.depth + 1, env.budget)
+    inner = Env(env.variables, env.globals, env.rng, env.functions, None, env.depth + 1, env.budget, env.dispatch)
     frame: dict[str, Any] = dict(zip(fn.required, values))
     inner = inner.within(frame)
     for k, (name, default) in enumerate(fn.optional):

@@ -11,7 +11,7 @@ then the `sgp` overrides applied. All randomness comes from `model.rng`, seeded 
 from __future__ import annotations
 
 import random
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from typing import Any
 
 from runtime.engine import lisp
@@ -47,6 +47,8 @@ class Model:
         self.rng = random.Random(seed)
         self.globals: dict[str, Any] = {}
         self.functions: dict[str, lisp.Function] = {}
+        # how `!eval! ("command" ...)` reaches ACT-R commands (set by innerspeech serve)
+        self.dispatch: Callable[[str, list[Any]], Any] | None = None
         self.chunks = ChunkStore()
         self.buffers = BufferSet(self.chunks)
         self.trace = Trace()
@@ -118,7 +120,7 @@ class Model:
         # as Lisp ACT-R's reload does: the file's defuns and globals afresh, before the model
         for expr, loc in self.tables.get("LISP", ()):
             try:
-                lisp.evaluate(expr, lisp.Env({}, self.globals, self.rng, self.functions))
+                lisp.evaluate(expr, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.dispatch))
             except lisp.LispError as exc:
                 raise ModelError(f"{self.where(loc)}: {exc}") from None
         for command in self.tables.get("COMMANDS", ()):

@@ -28,7 +28,7 @@ from runtime.engine.model import Model
 from runtime.engine.scheduler import BREAK, seconds_to_ms
 from runtime.engine.trace import actr_line
 from runtime.serve.dispatcher import CommandError, Dispatcher
-from runtime.serve.values import decode, encode, name
+from runtime.serve.values import decode, encode, from_json, name
 
 TRACES = ("model-trace", "command-trace", "warning-trace", "general-trace")
 DEVICES = ("SPEECH", "MICROPHONE")
@@ -123,11 +123,21 @@ class Session:
         if tables.get("MODEL_NAME") is None:
             raise CommandError(f"{path} defines no model")
         model = Model(tables, seed=self.seed, sinks=[_TraceSink(self)])
+        model.dispatch = lambda command, values: self._dispatch(model, command, values)
         speech = model.modules.get("SPEECH")
         if speech is not None:
             speech.microphone = self.microphone
             speech.microphone_hooks.append(self._output_speech)
         self.model, self.source = model, path
+
+    def _dispatch(self, model: Model, command: str, values: list[Any]) -> Any:
+        """A model's `!eval! ("command" ...)`: as ACT-R's dispatch-eval, a failure is a warning and NIL."""
+        try:
+            results = self.dispatcher.evaluate(command, model.name, [encode(v) for v in values])
+        except CommandError as exc:
+            self.warn(f"Error {exc} while attempting to evaluate the form {command!r}")
+            return None
+        return from_json(results[0]) if results else None
 
     def _output_speech(self, model_name: str, text: str) -> None:
         # the microphone device's call, evaluated as ACT-R's is: its monitors hear the words now

@@ -53,3 +53,17 @@ def encode(value: Any, quote_strings: bool = False) -> Any:
     if is_tagged(value):
         return str(value[1])
     raise BadValue(f"cannot send {value!r}")
+
+
+def from_json(value: Any) -> Any:
+    """What a command's result is in Lisp when a model's `!eval! ("command" ...)` called it:
+    JSON as cl-json reads it (strings stay strings, not names)."""
+    if value is None or value is False:
+        return None
+    if value is True or isinstance(value, (int, float)):
+        return value
+    if isinstance(value, str):
+        return ("str", value)
+    if isinstance(value, list):
+        return make_list([from_json(item) for item in value])
+    raise BadValue(f"cannot read {value!r} as a Lisp value")

@@ -271,3 +271,12 @@ def test_a_function_sees_its_parameters_and_the_globals_not_its_callers_locals()
 def test_model_lisp_limits(forms, message):
     with pytest.raises(LispError, match=message.replace("(", r"\(").replace(")", r"\)")):
         run_all(*forms)
+
+
+def test_a_string_headed_call_goes_to_the_dispatcher():
+    calls = []
+    env = Env({}, {}, None, {}, dispatch=lambda name, values: calls.append((name, values)) or 7)
+    assert evaluate(L(S("record"), 1, S("x")), env) == 7
+    assert calls == [("record", [1, S("x")])]
+    with pytest.raises(LispError, match='the ACT-R command "record" is not available'):
+        ev(L(S("record"), 1))

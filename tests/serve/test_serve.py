@@ -256,3 +256,31 @@ def test_several_clients_and_raw_protocol_framing(server):
 def test_bad_options_are_one_line_and_status_2(capsys, argv, message):
     assert main(argv) == 2
     assert message in capsys.readouterr().err
+
+
+CALLS_BACK = """(clear-all)
+(define-model calls-back
+  (sgp :esc t)
+  (chunk-type item name next)
+  (add-dm (a isa item name "one" next b) (b isa item name "two" next nil))
+  (goal-focus a)
+  (p tell
+     =goal> isa item name =n next =next
+     ==>
+     !bind! =answer ("note-item" =n =next 3)
+     !output! (the client answered =answer)
+     +goal> isa item name =answer next nil))
+"""
+
+
+def test_a_model_calls_a_client_command_from_eval_as_dispatch_eval_does(client, tmp_path):
+    source = tmp_path / "calls_back.lisp"
+    source.write_text(CALLS_BACK)
+    notes, lines = [], []
+    client.add_command("note-item", lambda name, next_, n: notes.append((name, next_, n)) or f"noted {name}")
+    client.add_command("trace-line", lambda text: lines.append(text))
+    client.call("monitor", "model-trace", "trace-line")
+    client.evaluate("load-act-r-model", str(source))
+    client.evaluate("run", 1)
+    assert notes == [("one", "B", 3)]  # a string stays a string, a chunk is its name
+    assert 'THE CLIENT ANSWERED "noted one" \n' in lines
