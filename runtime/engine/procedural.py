@@ -224,6 +224,7 @@ class Procedural(Module):
         self._fired_since_reward = []
         self.firings = 0
         self.last_fired = None
+        self.disabled.clear()  # ACT-R's reset defines the productions afresh, all enabled
         iu = self.param(":IU")
         for p in self.productions:
             p.utility = iu

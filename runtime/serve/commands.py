@@ -14,6 +14,7 @@ so a client's monitor can call them while the run waits for it.
 """
 from __future__ import annotations
 
+import math
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -450,6 +451,24 @@ class Session:
         rng = self.current().rng
         return [rng.randrange(limit) if isinstance(limit, int) else rng.random() * limit]
 
+    def correlation(self, results: Any, data: Any, output: Any = True) -> list[Any]:
+        xs, ys = _paired("correlation", results, data)
+        n = len(xs)
+        mx, my = sum(xs) / n, sum(ys) / n
+        spread = math.sqrt(sum(x * x for x in xs) / n - mx * mx) * math.sqrt(sum(y * y for y in ys) / n - my * my)
+        r = (sum(x * y for x, y in zip(xs, ys)) / n - mx * my) / spread if spread else 0.0
+        return self._statistic("CORRELATION", r, output)
+
+    def mean_deviation(self, results: Any, data: Any, output: Any = True) -> list[Any]:
+        xs, ys = _paired("mean-deviation", results, data)
+        return self._statistic("MEAN DEVIATION", math.sqrt(sum((x - y) ** 2 for x, y in zip(xs, ys)) / len(xs)),
+                               output)
+
+    def _statistic(self, label: str, value: float, output: Any) -> list[Any]:
+        if output not in (None, False):  # ACT-R may also write to a file; here it is only printed
+            self.say("command-trace", f"{label}: {value:6.3f}")
+        return [value]
+
     def running(self) -> list[Any]:
         return [self.top_level.locked()]
 
@@ -471,7 +490,23 @@ class Session:
             "whynot-dm": self.whynot_dm, "penable": self.penable, "pdisable": self.pdisable,
             "act-r-output": self.act_r_output, "print-warning": self.print_warning,
             "act-r-random": self.act_r_random, "act-r-running-p": self.running,
+            "correlation": self.correlation, "mean-deviation": self.mean_deviation,
         }
+
+
+def _numbers(value: Any) -> list[float]:
+    """The numbers of a nested list, in order, as ACT-R's numbers-list finds them."""
+    if isinstance(value, list):
+        return [n for item in value for n in _numbers(item)]
+    return [value] if isinstance(value, (int, float)) and not isinstance(value, bool) else []
+
+
+def _paired(what: str, results: Any, data: Any) -> tuple[list[float], list[float]]:
+    xs, ys = _numbers(results), _numbers(data)
+    n = min(len(xs), len(ys))
+    if n == 0:
+        raise CommandError(f"{what}: no numbers to compare in {results!r} and {data!r}")
+    return xs[:n], ys[:n]
 
 
 def chunk_text(chunk: Chunk) -> str:
