@@ -284,3 +284,22 @@ def test_a_model_calls_a_client_command_from_eval_as_dispatch_eval_does(client, 
     client.evaluate("run", 1)
     assert notes == [("one", "B", 3)]  # a string stays a string, a chunk is its name
     assert 'THE CLIENT ANSWERED "noted one" \n' in lines
+
+
+def test_statistics_and_pdisable_until_reset(client):
+    printed = []
+    client.add_command("printed", lambda text: printed.append(text))
+    client.call("monitor", "command-trace", "printed")
+    r = client.evaluate("correlation", [1, [2, 3]], [2, 4, 6.5])[0]
+    assert r == pytest.approx(0.9979487157886736)  # numpy.corrcoef gives the same
+    assert client.evaluate("mean-deviation", [1, 2], [1, 4], False) == [pytest.approx(2 ** 0.5)]
+    assert printed == ["CORRELATION:  0.999\n"]
+    gather(client)
+    client.evaluate("pdisable", "attend")
+    client.evaluate("run", 10)
+    assert client.evaluate("buffer-slot-value", "goal", "state") == ["WAITING"]
+    client.evaluate("reset")  # every production enabled again
+    for word, onset in (("bring", 0), ("it", 1), ("here", 2)):
+        client.evaluate("new-word-sound", word, onset)
+    client.evaluate("run", 10)
+    assert client.evaluate("buffer-slot-value", "goal", "state") == ["DONE"]
