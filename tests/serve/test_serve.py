@@ -293,7 +293,7 @@ def test_statistics_and_pdisable_until_reset(client):
     r = client.evaluate("correlation", [1, [2, 3]], [2, 4, 6.5])[0]
     assert r == pytest.approx(0.9979487157886736)  # numpy.corrcoef gives the same
     assert client.evaluate("mean-deviation", [1, 2], [1, 4], False) == [pytest.approx(2 ** 0.5)]
-    assert printed == ["CORRELATION:  0.999\n"]
+    assert printed == ["CORRELATION:  0.998\n"]
     gather(client)
     client.evaluate("pdisable", "attend")
     client.evaluate("run", 10)
