@@ -157,11 +157,12 @@ class LispChecker:
         self._target(head, args[0], scope, locals_too=False)
         self.body(args[1:], scope)
 
-    def _names(self, head: Symbol, datum: Datum, what: str) -> list[Symbol]:
+    def _names(self, head: Symbol, datum: Datum, what: str) -> list[Datum]:
+        """The items of a list a special form expects (bindings, parameters, a loop spec)."""
         if not isinstance(datum, SList):
             self.report.error(datum.span, f"{self.context}: {head.text} expects {what}, found {describe(datum)}")
             return []
-        return [d for d in datum.items]
+        return list(datum.items)
 
     def _local(self, head: Symbol, datum: Datum) -> str | None:
         if isinstance(datum, Symbol) and not datum.is_keyword and not datum.is_variable and datum.name not in _CONSTANTS:

@@ -57,7 +57,7 @@ def _parser() -> argparse.ArgumentParser:
     probe.add_argument("source", metavar="DIR")
     probe.add_argument("--mode", default="kinematic", metavar="kinematic|dynamic")
 
-    serve = sub.add_parser("serve", help="ACT-R 7's remote interface (actr.py clients) over this engine")
+    serve = sub.add_parser("serve", help="ACT-R 7's dispatcher protocol (actr.py clients) over this engine")
     serve.add_argument("source", nargs="?", default=None, metavar="FILE|DIR",
                        help="a model to load at once (clients may load others)")
     serve.add_argument("--port", default=None, metavar="N", help="the TCP port (default 2650; 0: any free one)")

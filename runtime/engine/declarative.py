@@ -356,7 +356,8 @@ class Declarative(Module):
                 continue
             for slot, v in equal:
                 have = slots.get(slot)
-                if not slot_equal(have, v) and canonical(have) != v:
+                # symbols (most tests) are ACT-R-equal when ==; anything else by slot_equal
+                if (have != v if type(v) is str else not slot_equal(have, v)) and canonical(have) != v:
                     break
             else:
                 if all(compare(op, canonical(slots.get(slot)), v) for op, slot, v in other):

@@ -88,7 +88,7 @@ class Env:
     frame: _Frame | None = None
     depth: int = 0
     budget: _Budget = field(default_factory=_Budget)
-    # ("command" args...): an ACT-R command of the dispatcher, e.g. one a remote client added
+    # ("command" args...): an ACT-R command of the dispatcher, e.g. one a connected client added
     dispatch: Callable[[str, list[Any]], Any] | None = None
 
     def within(self, values: dict[str, Any], depth: int | None = None) -> Env:

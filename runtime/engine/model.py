@@ -142,7 +142,7 @@ class Model:
 
     def command(self, name: str, args: Any) -> None:
         """One model command in the tables' encoding (docs/tables.md), given from outside the
-        sources: a remote client's add-dm or define-chunks."""
+        sources: a connected client's add-dm or define-chunks."""
         self._command(name, args, None)
 
     def _command(self, name: str, args: Any, loc: tuple[int, int] | None) -> None:

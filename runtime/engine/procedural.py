@@ -258,14 +258,15 @@ class Procedural(Module):
 
     def match(self, p: Production) -> Bindings | None:
         b: Bindings = {}
-        canonical = self.model.chunks.canonical
+        aliases = self.model.chunks.aliases
         for m in p.matches:
             chunk = m.buffer.chunk
             if chunk is None:
                 return None
             slots = chunk.slots
             for slot, value in m.equal:
-                if not slot_equal(slots.get(slot), value):
+                # most tests are of symbols, for which ACT-R's equality is plain ==
+                if (slots.get(slot) != value) if type(value) is str else not slot_equal(slots.get(slot), value):
                     return None
             for op, slot, value in m.other:
                 if not compare(op, slots.get(slot), value):
@@ -276,7 +277,7 @@ class Procedural(Module):
                 if value is None:
                     return None
                 # a buffer copy merged back into memory is known by the chunk it merged into
-                b[var] = canonical(value)
+                b[var] = aliases.get(value, value) if type(value) is str else value
         for buffer, op, slot, var in p.var_tests:
             if not compare(op, buffer.chunk.slots.get(slot), b[var]):
                 return None
@@ -308,7 +309,10 @@ class Procedural(Module):
         if len(keyed) == 1:
             buffer, slot, table = keyed[0]
             chunk = buffer.chunk
-            return self._unkeyed if chunk is None else table.get(slot_key(chunk.slots.get(slot)), self._unkeyed)
+            if chunk is None:
+                return self._unkeyed
+            value = chunk.slots.get(slot)
+            return table.get(value if type(value) is str else slot_key(value), self._unkeyed)
         found = list(self._unkeyed)
         for buffer, slot, table in keyed:
             chunk = buffer.chunk

@@ -10,22 +10,24 @@ from __future__ import annotations
 
 from typing import Any
 
-from runtime.engine.lisp import is_tagged
-
 _T = ("sym", "T")  # True's key: a tag no table value uses, so it meets neither 1 nor 1.0
 
 
 def slot_key(value: Any) -> Any:
     """A hashable stand-in for `value` such that equal keys mean ACT-R-equal values."""
-    if type(value) is str or value is None:
+    kind = type(value)
+    # numbers stay themselves: in Python 1 == 1.0 and hash(1) == hash(1.0), as equalp wants
+    if kind is str or kind is int or kind is float or value is None:
         return value
     if value is True:
         return _T
-    if is_tagged(value, "str") or is_tagged(value, "char"):
-        return (value[0], value[1].lower())
-    if is_tagged(value, "list"):
-        return ("list", tuple(slot_key(item) for item in value[1]))
-    return value  # numbers too: in Python 1 == 1.0 and hash(1) == hash(1.0), as equalp wants
+    if kind is tuple and len(value) == 2:
+        tag = value[0]
+        if tag == "str" or tag == "char":
+            return (tag, value[1].lower())
+        if tag == "list":
+            return ("list", tuple(slot_key(item) for item in value[1]))
+    return value
 
 
 def slot_equal(a: Any, b: Any) -> bool:

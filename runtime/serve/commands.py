@@ -1,4 +1,4 @@
-"""The ACT-R commands a remote client calls, over one model at a time.
+"""The ACT-R commands a client calls, over one model at a time.
 
 These are the commands ACT-R's own Python client (tutorial/python/actr.py) exposes for models
 without a visual device, with ACT-R's names, parameters and results: names come back as their

@@ -93,6 +93,12 @@ class Connection:
             raise CommandError(pending.error)
         return pending.values or []
 
+    @property
+    def waiting(self) -> int:
+        """Calls sent to this client that it has not answered yet."""
+        with self._pending_lock:
+            return len(self._pending)
+
     def answered(self, answer: protocol.Result) -> bool:
         with self._pending_lock:
             pending = self._pending.get(answer.id)
@@ -224,7 +230,8 @@ class Dispatcher:
     def list_connections(self) -> list[Any]:
         with self._lock:
             own = sorted(c.name for c in self._commands.values() if c.owner is None)
-            return [[[c.name, c.address, 0, 0, sorted(cmd.name for cmd in c.commands)] for c in self.connections]
+            # (name, address, calls it has pending here, calls it is to answer, its commands)
+            return [[[c.name, c.address, 0, c.waiting, sorted(cmd.name for cmd in c.commands)] for c in self.connections]
                     + [["internal ACT-R commands", "", -1, -1, own]]]
 
     def disconnected(self, connection: Connection) -> None:

@@ -1,4 +1,4 @@
-"""A domain over the remote interface: a client's script has the robot run trials in the body and
+"""A domain over the dispatcher protocol: a client's script has the robot run trials in the body and
 watches what it says and does, the way ACT-R clients watch output-speech.
 
     run-trial SAY [CONTEXT [REPLIES [INNER-SPEECH]]]   the partner says SAY; the trial's record

@@ -1,4 +1,4 @@
-"""The wire of ACT-R's remote interface: each message is one JSON object ended by ASCII 4.
+"""The wire of ACT-R's dispatcher protocol: each message is one JSON object ended by ASCII 4.
 
 A request is `{"method": M, "params": [...], "id": ID}`; its answer is
 `{"result": [...], "error": null, "id": ID}` or `{"result": null, "error": {"message": TEXT},

@@ -1,6 +1,6 @@
 """`innerspeech serve [FILE|DIR] [--port 2650] [--host 127.0.0.1] [--root ACT-R-FOLDER]`.
 
-A TCP server speaking ACT-R 7's remote interface, so ACT-R's own Python client (actr.py) and
+A TCP server speaking ACT-R 7's dispatcher protocol, so ACT-R's own Python client (actr.py) and
 the scripts written for it drive this engine. Like ACT-R it writes its address and port to
 `~/act-r-address.txt` and `~/act-r-port-num.txt` for clients to find. Several clients may be
 connected; a client that goes away takes its commands with it and the server keeps serving;
@@ -12,7 +12,7 @@ import argparse
 import socket
 import sys
 import threading
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -31,7 +31,6 @@ class Server:
     port: int = 2650
     log: TextIO | None = None
     _listener: socket.socket | None = None
-    _threads: list[threading.Thread] = field(default_factory=list)
 
     @property
     def dispatcher(self) -> Dispatcher:
@@ -213,7 +212,7 @@ def main(args: argparse.Namespace) -> int:
     except OSError as exc:
         print(f"innerspeech serve: cannot write the address files in {Path.home()}: {exc.strerror or exc}",
               file=sys.stderr)
-    print(f"innerspeech serve: ACT-R remote interface on {server.host}:{port}", file=sys.stderr, flush=True)
+    print(f"innerspeech serve: ACT-R dispatcher on {server.host}:{port}", file=sys.stderr, flush=True)
     try:
         server.serve_forever()
     except KeyboardInterrupt:

@@ -1,4 +1,4 @@
-"""ACT-R's remote encoding of values (dispatcher.lisp's decode-string-names / encode-string).
+"""ACT-R's wire encoding of values (dispatcher.lisp's decode-string-names / encode-string).
 
 A JSON string names a symbol (upper-cased; `:name` a keyword) unless it is in single quotes,
 `'like this'`, which makes it a Lisp string. true is T; false and null are NIL; a list is a list.
