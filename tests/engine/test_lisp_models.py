@@ -42,7 +42,8 @@ def test_gather_words_output_shows_the_lisp_values(capsys):
     _, out, _ = run(capsys, str(GATHER), *WORDS, "--time", "10", "--trace", "actr")
     assert [line for line in out.splitlines() if not line.startswith(" ")] == [
         'WORD 1 IS BRING FIRST "T" ', 'WORD 2 IS IT FIRST "NIL" ', 'WORD 3 IS HERE FIRST "NIL" ']
-    assert "     2.850   MICROPHONE             output-speech GATHER-WORDS BRING IT HERE (3 words)" in out.splitlines()
+    assert ("     2.850   MICROPHONE             output-speech GATHER-WORDS BRING IT HERE (3 words,  bring it here)"
+            in out.splitlines())
 
 
 def _gather(model: Model) -> None:
@@ -55,13 +56,15 @@ def _gather(model: Model) -> None:
 def test_reset_runs_the_top_level_lisp_again_as_a_reload_does():
     sink = RecordingSink()
     model = Model(load_model(GATHER), sinks=[sink])
-    assert model.globals == {"*SENTENCE*": ("str", ""), "*WORDS*": None, "*HEARD*": 0}
+    fresh = {"*SENTENCE*": ("str", ""), "*SPOKEN*": ("str", " "), "*WORDS*": None, "*HEARD*": 0}
+    assert model.globals == fresh  # (defvar *first*) declares it without a value
     assert set(model.functions) == {"JOIN-WORDS"}
     _gather(model)
     first = sink.text()
     assert model.globals["*SENTENCE*"] == ("str", "BRING IT HERE") and model.globals["*HEARD*"] == 3
+    assert model.globals["*FIRST*"] == ("str", "T")
     model.reset()
-    assert model.globals == {"*SENTENCE*": ("str", ""), "*WORDS*": None, "*HEARD*": 0}
+    assert model.globals == fresh
     sink.records.clear()
     _gather(model)
     assert sink.text() == first

@@ -51,10 +51,10 @@ def test_a_client_hears_what_the_model_says_when_lisp_actr_says_it(client):
     assert client.evaluate("set-parameter-value", ":sound-decay-time", 0.4) == [0.4]
     assert client.evaluate("get-parameter-value", ":sound-decay-time") == [0.4]
     assert client.call("monitor", "output-speech", "speech-heard") == ["speech-heard"]
-    assert client.evaluate("run", 10) == [4.0, None, False]
+    assert client.evaluate("run", 10) == [4.8, None, False]
     # Lisp ACT-R: MICROPHONE output-speech GATHER-WORDS BRING IT HERE (3 words) at 2.850
-    assert heard == [("GATHER-WORDS", "BRING IT HERE (3 words)", 2850)]
-    assert client.evaluate("get-time", True) == [4000]
+    assert heard == [("GATHER-WORDS", "BRING IT HERE (3 words,  bring it here)", 2850)]
+    assert client.evaluate("get-time", True) == [4800]
 
 
 def test_the_model_trace_reaches_its_monitor_line_for_line(client):
@@ -174,7 +174,7 @@ def test_a_client_command_that_raises_is_an_error_reply(client):
     client.call("monitor", "warning-trace", "warned")
     client.call("monitor", "output-speech", "broken")
     gather(client)
-    assert client.evaluate("run", 10)[0] == 4.0
+    assert client.evaluate("run", 10)[0] == 4.8
     assert any("'broken' as a monitor for 'output-speech'" in w for w in warnings)
 
 
@@ -191,10 +191,10 @@ def test_a_client_that_vanishes_mid_run_leaves_the_server_serving(server, client
     leaver.call("monitor", "output-speech", "vanish")
     gather(client)
     started = time.time()
-    assert client.evaluate("run", 10)[0] == 4.0
+    assert client.evaluate("run", 10)[0] == 4.8
     assert gone.is_set() and time.time() - started < 5
     assert client.call("check", "vanish") == [None]  # its commands went with it
-    assert client.evaluate("get-time") == [4000]
+    assert client.evaluate("get-time") == [4800]
 
 
 def test_one_model_runs_at_a_time(server, client):

@@ -12,8 +12,10 @@
     result))
 
 (setq *sentence* "")
+(setq *spoken* " ")
 (defvar *words* nil)
 (defparameter *heard* 0)
+(defvar *first*)
 
 (define-model gather-words
   (sgp :esc t :lf 0.05 :trace-detail high)
@@ -51,8 +53,10 @@
      !eval! (push =w *words*)
      !eval! (incf *heard*)
      !eval! (setq *sentence* (string-upcase (join-words (reverse *words*))))
+     !eval! (setq *spoken* (concatenate 'string *spoken* " " =w))
      !bind! =said *sentence*
      !bind! =first (write-to-string (eq =s 'bring))
+     !eval! (when (= =n 1) (setq *first* =first))
      !output! (word =n is =s first =first)
      =goal> state waiting said =said)
 
@@ -60,7 +64,8 @@
   (p say-it
      =goal> isa listen state waiting n 3.0 said "bring it here"
      ?vocal> state free
+     !eval! (string-equal *first* "t")
      ==>
-     !bind! =line (format nil "~a (~a words)" *sentence* *heard*)
+     !bind! =line (format nil "~a (~a words,~a)" *sentence* *heard* *spoken*)
      +vocal> isa speak string =line
      =goal> state done))
