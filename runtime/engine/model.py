@@ -23,7 +23,7 @@ from runtime.engine.imaginal import Imaginal
 from runtime.engine.module import Module, ModuleError, registered_modules
 from runtime.engine.params import Parameters, ParameterError
 from runtime.engine.procedural import Procedural
-from runtime.engine.scheduler import BREAK, Event, Scheduler, seconds_to_ms
+from runtime.engine.scheduler import BREAK, NO_EVENTS, Event, Scheduler, seconds_to_ms
 from runtime.engine.trace import Trace, TraceSink
 
 SUPPORTED_FORMAT = 1
@@ -192,13 +192,15 @@ class Model:
     def time(self) -> float:
         return self.scheduler.now_ms / 1000
 
-    def run(self, seconds: float | None = None) -> str:
+    def run(self, seconds: float | None = None, stop: Callable[[int, int], str | None] | None = None,
+            no_events: str = NO_EVENTS) -> str:
         """Run for at most `seconds` of model time (None: until nothing is left to do) and
-        print ACT-R's closing line; returns that line's reason."""
+        print ACT-R's closing line; returns that line's reason. `stop` may end the run sooner
+        (Scheduler.run); `no_events` is the closing line when the queue runs dry."""
         limit = None if seconds is None else self.scheduler.now_ms + seconds_to_ms(seconds)
         self.procedural.wait_for_change()
         try:
-            reason = self.scheduler.run(limit)
+            reason = self.scheduler.run(limit, stop)
         except Exception as exc:
             # the exception goes on as it is, carrying what was running (runtime.engine.fault)
             from runtime.engine.fault import describe
@@ -207,6 +209,8 @@ class Model:
             exc.run_fault = fault
             exc.add_note(f"while running: {fault.message}")
             raise
+        if reason == NO_EVENTS:
+            reason = no_events
         if reason != BREAK:  # the break event's own line closes the trace
             self.trace.event(self.scheduler.now_ms, "------", reason, "low")
         return reason

@@ -119,11 +119,14 @@ class Scheduler:
     def _set_break(self) -> None:
         self._break = True
 
-    def run(self, limit_ms: int | None = None) -> str:
-        """Run events until none is left, the time limit passes or a break; return why it ended."""
+    def run(self, limit_ms: int | None = None, stop: Callable[[int, int], str | None] | None = None) -> str:
+        """Run events until none is left, the time limit passes or a break; return why it ended.
+        `stop(events run so far, time of the next event)`, asked before each event, may end the
+        run with the reason it returns (ACT-R's run-n-events and run-until-condition)."""
         queue = self._queue
         pop = heapq.heappop
         event = None
+        count = 0
         self.failed_event = None
         try:
             while True:
@@ -137,6 +140,11 @@ class Scheduler:
                 if limit_ms is not None and entry[0] > limit_ms:
                     self.now_ms = max(self.now_ms, limit_ms)
                     return TIME_LIMIT
+                if stop is not None:
+                    reason = stop(count, entry[0])
+                    if reason is not None:
+                        return reason
+                    count += 1
                 pop(queue)
                 self.now_ms = entry[0]
                 if self.listener is not None:

@@ -202,6 +202,38 @@ class Session:
             raise CommandError(f"{what}: the time must be a number of seconds, not {value!r}")
         return float(value)
 
+    def run_n_events(self, count: Any, real_time: Any = None) -> list[Any]:
+        if isinstance(count, bool) or not isinstance(count, int) or count <= 0:
+            raise CommandError(f"run-n-events: the event count must be a whole number above zero, not {count!r}")
+        self._seconds("run-n-events", 0, real_time)
+        return self._stopping("run-n-events", lambda n, _next_ms: "Stopped because event limit reached"
+                              if n == count else None)
+
+    def run_until_condition(self, condition: Any, real_time: Any = None) -> list[Any]:
+        """Before each event, the client's command `condition` is asked, with the event's time;
+        a true answer stops the run (as ACT-R's run-until-condition does)."""
+        if not isinstance(condition, str) or self.dispatcher.lookup(condition) is None:
+            raise CommandError(f"run-until-condition: condition must be a command name, not {condition!r}")
+        self._seconds("run-until-condition", 0, real_time)
+        model = self.current()
+
+        def stop(_count: int, next_ms: int) -> str | None:
+            try:
+                answer = self.dispatcher.evaluate(condition, model.name, [next_ms / 1000])
+            except CommandError as exc:
+                self.warn(f"Run terminated because of Error:< {exc} > evaluating condition.")
+                return "Stopped because condition is true"
+            return "Stopped because condition is true" if answer and answer[0] not in (None, False) else None
+
+        return self._stopping("run-until-condition", stop)
+
+    def _stopping(self, what: str, stop) -> list[Any]:
+        model = self.current()
+        with self.exclusive(what):
+            start = model.time
+            reason = model.run(None, stop, no_events="Stopped because no events to process")
+            return [round(model.time - start, 3), None, reason == BREAK]
+
     def get_time(self, model_time: Any = True) -> list[Any]:
         if model_time is False:
             return [round(time.monotonic() * 1000)]
@@ -478,6 +510,7 @@ class Session:
             "load-act-r-model": self.load_model, "load-act-r-code": self.load_model, "reset": self.reset,
             "reload": self.reload, "current-model": self.current_model, "mp-models": self.mp_models,
             "run": self.run, "run-full-time": self.run_full_time, "run-until-time": self.run_until_time,
+            "run-n-events": self.run_n_events, "run-until-condition": self.run_until_condition,
             "get-time": self.get_time, "mp-time-ms": lambda: self.get_time(True),
             "set-parameter-value": self.set_parameter_value, "get-parameter-value": self.get_parameter_value,
             "install-device": self.install_device, "new-word-sound": self.new_word_sound,

@@ -303,3 +303,27 @@ def test_statistics_and_pdisable_until_reset(client):
         client.evaluate("new-word-sound", word, onset)
     client.evaluate("run", 10)
     assert client.evaluate("buffer-slot-value", "goal", "state") == ["DONE"]
+
+
+def test_run_n_events_and_run_until_condition(client):
+    lines = []
+    client.add_command("trace-line", lambda text: lines.append(text))
+    client.call("monitor", "model-trace", "trace-line")
+    gather(client)
+    assert client.evaluate("run-n-events", 5)[0] == 0.3
+    assert lines[-1] == "     0.300   ------                 Stopped because event limit reached\n"
+    asked = []
+
+    def past_two(t):
+        asked.append(t)
+        return t > 2.0
+
+    client.add_command("past-two", past_two)
+    client.evaluate("run-until-condition", "past-two")
+    assert lines[-1].endswith("Stopped because condition is true\n") and asked[-1] > 2.0 >= asked[-2]
+    assert client.evaluate("get-time") == [round(asked[-2] * 1000)]
+    client.evaluate("run-full-time", 10)
+    assert client.evaluate("get-time")[0] == round(asked[-2] * 1000) + 10000
+    assert lines[-1].endswith("Stopped because time limit reached\n")
+    with pytest.raises(RemoteError, match="above zero"):
+        client.evaluate("run-n-events", 0)
