@@ -327,3 +327,24 @@ def test_run_n_events_and_run_until_condition(client):
     assert lines[-1].endswith("Stopped because time limit reached\n")
     with pytest.raises(RemoteError, match="above zero"):
         client.evaluate("run-n-events", 0)
+
+
+def test_the_command_line_server_writes_its_address_and_serves(tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    env = dict(os.environ, HOME=str(tmp_path), PYTHONPATH=str(ROOT))
+    proc = subprocess.Popen([sys.executable, "-m", "runtime.cli", "serve", str(GATHER), "--port", "0"], cwd=ROOT,
+                            env=env, stderr=subprocess.PIPE, text=True)
+    try:
+        banner = proc.stderr.readline()
+        assert banner.startswith("innerspeech serve: ACT-R dispatcher on 127.0.0.1:")
+        port = int((tmp_path / "act-r-port-num.txt").read_text())
+        assert banner.strip().endswith(f":{port}") and (tmp_path / "act-r-address.txt").read_text() == "127.0.0.1"
+        c = Client("127.0.0.1", port)
+        assert c.evaluate("current-model") == ["GATHER-WORDS"]  # the model given on the command line
+        c.close()
+    finally:
+        proc.terminate()
+        proc.wait(10)
