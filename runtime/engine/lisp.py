@@ -436,9 +436,10 @@ def _let(args: tuple[Any, ...], env: Env) -> Any:
 
 
 def _let_star(args: tuple[Any, ...], env: Env) -> Any:
-    inner = env.within({})
+    frame: dict[str, Any] = {}
+    inner = env.within(frame)
     for name, expr in (_binding("LET*", item) for item in list_items(args[0], "LET*")):
-        inner.frame.values[name] = _evaluate(expr, inner)
+        frame[name] = _evaluate(expr, inner)
     return _progn(args[1:], inner)
 
 
@@ -828,7 +829,7 @@ def _reverse(form: str, values: list[Any], env: Env) -> Any:
 
 def _subseq(form: str, values: list[Any], env: Env) -> Any:
     value, start, *end = values
-    seq = value[1] if is_tagged(value, "str") else list_items(value, form)
+    seq: Any = value[1] if is_tagged(value, "str") else list_items(value, form)
     first = _index(form, start)
     last = _index(form, end[0]) if end and end[0] is not None else len(seq)
     if not first <= last <= len(seq):

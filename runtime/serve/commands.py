@@ -24,6 +24,7 @@ from pathlib import Path, PurePosixPath
 from typing import Any
 
 from runtime.engine.chunks import Chunk
+from runtime.engine.declarative import compare
 from runtime.engine.lisp import lisp_princ, lisp_repr
 from runtime.engine.model import Model
 from runtime.engine.scheduler import BREAK, seconds_to_ms
@@ -52,6 +53,7 @@ class Session:
     """The model the clients share, and how it was made."""
 
     dispatcher: Dispatcher
+    load: Callable[[Path], dict[str, Any]]  # compile a source into tables
     root: Path | None = None
     seed: int = 0
     model: Model | None = None
@@ -59,7 +61,6 @@ class Session:
     microphone: bool = False
     top_level: threading.Lock = field(default_factory=threading.Lock)
     _holder: str | None = None
-    load: Callable[[Path], dict[str, Any]] | None = None  # compile a source into tables
 
     # ---- helpers
 
@@ -125,7 +126,7 @@ class Session:
             raise CommandError(f"{path} defines no model")
         model = Model(tables, seed=self.seed, sinks=[_TraceSink(self)])
         model.dispatch = lambda command, values: self._dispatch(model, command, values)
-        speech = model.modules.get("SPEECH")
+        speech: Any = model.modules.get("SPEECH")
         if speech is not None:
             speech.microphone = self.microphone
             speech.microphone_hooks.append(self._output_speech)
@@ -265,7 +266,7 @@ class Session:
                                f"(this engine has no visual or motor devices), not {device!r}")
         self.microphone = True
         model = self.current()
-        speech = model.modules.get("SPEECH")
+        speech: Any = model.modules.get("SPEECH")
         if speech is not None:
             speech.microphone = True
         return [device]
@@ -374,10 +375,11 @@ class Session:
 
     def mod_focus(self, *mods: Any) -> list[Any]:
         model = self.current()
-        if model.buffers.chunk("GOAL") is None:
+        held = model.buffers.chunk("GOAL")
+        if held is None:
             raise CommandError("mod-focus: the goal buffer is empty")
         model.buffers.modify("GOAL", list(self._mods("mod-focus", mods).items()))
-        return [model.buffers.chunk("GOAL").name]
+        return [held.name]
 
     @staticmethod
     def _mods(what: str, mods: tuple[Any, ...]) -> dict[str, Any]:
@@ -448,6 +450,36 @@ class Session:
                 values = " ".join(f"={v.lower()} {lisp_repr(x)}" for v, x in bindings.items())
                 self.say("command-trace", f"Production {p.name} matches: {values}")
         return [matching or None]
+
+    def dm(self, *chunks: Any) -> list[Any]:
+        """Print chunks of declarative memory (all of them when none is named)."""
+        model = self.current()
+        found = [self._chunk(c) for c in chunks] if chunks else [c for c in model.declarative.chunks]
+        for chunk in found:
+            self.say("command-trace", chunk_text(chunk))
+        return [[c.name for c in found] or None]
+
+    def sdm(self, *spec: Any) -> list[Any]:
+        """Search declarative memory: `{modifier} slot value ...`, `isa type` allowed; slot
+        values compare as everywhere in ACT-R (strings without regard to case, 1 = 1.0)."""
+        if not spec:
+            return self.dm()
+        items = list(spec)
+        if items and isinstance(items[0], str) and items[0].upper() == "ISA":
+            items = items[2:]  # ACT-R 7: isa names no slot; the slots tested are what counts
+        tests = []
+        while items:
+            op = items.pop(0) if isinstance(items[0], str) and items[0] in ("=", "-", "<", ">", "<=", ">=") else "="
+            if len(items) < 2:
+                raise CommandError(f"sdm: a slot without a value in {list(spec)!r}")
+            tests.append((op, name(items.pop(0)), decode(items.pop(0))))
+        model = self.current()
+        canonical = model.chunks.canonical
+        found = [c for c in model.declarative.chunks
+                 if all(compare(op, canonical(c.slots.get(slot)), canonical(v)) for op, slot, v in tests)]
+        for chunk in found:
+            self.say("command-trace", chunk_text(chunk))
+        return [[c.name for c in found] or None]
 
     def whynot_dm(self, *chunks: Any) -> list[Any]:
         model = self.current()
@@ -520,7 +552,8 @@ class Session:
             "chunk-slot-value": self.chunk_slot_value, "buffer-slot-value": self.buffer_slot_value,
             "mod-chunk": self.mod_chunk, "mod-focus": self.mod_focus, "add-dm": self.add_dm,
             "define-chunks": self.define_chunks, "pprint-chunks": self.pprint_chunks, "whynot": self.whynot,
-            "whynot-dm": self.whynot_dm, "penable": self.penable, "pdisable": self.pdisable,
+            "whynot-dm": self.whynot_dm, "dm": self.dm, "sdm": self.sdm,
+            "penable": self.penable, "pdisable": self.pdisable,
             "act-r-output": self.act_r_output, "print-warning": self.print_warning,
             "act-r-random": self.act_r_random, "act-r-running-p": self.running,
             "correlation": self.correlation, "mean-deviation": self.mean_deviation,

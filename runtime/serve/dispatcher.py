@@ -275,7 +275,8 @@ class Dispatcher:
         if command.function is None:
             return [True]
         try:
-            command.signature.bind(*params)
+            if command.signature is not None:
+                command.signature.bind(*params)
         except TypeError as exc:
             raise CommandError(f"{command.name}: wrong parameters ({len(params)} given): {exc}") from None
         try:

@@ -176,7 +176,7 @@ def make_server(source: Path | None, host: str, port: int, root: Path | None, se
     a domain directory also gets the commands of runtime.serve.domain (trials in the body)."""
     from compiler.build import load_model
 
-    session = Session(Dispatcher(), root=root, seed=seed, load=load_model)
+    session = Session(Dispatcher(), load_model, root=root, seed=seed)
     session.dispatcher.on_warning = session.warn
     define_all(session.dispatcher, session)
     if source is not None and source.is_dir():

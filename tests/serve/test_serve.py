@@ -3,6 +3,7 @@ what Lisp ACT-R would print and say, at the times it would, and bad input answer
 from __future__ import annotations
 
 import json
+import os
 import socket
 import threading
 import time
@@ -330,7 +331,6 @@ def test_run_n_events_and_run_until_condition(client):
 
 
 def test_the_command_line_server_writes_its_address_and_serves(tmp_path):
-    import os
     import subprocess
     import sys
 
@@ -348,3 +348,33 @@ def test_the_command_line_server_writes_its_address_and_serves(tmp_path):
     finally:
         proc.terminate()
         proc.wait(10)
+
+
+def test_sdm_searches_memory_with_actr_slot_equality(client):
+    client.evaluate("load-act-r-model", str(GATHER))
+    assert client.evaluate("sdm", "word", "'BRING'") == [["M1"]]  # the chunk holds "bring"
+    assert client.evaluate("sdm", "level", 2) == [["M2"]]  # it holds 2.0
+    assert client.evaluate("sdm", ">", "level", 1.5, "-", "word", "'here'") == [["M2"]]
+    assert client.evaluate("sdm", "word", "'nothing'") == [None]
+    assert client.evaluate("dm", "m3") == [["M3"]]
+
+
+AUTHORS = os.environ.get("INNERSPEECH_AUTHORS_MODEL")
+
+
+@pytest.mark.skipif(not AUTHORS, reason="the paper's model has no licence and is not in the repository; "
+                                        "set INNERSPEECH_AUTHORS_MODEL to a copy of INNER/inner_model.lisp")
+def test_the_papers_demo_over_the_protocol(client):
+    # demo.py's calls; Lisp ACT-R's microphone hears the five sentences at these times
+    heard = []
+    client.evaluate("load-act-r-model", AUTHORS)
+    client.evaluate("set-parameter-value", ":sound-decay-time", 0.4)
+    client.add_command("inner-speech-response", lambda model, text: heard.append((client.evaluate("get-time")[0], text)))
+    client.call("monitor", "output-speech", "inner-speech-response")
+    client.evaluate("install-device", ["speech", "microphone"])
+    for i, word in enumerate(("put", "napkin", "near", "table")):
+        client.evaluate("new-word-sound", word, 1.5 * i)
+    client.evaluate("run", 30)
+    assert [t for t, _ in heard][:4] == [5275, 7275, 9075, 11025]
+    assert heard[4] in ((14875, "Would you like I do that action anyway?"), (14825, "Would you like I do that action anyway?"))
+    assert client.evaluate("chunk-slot-value", client.evaluate("buffer-read", "goal")[0], "state") == ["ATTENDING-CONF"]
