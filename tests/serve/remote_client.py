@@ -41,6 +41,12 @@ class Client:
         with self._send_lock:
             self.sock.sendall(data)
 
+    def _answer(self, message: dict) -> None:
+        try:
+            self._send(message)
+        except OSError:
+            pass  # this client was closed while its command ran: nobody is left to answer
+
     def _send(self, message: dict) -> None:
         self.send_raw(json.dumps(message).encode("utf-8") + END)
 
@@ -79,9 +85,9 @@ class Client:
         try:
             value = self.functions[function](*args)
         except Exception as exc:  # the server gets the error, as the protocol says
-            self._send({"result": None, "error": {"message": f"{type(exc).__name__}: {exc}"}, "id": message["id"]})
+            self._answer({"result": None, "error": {"message": f"{type(exc).__name__}: {exc}"}, "id": message["id"]})
             return
-        self._send({"result": [value], "error": None, "id": message["id"]})
+        self._answer({"result": [value], "error": None, "id": message["id"]})
 
     # ---- requests
 
