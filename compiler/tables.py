@@ -181,3 +181,9 @@ def model_tables(model: n.Model, sources: Sources) -> dict[str, Any]:
                 commands.append(command)
     return {"FORMAT": FORMAT, "MODEL_NAME": model.name.name, "CHUNK_TYPES": chunk_types,
             "PRODUCTIONS": tuple(productions), "COMMANDS": tuple(commands)}
+
+
+def lisp_table(files: list[n.ModelFile], sources: Sources) -> tuple:
+    """The files' top-level Lisp forms in load order: (expression, loc) pairs."""
+    return tuple((encode(item.datum), sources.loc(item.span))
+                 for f in files for item in f.items if isinstance(item, n.LispForm))

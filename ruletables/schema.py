@@ -166,8 +166,10 @@ class Tables(TypedDict):
     PRODUCTIONS: tuple[ProductionTable, ...]
     COMMANDS: tuple[Command, ...]
     DOMAIN: DomainTable | None
+    # the files' top-level Lisp (defun, defvar, setq ...) as (expression, loc), run at reset
+    LISP: tuple[tuple[Any, Loc], ...]
 
 
 # The names a generated module defines, in the order it writes them.
 TABLE_NAMES = ("FORMAT", "COMPILER_VERSION", "SOURCE_HASH", "SOURCES", "MODEL_NAME", "CHUNK_TYPES",
-               "PRODUCTIONS", "COMMANDS", "DOMAIN")
+               "PRODUCTIONS", "COMMANDS", "DOMAIN", "LISP")

@@ -29,6 +29,7 @@ from runtime.engine.chunks import Chunk, MergeKey, is_chunk_value
 from runtime.engine.module import BufferSpec, Module, ModuleError, Request
 from runtime.engine.params import Parameter, anything
 from runtime.engine.scheduler import MAX, Event, seconds_to_ms
+from runtime.engine.slot_equality import slot_equal, slot_key
 from runtime.engine.slotmath import compare, logistic_noise
 
 MIN_AGE_S = 0.05
@@ -132,15 +133,18 @@ class Declarative(Module):
                 chunk.permanent_noise = logistic_noise(rng, pas)
             stored.append(chunk)
             by_key.setdefault(key, chunk)
-            for pair in key:  # the key's own (slot, value) pairs index the chunk
-                held = by_slot.get(pair)
+            for pair in key:
+                value = pair[1]
+                equal_as = slot_key(value)
+                # the key's own (slot, value) pair indexes the chunk where ACT-R's equality is Python's
+                entry = pair if equal_as is value else (pair[0], equal_as)
+                held = by_slot.get(entry)
                 if held is None:
-                    by_slot[pair] = chunk
+                    by_slot[entry] = chunk
                 elif isinstance(held, list):
                     held.append(chunk)
                 else:
-                    by_slot[pair] = [held, chunk]
-                value = pair[1]
+                    by_slot[entry] = [held, chunk]
                 if type(value) is str and value[:1] != ":":  # is_chunk_value, inline on this hot path
                     fan[value] += 1
 
@@ -238,7 +242,7 @@ class Declarative(Module):
     def similarity(self, a: Any, b: Any) -> float:
         values = self.model.params.values
         if not (is_chunk_value(a) and is_chunk_value(b)):
-            return values[":MS"] if a == b else values[":MD"]
+            return values[":MS"] if slot_equal(a, b) else values[":MD"]
         found = self.similarities.get((a, b))
         if found is not None:
             return found
@@ -288,7 +292,7 @@ class Declarative(Module):
             best: list[Chunk] | None = None
             for op, slot, v in request.tests:
                 if op == "=" and v is not None:
-                    held = by_slot.get((slot, aliases.get(v, v) if isinstance(v, str) else v), _EMPTY)
+                    held = by_slot.get((slot, slot_key(aliases.get(v, v) if isinstance(v, str) else v)), _EMPTY)
                     found = held if isinstance(held, list) else [held]
                     if best is None or len(found) < len(best):
                         best = found
@@ -352,7 +356,8 @@ class Declarative(Module):
                 continue
             for slot, v in equal:
                 have = slots.get(slot)
-                if have != v and canonical(have) != v:
+                # symbols (most tests) are ACT-R-equal when ==; anything else by slot_equal
+                if (have != v if type(v) is str else not slot_equal(have, v)) and canonical(have) != v:
                     break
             else:
                 if all(compare(op, canonical(slots.get(slot)), v) for op, slot, v in other):

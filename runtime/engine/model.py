@@ -14,6 +14,7 @@ import random
 from collections.abc import Callable, Iterable
 from typing import Any, TypeVar
 
+from runtime.engine import lisp
 from runtime.engine.buffers import Buffer, BufferSet
 from runtime.engine.chunks import Chunk, ChunkStore
 from runtime.engine.declarative import Declarative
@@ -23,7 +24,7 @@ from runtime.engine.imaginal import Imaginal
 from runtime.engine.module import Module, registered_modules
 from runtime.engine.params import Parameters
 from runtime.engine.procedural import Procedural
-from runtime.engine.scheduler import BREAK, Event, Scheduler, seconds_to_ms
+from runtime.engine.scheduler import BREAK, NO_EVENTS, Event, Scheduler, seconds_to_ms
 from runtime.engine.trace import Trace, TraceSink
 from ruletables import FORMAT
 from ruletables.schema import ChunkTable, CommandName
@@ -46,6 +47,9 @@ class Model:
         self.seed = seed
         self.rng = random.Random(seed)
         self.globals: dict[str, Any] = {}
+        self.functions: dict[str, lisp.Function] = {}
+        # how `!eval! ("command" ...)` reaches ACT-R commands (set by innerspeech serve)
+        self.dispatch: Callable[[str, list[Any]], Any] | None = None
         self.chunks = ChunkStore()
         self.buffers = BufferSet(self.chunks)
         self.trace = Trace()
@@ -114,9 +118,16 @@ class Model:
         self.buffers.reset()
         self.params.reset()
         self.globals.clear()
+        self.functions.clear()
         self.rng.seed(self.seed)
         for module in self.modules.values():
             module.reset()
+        # as Lisp ACT-R's reload does: the file's defuns and globals afresh, before the model
+        for expr, loc in self.tables.get("LISP", ()):
+            try:
+                lisp.evaluate(expr, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.dispatch))
+            except lisp.LispError as exc:
+                raise ModelError(f"{self.where(loc)}: {exc}") from None
         for command in self.tables.get("COMMANDS", ()):
             self._command(*command)
         for name, value in self.overrides:
@@ -133,6 +144,11 @@ class Model:
     def _sync_trace(self) -> None:
         self.trace.detail = self.params[":TRACE-DETAIL"].lower()
         self.trace.enabled = self.params[":V"] is True
+
+    def command(self, name: str, args: Any) -> None:
+        """One model command in the tables' encoding (docs/tables.md), given from outside the
+        sources: a connected client's add-dm or define-chunks."""
+        self._command(name, args, None)
 
     def _command(self, name: str, args: Any, loc: tuple[int, int] | None) -> None:
         handler = _COMMANDS.get(name)
@@ -179,13 +195,15 @@ class Model:
     def time(self) -> float:
         return self.scheduler.now_ms / 1000
 
-    def run(self, seconds: float | None = None) -> str:
+    def run(self, seconds: float | None = None, stop: Callable[[int, int], str | None] | None = None,
+            no_events: str = NO_EVENTS) -> str:
         """Run for at most `seconds` of model time (None: until nothing is left to do) and
-        print ACT-R's closing line; returns that line's reason."""
+        print ACT-R's closing line; returns that line's reason. `stop` may end the run sooner
+        (Scheduler.run); `no_events` is the closing line when the queue runs dry."""
         limit = None if seconds is None else self.scheduler.now_ms + seconds_to_ms(seconds)
         self.procedural.wait_for_change()
         try:
-            reason = self.scheduler.run(limit)
+            reason = self.scheduler.run(limit, stop)
         except Exception as exc:
             # the exception goes on as it is, carrying what was running (runtime.engine.fault)
             from runtime.engine.fault import describe
@@ -194,6 +212,8 @@ class Model:
             setattr(exc, "run_fault", fault)  # any type of exception may carry it (fault.fault_of)
             exc.add_note(f"while running: {fault.message}")
             raise
+        if reason == NO_EVENTS:
+            reason = no_events
         if reason != BREAK:  # the break event's own line closes the trace
             self.trace.event(self.scheduler.now_ms, "------", reason, "low")
         return reason

@@ -29,6 +29,7 @@ from runtime.engine.buffers import Buffer, harvested
 from runtime.engine.errors import LispError, ModuleError, ProductionError
 from runtime.engine.module import Module, Request
 from runtime.engine.scheduler import MAX, MIN, Event, Waiting, seconds_to_ms
+from runtime.engine.slot_equality import slot_equal, slot_key
 from runtime.engine.slotmath import compare, logistic_noise
 from ruletables.codec import is_var
 from ruletables.schema import Action, ActionKind, Condition, ConditionKind, ProductionTable
@@ -115,6 +116,7 @@ class Procedural(Module):
         self._waiting: Waiting | None = None  # conflict resolution waiting for a change
         self._due: Event | None = None  # conflict resolution scheduled after a firing
         self._fired_since_reward: list[tuple[Production, int]] = []
+        self.disabled: set[str] = set()  # production names pdisable took out of conflict resolution
         self.firings = 0  # productions fired since reset, for statistics
         self.last_fired: Production | None = None  # for fault reports: what ran last
         self._lhs_trace = True
@@ -135,7 +137,7 @@ class Procedural(Module):
                 self._unkeyed.append(p)
             else:
                 buffer, slot, value = p.key
-                groups.setdefault((buffer, slot), {}).setdefault(value, []).append(p)
+                groups.setdefault((buffer, slot), {}).setdefault(slot_key(value), []).append(p)
         # with a single (buffer, slot) key — usually the goal's state — each value's candidate
         # list is merged with the unkeyed productions once, here, instead of at every cycle
         self._keyed = [(self.model.buffers[b], slot,
@@ -181,6 +183,7 @@ class Procedural(Module):
         self._fired_since_reward = []
         self.firings = 0
         self.last_fired = None
+        self.disabled.clear()  # ACT-R's reset defines the productions afresh, all enabled
         iu = self.param(":IU")
         for p in self.productions:
             p.utility = iu
@@ -217,13 +220,15 @@ class Procedural(Module):
 
     def match(self, p: Production) -> Bindings | None:
         b: Bindings = {}
+        aliases = self.model.chunks.aliases
         for m in p.matches:
             chunk = m.buffer.chunk
             if chunk is None:
                 return None
             slots = chunk.slots
             for slot, value in m.equal:
-                if slots.get(slot) != value:
+                # most tests are of symbols, for which ACT-R's equality is plain ==
+                if (slots.get(slot) != value) if type(value) is str else not slot_equal(slots.get(slot), value):
                     return None
             for op, slot, value in m.other:
                 if not compare(op, slots.get(slot), value):
@@ -233,7 +238,8 @@ class Procedural(Module):
                 value = slots.get(slot)
                 if value is None:
                     return None
-                b[var] = value
+                # a buffer copy merged back into memory is known by the chunk it merged into
+                b[var] = aliases.get(value, value) if type(value) is str else value
         for buffer, op, slot, var in p.var_tests:
             tested = buffer.chunk  # held: the buffer was matched above
             if tested is None or not compare(op, tested.slots.get(slot), b[var]):
@@ -255,7 +261,8 @@ class Procedural(Module):
 
     def _evaluate(self, p: Production, expr: Any, b: Bindings) -> Any:
         try:
-            return lisp.evaluate(expr, lisp.Env(b, self.model.globals, self.rng))
+            return lisp.evaluate(expr, lisp.Env(b, self.model.globals, self.rng, self.model.functions,
+                                                dispatch=self.model.dispatch))
         except LispError as exc:
             raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from exc
 
@@ -265,12 +272,15 @@ class Procedural(Module):
         if len(keyed) == 1:
             buffer, slot, table = keyed[0]
             chunk = buffer.chunk
-            return self._unkeyed if chunk is None else table.get(chunk.slots.get(slot), self._unkeyed)
+            if chunk is None:
+                return self._unkeyed
+            value = chunk.slots.get(slot)
+            return table.get(value if type(value) is str else slot_key(value), self._unkeyed)
         found = list(self._unkeyed)
         for buffer, slot, table in keyed:
             chunk = buffer.chunk
             if chunk is not None:
-                group = table.get(chunk.slots.get(slot))
+                group = table.get(slot_key(chunk.slots.get(slot)))
                 if group:
                     found.extend(group)
         found.sort(key=_order)
@@ -284,7 +294,10 @@ class Procedural(Module):
         threshold = values[":UT"]
         best: list[tuple[Production, Bindings]] = []
         best_u = -math.inf
+        disabled = self.disabled
         for p in self.candidates():
+            if disabled and p.name in disabled:
+                continue
             b = self.match(p)
             if b is None:
                 continue

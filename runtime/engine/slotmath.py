@@ -1,7 +1,7 @@
 """What several modules compute the same way: slot tests and ACT-R's logistic noise.
 
-A leaf: it imports no other engine module, so procedural, declarative and audio can share it
-without importing each other.
+A leaf: it imports only other leaves (errors, slot equality), so procedural, declarative and
+audio can share it without importing each other.
 """
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ import math
 from typing import Any, Protocol
 
 from runtime.engine.errors import ModuleError
+from runtime.engine.slot_equality import slot_equal
 
 
 class Uniform(Protocol):
@@ -18,12 +19,12 @@ class Uniform(Protocol):
 
 
 def compare(op: str, have: Any, want: Any) -> bool:
-    """A slot test `op` (= - < > <= >=) of the value a chunk has against the one wanted; the
-    ordering tests hold only between numbers, as in ACT-R."""
+    """A slot test `op` (= - < > <= >=) of the value a chunk has against the one wanted, `=`
+    being ACT-R's slot equality; the ordering tests hold only between numbers, as in ACT-R."""
     if op == "=":
-        return have == want
+        return slot_equal(have, want)
     if op == "-":
-        return have != want
+        return not slot_equal(have, want)
     if not (isinstance(have, (int, float)) and isinstance(want, (int, float))) or isinstance(have, bool):
         return False
     if op == "<":

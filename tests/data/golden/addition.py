@@ -23,3 +23,4 @@ COMMANDS = (
     ('goal-focus', 'SECOND-GOAL', (0, 27)),
 )
 DOMAIN = None
+LISP = ()

@@ -28,3 +28,4 @@ COMMANDS = (
     ('spp', (('FOUND', ((':U', 5),)),), (0, 51)),
 )
 DOMAIN = None
+LISP = ()

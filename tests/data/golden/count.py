@@ -22,3 +22,4 @@ COMMANDS = (
     ('goal-focus', 'FIRST-GOAL', (0, 21)),
 )
 DOMAIN = None
+LISP = ()

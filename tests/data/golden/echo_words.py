@@ -22,3 +22,4 @@ COMMANDS = (
     ('goal-focus', 'G', (0, 7)),
 )
 DOMAIN = None
+LISP = ()

@@ -25,3 +25,4 @@ COMMANDS = (
     ('goal-focus', 'G', (0, 14)),
 )
 DOMAIN = None
+LISP = ()

@@ -23,3 +23,4 @@ COMMANDS = (
     ('goal-focus', 'G1', (0, 39)),
 )
 DOMAIN = None
+LISP = ()
