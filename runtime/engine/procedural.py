@@ -239,7 +239,7 @@ class Procedural(Module):
                 if value is None:
                     return None
                 # a buffer copy merged back into memory is known by the chunk it merged into
-                b[var] = aliases.get(value, value) if type(value) is str else value
+                b[var] = aliases.get(value, value) if aliases and type(value) is str else value
         for buffer, op, slot, var in p.var_tests:
             tested = buffer.chunk  # held: the buffer was matched above
             if tested is None or not compare(op, tested.slots.get(slot), b[var]):

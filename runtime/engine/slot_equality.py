@@ -33,6 +33,8 @@ def slot_key(value: Any) -> Any:
 def slot_equal(a: Any, b: Any) -> bool:
     if a is b:
         return True
-    if type(a) is str and type(b) is str:
+    kind = type(a)
+    # the same kind of value, and not a tagged one (strings compare without case): Python's ==
+    if kind is type(b) and kind is not tuple:
         return a == b
     return slot_key(a) == slot_key(b)
