@@ -28,6 +28,7 @@ import hashlib
 import json
 import logging
 import os
+import socket
 import sys
 import time
 from collections import OrderedDict
@@ -198,7 +199,7 @@ def run_unit(source_hash: str, tables_box: list[Any], mode: str, sgp: Setting, s
 
 # ---------------------------------------------------------------------------------- Ray
 
-class RayError(RuntimeError):
+class RayStartError(RuntimeError):
     """Ray could not be started or reached; the message says why."""
 
 
@@ -206,24 +207,52 @@ def start_ray(workers: int | None, address: str | None) -> None:
     """A local Ray of `workers` CPUs, or the cluster at `address`; quiet, no dashboard, no
     usage statistics sent anywhere."""
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
-    import ray
+    # Ray's workers run at nice 15 by default, which on a machine doing anything else leaves a
+    # sweep a few per cent of a core; the sweep is the user's own job, as `experiment` is.
+    os.environ.setdefault("RAY_worker_niceness", "0")
+    try:
+        import ray
+    except ImportError:
+        raise RayStartError("Ray is not installed: pip install 'ray>=2.50,<3' (a dependency of this package)") \
+            from None
 
+    if address:
+        _reachable(address)
     try:
         if address:
             ray.init(address=address, include_dashboard=False, logging_level=logging.ERROR, log_to_driver=False)
         else:
-            ray.init(num_cpus=workers or os.cpu_count() or 1, include_dashboard=False,
+            # "local": a Ray of its own, even where `ray start` left a cluster running
+            ray.init(address="local", num_cpus=workers or os.cpu_count() or 1, include_dashboard=False,
                      logging_level=logging.ERROR, log_to_driver=False)
     except (ConnectionError, RuntimeError, ValueError) as error:
         where = f"the Ray cluster at {address}" if address else "a local Ray"
-        raise RayError(f"cannot start {where}: {error}") from None
+        raise RayStartError(f"cannot start {where}: {error}") from None
+
+
+def _reachable(address: str) -> None:
+    """Refuse a HOST:PORT nothing listens on at once: Ray itself would keep trying for minutes."""
+    host, _, port = address.removeprefix("ray://").rpartition(":")
+    if not (host and port.isdigit()):
+        return  # "auto", or a form Ray resolves itself
+    try:
+        socket.create_connection((host, int(port)), timeout=5).close()
+    except OSError as error:
+        raise RayStartError(f"cannot reach the Ray cluster at {address}: {error.strerror or error}") from None
+
+
+def stop_ray() -> None:
+    """Shut down the Ray this process started or joined, if it got that far."""
+    ray = sys.modules.get("ray")
+    if ray is not None:
+        ray.shutdown()
 
 
 def run_units(sweep: Sweep, todo: list[Unit], finished: Callable[[Unit, Outcome], None]) -> None:
     """Every unit of `todo` on the Ray started, each handed to `finished` as it completes. A
     bounded number is in flight at once, enough to keep every worker busy."""
     import ray
-    from ray.exceptions import RayError as RayFailure
+    from ray.exceptions import RayError
 
     remote = ray.remote(num_cpus=1)(run_unit)
     box = [ray.put(sweep.tables)]
@@ -249,7 +278,7 @@ def run_units(sweep: Sweep, todo: list[Unit], finished: Callable[[Unit, Outcome]
             unit = pending.pop(ref)
             try:
                 record = ray.get(ref)
-            except RayFailure as error:  # the worker process died (a crash in the physics, memory)
+            except RayError as error:  # the worker process died (a crash in the physics, memory)
                 record = Outcome(False, 0, 0, False, f"the worker running it failed: {type(error).__name__}",
                                  "the trial was interrupted").to_json()
             if "domain_error" in record:
@@ -308,6 +337,10 @@ def _fail(message: str) -> int:
     return 1
 
 
+def _count(n: int, what: str) -> str:
+    return f"{n} {what}{'s' if n != 1 else ''}"
+
+
 def _design(args: argparse.Namespace) -> Design:
     """The design from --grid or --design, the command line's values over the file's."""
     if args.design:
@@ -323,6 +356,7 @@ def main(args: argparse.Namespace) -> int:
     from runtime.domain_cli import open_domain
     from runtime.sweep_report import write_summary
 
+    references: dict[str, Figures] | None
     try:
         design = _design(args)
         references = read_references(design.fit) if design.fit not in (None, FIT_DOMAIN) else None
@@ -349,8 +383,8 @@ def main(args: argparse.Namespace) -> int:
         return _fail(str(error))
     units = sweep.units()
     todo = [u for u in units if u not in done]
-    print(f"sweep of {args.source}: {len(design.settings)} settings x {len(design.seeds)} seeds x 2 blocks x "
-          f"{len(trials)} trials = {len(units)} trials ({sweep.mode}); results in {results.path}"
+    print(f"sweep of {args.source}: {_count(len(design.settings), 'setting')} x {_count(len(design.seeds), 'seed')} "
+          f"x 2 blocks x {_count(len(trials), 'trial')} = {len(units)} trials ({sweep.mode}); results in {results.path}"
           + (f"; {len(units) - len(todo)} done before" if len(todo) < len(units) else ""), file=sys.stderr, flush=True)
     status = _run(sweep, todo, done, results, args, len(units)) if todo else 0
     results.close()
@@ -362,8 +396,6 @@ def main(args: argparse.Namespace) -> int:
 def _run(sweep: Sweep, todo: list[Unit], done: dict[Unit, Outcome], results: SweepResults,
          args: argparse.Namespace, total: int) -> int:
     """The units not done yet, on Ray; `done` gains each as it is written. 0, or the exit status."""
-    import ray
-
     bar: ProgressBar | None = None
 
     def finished(unit: Unit, outcome: Outcome) -> None:
@@ -379,7 +411,7 @@ def _run(sweep: Sweep, todo: list[Unit], done: dict[Unit, Outcome], results: Swe
         bar = ProgressBar(total, total - len(todo))
         bar.show()
         run_units(sweep, todo, finished)
-    except RayError as error:
+    except RayStartError as error:
         return _fail(str(error))
     except DomainError as error:
         return _fail(str(error))
@@ -390,7 +422,7 @@ def _run(sweep: Sweep, todo: list[Unit], done: dict[Unit, Outcome], results: Swe
               f"(results: {results.path})", file=sys.stderr)
         return 130
     finally:
-        ray.shutdown()
+        stop_ray()
     print(f"ran {len(todo)} trials in {time.perf_counter() - ready:.1f} s (Ray started in {ready - started:.1f} s)",
           file=sys.stderr)
     return 0

@@ -206,3 +206,23 @@ def test_a_results_file_of_another_sweep_is_refused_and_kept(one, tmp_path):
                                     f"Rerun with --fresh to start over, or give another --out "
                                     f"(the results file is then replaced)")
     assert (tmp_path / "results.jsonl").read_bytes() == (out / "results.jsonl").read_bytes()
+
+
+def test_each_unit_is_the_trial_the_experiment_runs(one):
+    """A (setting, seed) of the sweep is `run_blocks` with that seed and those parameters."""
+    from compiler.build import load_model
+    from runtime.experiment import run_blocks
+    from runtime.scene_from_domain import scene_spec
+    from runtime.trial import TrialRunner, TrialSpec
+
+    out, _ = one
+    tables = load_model(DOMAIN, DATA / "protocol.actr")
+    runner = TrialRunner(tables, scene_spec(tables["DOMAIN"]), seed=1, sgp=((":ANS", 0.5), (":LF", 0.05)))
+    blocks = run_blocks(runner, [TrialSpec.from_domain(t) for t in tables["DOMAIN"]["trials"]])
+    entries = {(e["block"], e["index"]): e["result"] for e in map(json.loads, _lines(out)[1:])
+               if (e["setting"], e["seed"]) == (1, 1)}
+    for block in blocks:
+        for index, result in enumerate(block.results):
+            found = entries["inner-speech" if block.inner_speech else "no-inner-speech", index]
+            assert (found["success"], found["td_ms"], found["te_ms"], found["transparent"]) == \
+                (result.success, result.td_ms, result.te_ms, result.transparent)

@@ -191,3 +191,10 @@ def test_a_results_file_of_another_design_is_refused(tmp_path):
     with pytest.raises(JournalError, match=r"was written by another sweep: its seeds differ\. Rerun with --fresh "
                                            r"to start over, or give another --out \(the results file is then replaced\)"):
         SweepResults(tmp_path / "results.jsonl", other).open(resume=True)
+
+
+def test_an_address_nothing_listens_on_is_one_message_at_once(capsys, tmp_path):
+    argv = ["sweep", str(DOMAIN), "--trials", str(DATA / "protocol.actr"), "--grid", ":rt=-1", "--out", str(tmp_path)]
+    assert main([*argv, "--address", "127.0.0.1:1"]) == 1
+    assert capsys.readouterr().err.endswith("innerspeech: cannot reach the Ray cluster at 127.0.0.1:1: "
+                                            "Connection refused\n")
