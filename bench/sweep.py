@@ -1,6 +1,7 @@
 """Time one sweep on a local Ray of 1 and of 2 workers: wall-clock seconds of each (the whole
 command, Ray's start included, and the trials alone), the speed-up, and a check that both
-wrote the same results and the same summary.
+wrote the same results and the same summary. On a machine shared with other work, the
+speed-up two plain CPU-bound processes get, before and after, says how much was there to gain.
 
     .venv/bin/python bench/sweep.py [--seeds N]
 
@@ -39,11 +40,27 @@ def sweep(out: Path, workers: int, seeds: int) -> tuple[float, float, int]:
     return wall, float(ran.group(2)), int(ran.group(1))
 
 
+_SPIN = "x = 0\nfor i in range(20_000_000):\n    x += i\n"
+
+
+def machine_speed_up() -> float:
+    """What two plain CPU-bound processes gain over one on this machine just now: the most the
+    sweep can gain with the other work that is running."""
+    def timed(n: int) -> float:
+        started = time.perf_counter()
+        spinning = [subprocess.Popen([sys.executable, "-c", _SPIN]) for _ in range(n)]
+        for process in spinning:
+            process.wait()
+        return time.perf_counter() - started
+    return 2 * timed(1) / timed(2)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=3, help="seeds per setting (default 3: 216 trials)")
     args = parser.parse_args()
-    print(f"load average before: {os.getloadavg()[0]:.2f} on {os.cpu_count()} CPUs")
+    print(f"load average before: {os.getloadavg()[0]:.2f} on {os.cpu_count()} CPUs; two CPU-bound processes "
+          f"run {machine_speed_up():.2f} times as fast as one")
     with tempfile.TemporaryDirectory() as tmp:
         runs = {}
         for workers in (1, 2):
@@ -59,7 +76,8 @@ def main() -> None:
     print(f"speed-up on 2 workers: {runs[1][0] / runs[2][0]:.2f} (whole command), "
           f"{runs[1][1] / runs[2][1]:.2f} (trials)")
     print(f"same results: {same_results}; same summary: {same_summary}")
-    print(f"load average after: {os.getloadavg()[0]:.2f}")
+    print(f"load average after: {os.getloadavg()[0]:.2f}; two CPU-bound processes run {machine_speed_up():.2f} "
+          f"times as fast as one")
     if not (same_results and same_summary):
         sys.exit("the two sweeps disagree")
 
