@@ -254,7 +254,7 @@ def run_units(sweep: Sweep, todo: list[Unit], finished: Callable[[Unit, Outcome]
     import ray
     from ray.exceptions import RayError
 
-    remote = ray.remote(num_cpus=1)(run_unit)
+    task = ray.remote(num_cpus=1)(run_unit)
     box = [ray.put(sweep.tables)]
     source_hash = sweep.tables["SOURCE_HASH"]
     window = 2 * max(1, int(ray.cluster_resources().get("CPU", 1)))
@@ -267,7 +267,7 @@ def run_units(sweep: Sweep, todo: list[Unit], finished: Callable[[Unit, Outcome]
             if unit is None:
                 return
             setting, seed, inner, index = unit
-            ref = remote.remote(source_hash, box, sweep.mode, sweep.design.sgp(sweep.design.settings[setting]),
+            ref = task.remote(source_hash, box, sweep.mode, sweep.design.sgp(sweep.design.settings[setting]),
                                 seed, sweep.trials[index], inner)
             pending[ref] = unit
 

@@ -16,6 +16,8 @@ DOMAINS = sorted(p for p in (ROOT / "domains").iterdir() if p.is_dir())
 # The recogniser's own model files are named by its makers ("en-us-phone.lm.bin"): a name,
 # not domain knowledge, whatever a domain calls its objects.
 EXTERNAL_FILE = re.compile(r"[\w.-]+\.(?:lm\.bin|dict)\b")
+# Ray names the call that runs a task `.remote(...)`: its API, not a domain's remote control.
+RAY_CALL = re.compile(r"\.remote\(")
 
 
 def _domain_words(domain_dir: Path) -> set[str]:
@@ -44,7 +46,7 @@ def test_no_domain_word_in_code(domain_dir):
     pattern = re.compile(r"\b(" + "|".join(sorted(map(re.escape, words))) + r")\b", re.IGNORECASE)
     found = [f"{path.relative_to(ROOT)}:{i}: {m.group(0)}"
              for path in CODE for i, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1)
-             for m in [pattern.search(EXTERNAL_FILE.sub("", line))] if m]
+             for m in [pattern.search(RAY_CALL.sub("(", EXTERNAL_FILE.sub("", line)))] if m]
     assert found == []
 
 
