@@ -40,8 +40,11 @@ test: $(BIN)/innerspeech ros-deps
 
 bench: $(BIN)/innerspeech
 	$(BIN)/python bench/engine.py
+	$(BIN)/python bench/scale.py
 	$(BIN)/python bench/body.py
 	$(BIN)/python bench/experiment.py
+	$(BIN)/python bench/serve.py
+	$(BIN)/python bench/sweep.py
 
 clean:
 	rm -rf $(VENV) build .pytest_cache .hypothesis
