@@ -101,13 +101,14 @@ def _hash_file(digest, path: Path) -> None:
         digest.update(b"\0unreadable\0" + os.urandom(16))  # never a cache hit
 
 
-def compile_sources(files: list[Path]) -> Compiled:
-    """Parse, check and lower; raise DiagnosticError with every error (warnings included)."""
+def compile_sources(files: list[Path], key: str | None = None) -> Compiled:
+    """Parse, check and lower; raise DiagnosticError with every error (warnings included).
+    `key` is the sources' `source_hash`, when the caller has already computed it."""
     with collector_paused():
-        return _compile_sources(files)
+        return _compile_sources(files, source_hash(files) if key is None else key)
 
 
-def _compile_sources(files: list[Path]) -> Compiled:
+def _compile_sources(files: list[Path], key: str) -> Compiled:
     report = Report()
     texts: dict[str, str] = {}  # what each file's diagnostics show their lines from
     readable = []
@@ -131,7 +132,7 @@ def _compile_sources(files: list[Path]) -> Compiled:
     tables = check_and_lower(parsed, report, model_name(files)) if parsed and len(parsed) == len(files) else None
     if report.errors or tables is None:
         raise DiagnosticError(report.diagnostics, texts)
-    tables["SOURCE_HASH"] = source_hash(files)
+    tables["SOURCE_HASH"] = key
     tables["COMPILER_VERSION"] = COMPILER_VERSION
     return Compiled(tables, [d for d in report.diagnostics if not d.is_error])
 
@@ -166,7 +167,7 @@ def load_model(target: str | Path, trials: str | Path | None = None) -> dict[str
         tables = None
     if tables is not None and tables.get("SOURCE_HASH") == key and tables.get("COMPILER_VERSION") == COMPILER_VERSION:
         return tables
-    compiled = compile_sources(files)
+    compiled = compile_sources(files, key)
     write_atomic(path, cache.dumps(compiled.tables, path.parent))
     return compiled.tables
 

@@ -235,8 +235,8 @@ def _flat_list(reading: _Reading, token: Token) -> SList:
     """The data of a FLAT_LIST token: each atom a number where the whole atom is one (as the
     NUMBER terminal decides) and a symbol otherwise, with the span it has in the file."""
     file, text = reading.file, token.value
-    line, column = token.line or 1, token.column or 1
-    line_start = -column + 1  # offset in `text` where the token's first line starts
+    span = _token_span(token)
+    line, line_start = span.line, 1 - span.column  # line_start: where the atom's line starts in `text`
     items: list[Datum] = []
     number = _number_pattern().fullmatch
     newline = text.find("\n")
@@ -247,14 +247,10 @@ def _flat_list(reading: _Reading, token: Token) -> SList:
             newline = text.find("\n", newline + 1)
         atom = match.group()
         col = at - line_start + 1
-        span = Span(file, line, col, line, col + len(atom))
-        items.append(_number_datum(reading, atom, span) if number(atom)
-                     else Symbol(intern(atom.upper()), atom, span))
-    while 0 <= newline:
-        line, line_start = line + 1, newline + 1
-        newline = text.find("\n", newline + 1)
-    end_column = len(text) - line_start + 1
-    return SList(tuple(items), Span(file, token.line or 1, token.column or 1, line, end_column))
+        where = Span(file, line, col, line, col + len(atom))
+        items.append(_number_datum(reading, atom, where) if number(atom)
+                     else Symbol(intern(atom.upper()), atom, where))
+    return SList(tuple(items), span)
 
 
 _ESCAPE = re.compile(r"\\(.)", re.S)

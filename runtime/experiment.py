@@ -158,6 +158,19 @@ class LineJournal(Generic[K, V]):
     def _not_this_format(self, found: dict[str, Any]) -> bool:
         return found.get("format") != self.FORMAT or found.get("version") != self.VERSION
 
+    def _run_differences(self, found: dict[str, Any], settings: tuple[str, ...]) -> list[str]:
+        """How a header found differs from this run's in what both kinds of journal record: the
+        compiled sources, the run's `settings`, and (when nothing else differs) the trials."""
+        out = []
+        if found.get("source_hash") != self.header["source_hash"]:
+            out.append("the domain's sources or its protocol differ")
+        for key in settings:
+            if found.get(key) != self.header[key]:
+                out.append(f"its {key} is {found.get(key)!r}, not {self.header[key]!r}")
+        if found.get("trials") != self.header["trials"] and not out:
+            out.append("its trials differ")
+        return out
+
     def read(self) -> dict[K, V]:
         """The entries already written. A last line cut short (the run was killed while writing
         it) is dropped; a file of another configuration is refused."""
@@ -252,15 +265,7 @@ class Journal(LineJournal[Key, TrialResult]):
     def _differences(self, found: dict[str, Any]) -> list[str]:
         if self._not_this_format(found):
             return [f"it is not an experiment journal of version {JOURNAL_VERSION}"]
-        out = []
-        if found.get("source_hash") != self.header["source_hash"]:
-            out.append("the domain's sources or its protocol differ")
-        for key in ("seed", "mode"):
-            if found.get(key) != self.header[key]:
-                out.append(f"its {key} is {found.get(key)!r}, not {self.header[key]!r}")
-        if found.get("trials") != self.header["trials"] and not out:
-            out.append("its trials differ")
-        return out
+        return self._run_differences(found, ("seed", "mode"))
 
     def _decode(self, entry: dict[str, Any]) -> tuple[Key, TrialResult]:
         ids = self.header["trials"]

@@ -111,13 +111,7 @@ class SweepResults(LineJournal[Unit, Outcome]):
     def _differences(self, found: dict[str, Any]) -> list[str]:
         if self._not_this_format(found):
             return [f"it is not a sweep's results file of version {RESULTS_VERSION}"]
-        out = []
-        if found.get("source_hash") != self.header["source_hash"]:
-            out.append("the domain's sources or its protocol differ")
-        if found.get("mode") != self.header["mode"]:
-            out.append(f"its mode is {found.get('mode')!r}, not {self.header['mode']!r}")
-        if found.get("trials") != self.header["trials"] and not out:
-            out.append("its trials differ")
+        out = self._run_differences(found, ("mode",))
         found_design = found.get("design")
         design: dict[str, Any] = found_design if isinstance(found_design, dict) else {}
         for part in ("parameters", "settings", "seeds", "fixed"):
