@@ -13,6 +13,7 @@ number, `None` (NIL), `True` (T) or a tagged tuple such as `("str", "hello")`.
 from __future__ import annotations
 
 from collections import defaultdict
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -30,7 +31,10 @@ class Chunk:
     n_refs: float = 0  # a count, fractional only when set-base-levels says so
     ref_times_ms: list[float] = field(default_factory=list)
     base_level: float | None = None  # set by set-base-levels when :bll is NIL
-    permanent_noise: float = 0.0
+    permanent_noise: float | None = None  # drawn the first time its activation is computed, as ACT-R does
+    # where ACT-R's memory lists it: its slot signature's group (in order of first use) and its place
+    dm_group: int = 0
+    dm_order: int = 0
     # the DM chunk a buffer copy was made from, so an unmodified copy merges without a search
     origin: Chunk | None = None
     _key: MergeKey | None = None
@@ -55,6 +59,8 @@ class ChunkStore:
     chunks: dict[str, Chunk] = field(default_factory=dict)
     aliases: dict[str, str] = field(default_factory=dict)
     _counters: dict[str, int] = field(default_factory=lambda: defaultdict(int))
+    # called with a chunk before it is copied (declarative memory settles its permanent noise)
+    before_copy: Callable[[Chunk], None] | None = None
 
     def reset(self) -> None:
         self.chunks.clear()
@@ -86,7 +92,10 @@ class ChunkStore:
 
     def copy(self, chunk: Chunk) -> Chunk:
         """The copy a buffer holds: same type and slots, a fresh `NAME-k` name."""
+        if self.before_copy is not None:
+            self.before_copy(chunk)
         dup = self.add(Chunk(self.new_name(chunk.name + "-"), chunk.type, dict(chunk.slots)))
+        dup.permanent_noise = chunk.permanent_noise
         dup.origin = chunk if chunk.in_dm else chunk.origin
         dup._key = chunk._key
         return dup

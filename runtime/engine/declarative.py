@@ -12,6 +12,11 @@
 As in ACT-R 7, a chunk-type is no test: a request matches on slots only. Among equally good
 chunks the first by name wins (ACT-R's `string<`), or a random one with `:er t`.
 
+Noise is drawn as Lisp ACT-R draws it, so a seeded run gives its trace: per matching chunk in
+the order its memory lists them (chunks grouped by the set of slots they fill, the group used
+last first, the newest chunk of a group first; under partial matching the reverse), the
+transient noise first, then — the first time the chunk is scored — its permanent noise.
+
 A request never scans chunks that cannot match: chunks are indexed by (slot, value), and the
 shortest list among the request's `=` tests is the candidate set. Only a request without any
 such test, or partial matching (which must consider mismatching chunks), looks at all of memory.
@@ -30,7 +35,7 @@ from runtime.engine.module import BufferSpec, Module, ModuleError, Request
 from runtime.engine.params import Parameter, anything
 from runtime.engine.scheduler import MAX, Event, seconds_to_ms
 from runtime.engine.slot_equality import slot_equal, slot_key
-from runtime.engine.slotmath import compare, logistic_noise
+from runtime.engine.slotmath import compare
 
 MIN_AGE_S = 0.05
 NO_REFERENCES = -999999.0  # ACT-R's base level of a chunk without references
@@ -51,6 +56,16 @@ def base_level_learned(n: float, life_s: float, ages_s: list[float], d: float, o
         total += (n - ol) * (max(life_s, 0.0) ** (1 - d) - max(oldest, 0.0) ** (1 - d)) / (
             max(life_s - oldest, MIN_AGE_S) * (1 - d))
     return math.log(total)
+
+
+def _listed(chunk: Chunk) -> tuple[int, int]:
+    """Where ACT-R's memory lists a chunk: newest slot signature first, newest chunk first."""
+    return -chunk.dm_group, -chunk.dm_order
+
+
+def _listed_first(chunk: Chunk) -> tuple[int, int]:
+    """The reverse of `_listed`, the order partial matching scores chunks in."""
+    return chunk.dm_group, chunk.dm_order
 
 
 @dataclass(frozen=True, slots=True)
@@ -78,6 +93,7 @@ class Declarative(Module):
         # name) maps to that chunk itself, which keeps a large memory's index small
         self._by_slot: dict[tuple[str, Any], Chunk | list[Chunk]] = {}
         self._fan: dict[Any, int] = defaultdict(int)  # counted for chunk values, the only sources
+        self._groups: dict[tuple[str, ...], int] = {}  # filled slots → when first stored (ACT-R's listing)
         self.similarities: dict[tuple[Any, Any], float] = {}
         self._finsts: dict[str, int] = {}
         self._pending: Event | None = None
@@ -85,6 +101,8 @@ class Declarative(Module):
     def attach(self, model) -> None:
         super().attach(model)
         model.buffers.on_clear.append(self._merge_cleared)
+        # ACT-R copies a chunk's permanent noise with it, drawing it first if it has none yet
+        model.chunks.before_copy = self._permanent_noise
 
     def reset(self) -> None:
         super().reset()
@@ -120,8 +138,8 @@ class Declarative(Module):
 
     def _store(self, chunks: Iterable[Chunk]) -> None:
         # written for add-dm's thousands of chunks at once: everything it needs looked up once
-        keys, now, pas, rng = self.model.chunks.merge_key, self.now_ms, self.param(":PAS"), self.rng
-        stored, by_key, by_slot, fan = self.chunks, self._by_key, self._by_slot, self._fan
+        keys, now = self.model.chunks.merge_key, self.now_ms
+        stored, by_key, by_slot, fan, groups = self.chunks, self._by_key, self._by_slot, self._fan, self._groups
         for chunk in chunks:
             key = keys(chunk)
             chunk.in_dm = True
@@ -129,8 +147,9 @@ class Declarative(Module):
             chunk.creation_ms = now
             chunk.n_refs = 1
             chunk.ref_times_ms = [now]
-            if pas:
-                chunk.permanent_noise = logistic_noise(rng, pas)
+            signature = tuple(pair[0] for pair in key)
+            chunk.dm_group = groups.setdefault(signature, len(groups))
+            chunk.dm_order = len(stored)
             stored.append(chunk)
             by_key.setdefault(key, chunk)
             for pair in key:
@@ -267,16 +286,25 @@ class Declarative(Module):
                    noise: bool = True, mp: float | None = None) -> float:
         """A_i; `partial` are the = and - tests partial matching scores (with `mp`, default :mp)."""
         values = self.model.params.values
-        a = self.base_level(chunk) + chunk.permanent_noise
+        a = self.base_level(chunk)
         if sources:
             a += self.spreading(chunk, sources)
         mp = values[":MP"] if mp is None else mp
         if partial and mp is not None:
             a += self.mismatch(chunk, partial, mp)
-        ans = values[":ANS"]
-        if noise and ans:
-            a += logistic_noise(self.rng, ans)
+        if noise:
+            ans = values[":ANS"]
+            if ans:
+                a += self.rng.noise(ans)
+            a += self._permanent_noise(chunk)
         return a
+
+    def _permanent_noise(self, chunk: Chunk) -> float:
+        """The chunk's permanent noise, drawn the first time it is needed (0 without :pas)."""
+        if chunk.permanent_noise is None:
+            pas = self.model.params.values[":PAS"]
+            chunk.permanent_noise = self.rng.noise(pas) if pas else 0.0
+        return chunk.permanent_noise
 
     def latency_ms(self, activation: float) -> int:
         # ACT-R keeps :lf in whole ms and rounds the product
@@ -338,9 +366,11 @@ class Declarative(Module):
             v = canonical(v)
             if partial and op in ("=", "-"):
                 scored.append((op, slot, v))
-                if (op == "=") == (v is None):
-                    empty.append(slot)
-                else:
+                # as ACT-R's chunk-spec: `= nil` needs the slot empty, `= x` and `- nil` filled,
+                # and `- x` neither (a chunk without the slot does not hold x)
+                if v is None:
+                    (empty if op == "=" else filled).append(slot)
+                elif op == "=":
                     filled.append(slot)
             else:
                 exact.append((op, slot, v))
@@ -362,6 +392,9 @@ class Declarative(Module):
             else:
                 if all(compare(op, canonical(slots.get(slot)), v) for op, slot, v in other):
                     matching.append(chunk)
+        random = values[":ANS"] or values[":PAS"] or values[":ER"]
+        if random and len(matching) > 1:
+            matching.sort(key=_listed_first if partial else _listed)
         if not esc:
             return Retrieval(self._pick(matching), None, 0)
         sources = self.sources()
@@ -386,10 +419,12 @@ class Declarative(Module):
         return Request(request.buffer, None, tests, request.params, production=request.production)
 
     def _pick(self, tied: list[Chunk]) -> Chunk | None:
+        """One of the equally good chunks, `tied` in the order they were scored."""
         if len(tied) <= 1:
             return tied[0] if tied else None
         if self.model.params.values[":ER"]:
-            return tied[self.rng.randrange(len(tied))]
+            # ACT-R gathers the tied by pushing each onto its list: the last scored comes first
+            return self.rng.pick(tied[::-1])
         return min(tied, key=lambda c: c.name)
 
     def query(self, buffer: str, query: str, value: Any) -> bool:

@@ -1,8 +1,10 @@
-"""The imaginal module: a goal-style buffer whose requests take `:imaginal-delay` (0.2 s)."""
+"""The imaginal module: a goal-style buffer whose requests take `:imaginal-delay` (0.2 s),
+varied by `:randomize-time` when `:vidt` is on."""
 from __future__ import annotations
 
 from runtime.engine.goal import goal_style_request
 from runtime.engine.module import BufferSpec, Module, Request
+from runtime.engine.scheduler import seconds_to_ms
 
 
 class Imaginal(Module):
@@ -16,10 +18,12 @@ class Imaginal(Module):
             return
         self.busy = True
         self.error = False
-        delay = self.param(":IMAGINAL-DELAY")
+        delay = seconds_to_ms(self.param(":IMAGINAL-DELAY"))
+        if self.param(":VIDT"):
+            delay = self.rng.randomize_ms(delay, self.param(":RANDOMIZE-TIME"))
         # freed just after the new chunk is in the buffer (-1000), as ACT-R orders it
-        self.schedule(delay, self._free, priority=-1010, maintenance=True)
-        self.schedule(delay, goal_style_request, self, "IMAGINAL", request)
+        self.schedule_ms(delay, self._free, priority=-1010, maintenance=True)
+        self.schedule_ms(delay, goal_style_request, self, "IMAGINAL", request)
 
     def _free(self) -> None:
         self.busy = False

@@ -14,13 +14,13 @@ recursion ends in a LispError instead of hanging or exhausting the stack.
 from __future__ import annotations
 
 import math
-import random
 from collections.abc import Callable, Mapping, MutableMapping
 from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
 
+from runtime.engine.actr_random import ActrRandom
 from runtime.engine.errors import LispError
 from ruletables.codec import is_tagged, lisp_string, make_list
 from ruletables.lisp_forms import SAFE_FORMS, is_global_name
@@ -68,7 +68,7 @@ class Env:
 
     variables: Mapping[str, Any] = field(default_factory=dict)
     globals: MutableMapping[str, Any] = field(default_factory=dict)
-    rng: random.Random | None = None  # the model's one seeded generator
+    rng: ActrRandom | None = None  # the model's one seeded generator
     functions: MutableMapping[str, Function] = field(default_factory=dict)
     frame: _Frame | None = None
     depth: int = 0
@@ -726,9 +726,7 @@ def _random(form: str, values: list[Any], env: Env) -> Any:
         raise LispError("RANDOM: the model has no random generator", form)
     if limit <= 0:
         raise LispError(f"RANDOM: the limit {lisp_repr(limit)} is not positive", form)
-    if isinstance(limit, int):
-        return env.rng.randrange(limit)
-    return env.rng.random() * limit
+    return env.rng.random(limit)
 
 
 def _equalp(a: Any, b: Any) -> bool:

@@ -6,15 +6,16 @@
 Construction registers the modules — goal, imaginal, declarative and procedural, plus every
 module registered with `register_module` (or the `modules` given) — compiles the productions,
 and resets: parameters back to their defaults, the model's COMMANDS replayed in source order,
-then the `sgp` overrides applied. All randomness comes from `model.rng`, seeded at reset.
+then the `sgp` overrides applied. All randomness comes from `model.rng`, ACT-R's own generator
+(runtime.engine.actr_random), seeded at reset with `seed` and again by any `sgp :seed`.
 """
 from __future__ import annotations
 
-import random
 from collections.abc import Callable, Iterable
 from typing import Any, TypeVar
 
 from runtime.engine import lisp
+from runtime.engine.actr_random import ActrRandom
 from runtime.engine.buffers import Buffer, BufferSet
 from runtime.engine.chunks import Chunk, ChunkStore
 from runtime.engine.declarative import Declarative
@@ -45,7 +46,7 @@ class Model:
         self.chunk_types: dict[str, dict] = dict(tables.get("CHUNK_TYPES", {}))
         self._defaults: dict[str | None, dict[str, Any]] = {}  # type_defaults, by type
         self.seed = seed
-        self.rng = random.Random(seed)
+        self.rng = ActrRandom(seed)
         self.globals: dict[str, Any] = {}
         self.functions: dict[str, lisp.Function] = {}
         # how `!eval! ("command" ...)` reaches ACT-R commands (set by innerspeech serve)
@@ -139,6 +140,8 @@ class Model:
             self.params.set(name, value)
         except ParameterError as exc:
             raise ModelError(f"{self.where(loc)}: sgp: {exc}" if loc else f"sgp: {exc}") from exc
+        if name.upper() == ":SEED":
+            self.rng.seed(*value[1])
         self._sync_trace()
 
     def _sync_trace(self) -> None:

@@ -28,11 +28,11 @@ events (priority 0 or lower), which therefore run after the clear.
 """
 from __future__ import annotations
 
-import random
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, ClassVar
 
+from runtime.engine.actr_random import ActrRandom
 from runtime.engine.chunks import Chunk
 from runtime.engine.errors import ModuleError
 from runtime.engine.params import Parameter
@@ -142,7 +142,7 @@ class Module:
         return self.model.scheduler.now_ms / 1000
 
     @property
-    def rng(self) -> random.Random:
+    def rng(self) -> ActrRandom:
         """The model's one seeded generator: draw every random number from it."""
         return self.model.rng
 

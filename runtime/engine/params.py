@@ -56,10 +56,21 @@ def anything(v: Any) -> bool:
     return True
 
 
+def t_nil_or_int(v: Any) -> bool:
+    return t_or_nil(v) or (isinstance(v, int) and not isinstance(v, bool))
+
+
+def seed_pair(v: Any) -> bool:
+    """`:seed (seed count)`: two non-negative integers."""
+    return (isinstance(v, tuple) and len(v) == 2 and v[0] == "list" and len(v[1]) == 2
+            and all(isinstance(x, int) and not isinstance(x, bool) and x >= 0 for x in v[1]))
+
+
 _WHAT: dict[Callable[[Any], bool], str] = {number: "a number", number_or_nil: "a number or NIL", t_or_nil: "T or NIL",
          non_negative: "a non-negative number", positive_int: "a positive integer",
          optimized_learning: "T, NIL or a positive integer", detail: "LOW, MEDIUM or HIGH",
-         symbols: "a symbol or a list of symbols", anything: "any value"}
+         symbols: "a symbol or a list of symbols", anything: "any value",
+         seed_pair: "a list of two non-negative integers", t_nil_or_int: "T, NIL or an integer"}
 
 
 @dataclass(frozen=True)
@@ -75,12 +86,12 @@ CORE: tuple[Parameter, ...] = (
     Parameter(":ESC", None, t_or_nil, "enable subsymbolic computations"),
     Parameter(":V", True, t_or_nil, "print the trace"),
     Parameter(":TRACE-DETAIL", "MEDIUM", detail, "which events the trace shows"),
-    Parameter(":SEED", None, anything, "accepted for compatibility; the run's --seed sets the generator"),
+    Parameter(":SEED", None, seed_pair, "(seed count): seed the generator as ACT-R does, then discard count draws"),
     Parameter(":MODEL-WARNINGS", True, t_or_nil),
     Parameter(":STYLE-WARNINGS", True, t_or_nil),
     Parameter(":CMDT", None, anything),
     Parameter(":TRACE-FILTER", None, anything),
-    Parameter(":RANDOMIZE-TIME", None, anything),
+    Parameter(":RANDOMIZE-TIME", None, t_nil_or_int, "n (T: 3): the times it varies are uniform in t ± t/n"),
     Parameter(":SHOW-FOCUS", None, anything),
     Parameter(":NEEDS-MOUSE", None, anything),
     # procedural
@@ -98,7 +109,7 @@ CORE: tuple[Parameter, ...] = (
     Parameter(":CST", None, t_or_nil),
     Parameter(":LHST", True, t_or_nil),
     Parameter(":RHST", True, t_or_nil),
-    Parameter(":VPFT", None, t_or_nil),
+    Parameter(":VPFT", None, t_or_nil, "vary production firing times by :randomize-time"),
     Parameter(":PPM", None, number_or_nil),
     Parameter(":UTRACE", None, t_or_nil),
     Parameter(":EPL", None, t_or_nil),
@@ -128,6 +139,7 @@ CORE: tuple[Parameter, ...] = (
     Parameter(":RETRIEVAL-ACTIVATION", 0.0, number, "retrieval buffer source activation W"),
     # imaginal
     Parameter(":IMAGINAL-DELAY", 0.2, non_negative, "time to create an imaginal chunk"),
+    Parameter(":VIDT", None, t_or_nil, "vary the imaginal delay by :randomize-time"),
 )
 
 

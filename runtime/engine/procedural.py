@@ -30,7 +30,7 @@ from runtime.engine.errors import LispError, ModuleError, ProductionError
 from runtime.engine.module import Module, Request
 from runtime.engine.scheduler import MAX, MIN, Event, Waiting, seconds_to_ms
 from runtime.engine.slot_equality import slot_equal, slot_key
-from runtime.engine.slotmath import compare, logistic_noise
+from runtime.engine.slotmath import compare
 from ruletables.codec import is_var
 from ruletables.schema import Action, ActionKind, Condition, ConditionKind, ProductionTable
 
@@ -301,7 +301,7 @@ class Procedural(Module):
             b = self.match(p)
             if b is None:
                 continue
-            u = p.utility + (logistic_noise(self.rng, egs) if egs else 0.0)
+            u = p.utility + self.rng.noise(egs) if egs else p.utility
             if threshold is not None and u < threshold:
                 continue
             if not best or u > best_u:
@@ -312,7 +312,7 @@ class Procedural(Module):
         if not best:
             self._wait()
             return
-        chosen, bindings = best[self.rng.randrange(len(best))] if len(best) > 1 else best[0]
+        chosen, bindings = self.rng.permute(best)[0] if len(best) > 1 else best[0]
         if self.model.trace.active("high"):
             self.schedule_ms(0, self._selected, chosen, bindings, details=f"PRODUCTION-SELECTED {chosen.name}",
                              priority=MAX, output="high", maintenance=True)
@@ -343,8 +343,11 @@ class Procedural(Module):
         if self._lhs_trace and self.model.trace.active("high"):
             for what, buffer in p.reads:
                 sched(0, None, details=f"{what} {buffer}", output="high", maintenance=True)
-        delay = p.action_time if p.action_time is not None else self.model.params.values[":DAT"]
-        sched(seconds_to_ms(delay), self._fired, p, b, self.now_ms, details=f"PRODUCTION-FIRED {p.name}")
+        values = self.model.params.values
+        delay = seconds_to_ms(p.action_time if p.action_time is not None else values[":DAT"])
+        if values[":VPFT"]:
+            delay = self.rng.randomize_ms(delay, values[":RANDOMIZE-TIME"])
+        sched(delay, self._fired, p, b, self.now_ms, details=f"PRODUCTION-FIRED {p.name}")
 
     # ------------------------------------------------------------------ firing
 

@@ -1,21 +1,14 @@
-"""What several modules compute the same way: slot tests and ACT-R's logistic noise.
+"""What several modules compute the same way: ACT-R's slot tests.
 
 A leaf: it imports only other leaves (errors, slot equality), so procedural, declarative and
 audio can share it without importing each other.
 """
 from __future__ import annotations
 
-import math
-from typing import Any, Protocol
+from typing import Any
 
 from runtime.engine.errors import ModuleError
 from runtime.engine.slot_equality import slot_equal
-
-
-class Uniform(Protocol):
-    """The part of the model's seeded generator that noise needs (stdlib `random.Random`)."""
-
-    def random(self) -> float: ...
 
 
 def compare(op: str, have: Any, want: Any) -> bool:
@@ -37,8 +30,3 @@ def compare(op: str, have: Any, want: Any) -> bool:
         return have >= want
     raise ModuleError(f"unknown slot test {op}")
 
-
-def logistic_noise(rng: Uniform, s: float) -> float:
-    """s·ln((1−p)/p), p uniform but kept inside [0.0001, 0.9999] as ACT-R's act-r-noise does."""
-    p = min(max(rng.random(), 0.0001), 0.9999)
-    return s * math.log((1.0 - p) / p)

@@ -513,8 +513,7 @@ class Session:
     def act_r_random(self, limit: Any) -> list[Any]:
         if isinstance(limit, bool) or not isinstance(limit, (int, float)) or limit <= 0:
             raise CommandError(f"act-r-random takes a positive number, not {limit!r}")
-        rng = self.current().rng
-        return [rng.randrange(limit) if isinstance(limit, int) else rng.random() * limit]
+        return [self.current().rng.random(limit)]
 
     def correlation(self, results: Any, data: Any, output: Any = True) -> list[Any]:
         xs, ys = _paired("correlation", results, data)

@@ -237,11 +237,12 @@ def test_logistic_noise_has_the_logistic_variance():
     assert var == pytest.approx(math.pi ** 2 / 3 * 0.4 ** 2, rel=0.05)
 
 
-def test_permanent_noise_is_drawn_once_per_chunk():
+def test_permanent_noise_is_drawn_once_per_chunk_when_first_needed():
     m = Model(tables("noise", {}, [sgp((":esc", True), (":pas", 0.3)), add_dm(chunk("a", None, "w x"))], []), seed=3)
     a = m.declarative.get("A")
-    assert a.permanent_noise != 0.0
-    assert m.declarative.activation(a, []) == m.declarative.activation(a, []) == a.permanent_noise
+    assert a.permanent_noise is None and m.rng.count == 0  # as in ACT-R: not drawn at add-dm
+    assert m.declarative.activation(a, []) == m.declarative.activation(a, []) == a.permanent_noise != 0.0
+    assert m.rng.count == 1
 
 
 def test_add_dm_keeps_equal_chunks_apart():
@@ -306,16 +307,20 @@ def test_latency_factor_is_kept_in_whole_ms_like_actr():
 
 
 def test_noise_probability_is_clamped():
-    class Extreme:
-        def __init__(self, p):
-            self.p = p
+    from runtime.engine.actr_random import ActrRandom
 
-        def random(self):
-            return self.p
+    class Extreme(ActrRandom):
+        def __init__(self, w: int) -> None:
+            super().__init__()
+            self.w = w
 
-    from runtime.engine.slotmath import logistic_noise
-    assert logistic_noise(Extreme(0.0), 1.0) == pytest.approx(math.log(0.9999 / 0.0001))
-    assert logistic_noise(Extreme(1.0), 1.0) == pytest.approx(math.log(0.0001 / 0.9999))
+        def word(self) -> int:
+            return self.w
+
+    assert Extreme(0).noise(1.0) == pytest.approx(math.log(0.9999 / 0.0001), rel=1e-6)
+    # the largest word is 2^32 as a single float: p = 1.0, kept at 0.9999; 1 − p in single
+    # floats is 1.00017e-4, so the sample is −9.21007, as in Lisp ACT-R
+    assert Extreme(2 ** 32 - 1).noise(1.0) == pytest.approx(math.log(0.0001 / 0.9999), rel=1e-4)
 
 
 def test_a_new_request_aborts_the_pending_retrieval():

@@ -1,11 +1,10 @@
 """The `!eval!`/`!bind!`/`!output!` interpreter against hand-worked Lisp values and print forms."""
 from __future__ import annotations
 
-import random
-
 import pytest
 
 from ruletables.lisp_forms import SAFE_FORMS
+from runtime.engine.actr_random import ActrRandom
 from runtime.engine.lisp import Env, LispError, evaluate, lisp_princ, lisp_repr, output_text
 
 
@@ -107,11 +106,11 @@ def test_variables_and_globals():
 
 
 def test_random_uses_the_model_generator():
-    draws = [ev(L("RANDOM", 10), rng=random.Random(7)) for _ in range(3)]
-    expected = random.Random(7).randrange(10)
+    draws = [ev(L("RANDOM", 10), rng=ActrRandom(7)) for _ in range(3)]
+    expected = ActrRandom(7).below(10)
     assert draws == [expected] * 3
-    value = ev(L("RANDOM", 1.0), rng=random.Random(3))
-    assert value == random.Random(3).random()
+    value = ev(L("RANDOM", 1.0), rng=ActrRandom(3))
+    assert value == ActrRandom(3).uniform(1.0)
 
 
 @pytest.mark.parametrize(

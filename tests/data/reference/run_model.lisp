@@ -1,0 +1,3 @@
+(defun run-model (path seconds)
+  (load-act-r-model path)
+  (run seconds))
