@@ -99,7 +99,9 @@ class Production:
     harvest: list[str] = field(default_factory=list)
     steps: list[Step] = field(default_factory=list)
     utility: float = 0.0
-    reward: float | None = None
+    # false until spp :u or the first run sets it: ACT-R's default is the :iu in force when first used
+    utility_settled: bool = False
+    reward: float | int | None = None
     action_time: float | None = None
     fixed: bool = False  # :fixed-utility — utility learning leaves it alone
 
@@ -168,8 +170,7 @@ class Procedural(Module):
                                        if a["kind"] in (ActionKind.REQUEST, ActionKind.REQUEST_CHUNK)
                                        and a["buffer"] not in cleared))
         return Production(table["name"], order, where, table["lhs"], table["rhs"], lhs.matches, lhs.var_tests,
-                          lhs.queries, lhs.code, lhs.reads, lhs.tested, kept, key, requested,
-                          utility=self.param(":IU"))
+                          lhs.queries, lhs.code, lhs.reads, lhs.tested, kept, key, requested)
 
     def _buffer(self, name: str, where: str) -> Buffer:
         if name not in self.model.buffers:
@@ -184,9 +185,8 @@ class Procedural(Module):
         self.firings = 0
         self.last_fired = None
         self.disabled.clear()  # ACT-R's reset defines the productions afresh, all enabled
-        iu = self.param(":IU")
         for p in self.productions:
-            p.utility = iu
+            p.utility_settled = False
             p.reward = None
             p.action_time = None
             p.fixed = False
@@ -204,9 +204,9 @@ class Procedural(Module):
         p = self.production(name)
         for key, value in params:
             if key in (":U", ":UTILITY"):
-                p.utility = float(value)
+                p.utility, p.utility_settled = float(value), True
             elif key == ":REWARD":
-                p.reward = None if value is None else float(value)
+                p.reward = value  # a number (kept as written, for the trace) or NIL
             elif key == ":AT":
                 p.action_time = float(value)
             elif key == ":FIXED-UTILITY":
@@ -324,8 +324,12 @@ class Procedural(Module):
     def wait_for_change(self) -> None:
         """At the start of a run: resolve conflicts once something happens, unless already due."""
         skip = self.model.do_not_harvest()
+        # ACT-R gives a production without an spp :u the :iu in force when its utility is first used
+        iu = self.model.params.values[":IU"]
         for p in self.productions:
             p.harvest = harvested(p.tested, p.kept, skip)
+            if not p.utility_settled:
+                p.utility, p.utility_settled = iu, True
         values = self.model.params.values
         # :lhst and :rhst switch the trace of the conditions and the actions
         self._lhs_trace = values[":LHST"] is True
@@ -422,7 +426,15 @@ class Procedural(Module):
             return
         self._fired_since_reward.append((p, selected_ms))
         if p.reward is not None:
-            self.reward(p.reward)
+            # ACT-R: the production's reward is a trigger-reward at the end of this moment
+            self.schedule_ms(0, self.trigger_reward, p.reward, details=f"TRIGGER-REWARD {lisp.lisp_princ(p.reward)}",
+                             priority=MIN, output="high")
+
+    def trigger_reward(self, amount: float) -> None:
+        """ACT-R's trigger-reward: the reward propagates (utility module, first at this moment)."""
+        self.model.scheduler.schedule_at(self.now_ms, self.reward, amount, module="UTILITY",
+                                         details=f"PROPAGATE-REWARD {lisp.lisp_princ(amount)}", priority=MAX,
+                                         output="medium")
 
     def reward(self, amount: float) -> None:
         """trigger-reward: U ← U + α(R − U) for every production fired since the last reward,

@@ -1,4 +1,4 @@
-"""ACT-R's random stream, draw for draw, and noisy models against Lisp ACT-R 7.27's traces.
+"""ACT-R's random stream, draw for draw (the noisy models using it: test_reference_models.py).
 
 The numbers below are what Lisp ACT-R 7.27.7 (SBCL 2.2.9) printed for the same calls after
 `(sgp :seed ...)`: `act-r-random` of an integer and of 1.0, `act-r-noise`, `permute-list` and
@@ -8,14 +8,9 @@ gives them, unsigned).
 from __future__ import annotations
 
 import struct
-from pathlib import Path
-
 import pytest
 
-from runtime.cli import main
 from runtime.engine.actr_random import ActrRandom
-
-REFERENCE = Path(__file__).resolve().parents[2] / "tests" / "data" / "reference"
 
 
 def bits(x: float) -> int:
@@ -58,32 +53,3 @@ def test_randomize_time_off_draws_nothing():
     r = ActrRandom(3)
     assert r.randomize_ms(50, None) == 50 and r.randomize_ms(0, True) == 0
     assert r.count == 0
-
-
-# ---- whole noisy models; each .trace is what Lisp ACT-R printed for its .lisp (README there)
-
-NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated"]
-
-
-@pytest.mark.parametrize("name", NOISY)
-def test_noisy_model_matches_lisp_actr_line_for_line(capsys, name):
-    status = main(["run", str(REFERENCE / f"{name}.lisp"), "--time", "20", "--trace", "actr"])
-    out, err = capsys.readouterr()
-    assert (status, err) == (0, "")
-    assert out.splitlines() == (REFERENCE / f"{name}.trace").read_text().splitlines()
-
-
-@pytest.mark.parametrize("name", NOISY)
-def test_the_models_seed_not_the_runs_decides(capsys, name):
-    # `sgp :seed` in the model reseeds the generator, as in ACT-R: --seed makes no difference
-    main(["run", str(REFERENCE / f"{name}.lisp"), "--time", "20", "--trace", "actr", "--seed", "77"])
-    out, _ = capsys.readouterr()
-    assert out.splitlines() == (REFERENCE / f"{name}.trace").read_text().splitlines()
-
-
-def test_another_seed_gives_another_trace(tmp_path, capsys):
-    source = tmp_path / "m.lisp"
-    source.write_text((REFERENCE / "noise_retrieval.lisp").read_text().replace(":seed (42 0)", ":seed (43 0)"))
-    main(["run", str(source), "--time", "20", "--trace", "actr"])
-    out, _ = capsys.readouterr()
-    assert out.splitlines() != (REFERENCE / "noise_retrieval.trace").read_text().splitlines()

@@ -1,0 +1,52 @@
+"""Models of our own, one or more per feature, against the traces Lisp ACT-R 7.27 printed for
+them (tests/data/reference/README.md says how): firings, retrievals and their times, failures,
+output, event for event — noisy ones too, with `:seed` set in the model.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from runtime.cli import main
+
+REFERENCE = Path(__file__).resolve().parents[2] / "tests" / "data" / "reference"
+
+# model → what it shows
+MODELS = {
+    "noise_retrieval": "transient and permanent activation noise, chunks of two slot signatures",
+    "noise_utility": "utility noise, a production below :ut",
+    "randomize_time": ":randomize-time with :vpft and :vidt, with utility noise",
+    "partial_negated": "partial matching with a negated slot test, with activation noise",
+    "er_ties": ":er t among equal chunks and equal productions",
+    "initial_utility": ":iu, spp :u and :reward, utility learning",
+}
+NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties"]
+
+
+def run(capsys, name: str, *extra: str) -> tuple[int, str, str]:
+    status = main(["run", str(REFERENCE / f"{name}.lisp"), "--time", "20", "--trace", "actr", *extra])
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+@pytest.mark.parametrize("name", sorted(MODELS))
+def test_model_matches_lisp_actr_line_for_line(capsys, name):
+    status, out, err = run(capsys, name)
+    assert (status, err) == (0, "")
+    assert out.splitlines() == (REFERENCE / f"{name}.trace").read_text().splitlines()
+
+
+@pytest.mark.parametrize("name", NOISY)
+def test_the_models_seed_not_the_runs_decides(capsys, name):
+    # `sgp :seed` in the model reseeds the generator, as in ACT-R: --seed makes no difference
+    _, out, _ = run(capsys, name, "--seed", "77")
+    assert out.splitlines() == (REFERENCE / f"{name}.trace").read_text().splitlines()
+
+
+def test_another_seed_gives_another_trace(tmp_path, capsys):
+    source = tmp_path / "m.lisp"
+    source.write_text((REFERENCE / "noise_retrieval.lisp").read_text().replace(":seed (42 0)", ":seed (43 0)"))
+    main(["run", str(source), "--time", "20", "--trace", "actr"])
+    out, _ = capsys.readouterr()
+    assert out.splitlines() != (REFERENCE / "noise_retrieval.trace").read_text().splitlines()
