@@ -250,7 +250,7 @@ def _check_lhs_code(cond: n.EvalForm | n.BindForm, c: _Production) -> None:
         c.variables.bind(cond.var)
 
 
-def _buffer_action(action: n.Modify | n.Request | n.Clear | n.Overwrite, c: _Production) -> str | None:
+def _buffer_action(action: n.Modify | n.Request | n.Clear | n.Overwrite | n.ModRequest, c: _Production) -> str | None:
     """The action's `+buffer>` text, or None when the buffer does not exist (already reported)."""
     return f"{action.marker}{action.buffer.text}>" if _check_buffer(action.buffer, c.report) else None
 
@@ -272,7 +272,7 @@ def _check_request(action: n.Request, c: _Production) -> None:
     for output in action.outputs:
         c.use_all(output.value, "!output!")
     if action.chunk is not None:
-        c.use_all(action.chunk, where)
+        _check_named_chunk(action.chunk, where, c)
         return
     type_slots = _check_type(action.isa, c.scope, c.report)
     if type_slots is None and action.isa is None:
@@ -296,7 +296,26 @@ def _check_overwrite(action: n.Overwrite, c: _Production) -> None:
     for slot in action.slots:
         c.use_all(slot.value, where)
     if action.chunk is not None:
-        c.use_all(action.chunk, where)
+        _check_named_chunk(action.chunk, where, c)
+
+
+def _check_named_chunk(chunk: Symbol, where: str, c: _Production) -> None:
+    """`+buffer> =c` / `@buffer> name`: a variable the LHS binds, or a chunk the model defines."""
+    if chunk.is_variable:
+        c.use_all(chunk, where)
+    elif chunk.name not in c.scope.chunks:
+        c.report.error(chunk.span, f"{where} names {chunk.text}, which is not a chunk of the model")
+
+
+def _check_mod_request(action: n.ModRequest, c: _Production) -> None:
+    where = _buffer_action(action, c)
+    if where is None:
+        return
+    if action.buffer.name not in builtins.MOD_REQUEST_BUFFERS:
+        c.report.error(action.buffer.span, f"{where}: the {action.buffer.text} buffer's module takes no "
+                                           f"modification requests (only {', '.join(b.lower() for b in builtins.MOD_REQUEST_BUFFERS)} do)")
+    for slot in action.slots:
+        c.use_all(slot.value, where)
 
 
 def _check_output(action: n.Output, c: _Production) -> None:
@@ -322,6 +341,7 @@ CONDITION_CHECKS: dict[type[n.Node], Callable[[Any, _Production], None]] = {
 }
 ACTION_CHECKS: dict[type[n.Node], Callable[[Any, _Production], None]] = {
     n.Modify: _check_modify, n.Request: _check_request, n.Clear: _check_clear, n.Overwrite: _check_overwrite,
+    n.ModRequest: _check_mod_request,
     n.Output: _check_output, n.EvalForm: _check_rhs_code, n.BindForm: _check_rhs_code, n.Stop: _check_stop,
 }
 

@@ -88,6 +88,10 @@ def _overwrite(node: n.Overwrite, loc: Loc, sources: Sources) -> list[Action]:
     return [{"kind": ActionKind.OVERWRITE.value, "buffer": node.buffer.name, "slots": _slots(node.slots), "loc": loc}]
 
 
+def _mod_request(node: n.ModRequest, loc: Loc, sources: Sources) -> list[Action]:
+    return [{"kind": ActionKind.MOD_REQUEST.value, "buffer": node.buffer.name, "slots": _slots(node.slots), "loc": loc}]
+
+
 def _output(node: n.Output, loc: Loc, sources: Sources) -> list[Action]:
     value = encode(node.value)
     args = value[1] if isinstance(value, tuple) and value[0] == "list" else value
@@ -104,7 +108,8 @@ CONDITION_TABLES: dict[type[n.Node], Callable[[Any, Loc], Condition]] = {
     n.BufferTest: _match, n.BufferQuery: _query, n.EvalForm: _eval, n.BindForm: _bind,
 }
 ACTION_TABLES: dict[type[n.Node], Callable[[Any, Loc, Sources], list[Action]]] = {
-    n.Modify: _modify, n.Request: _request, n.Clear: _clear, n.Overwrite: _overwrite, n.Output: _output,
+    n.Modify: _modify, n.Request: _request, n.Clear: _clear, n.Overwrite: _overwrite, n.ModRequest: _mod_request,
+    n.Output: _output,
     n.EvalForm: _eval_action, n.BindForm: _bind_action, n.Stop: _stop,
 }
 

@@ -111,7 +111,8 @@ def _modify(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Span)
 
 def _request(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
     span = _section_span(marker, items)
-    if len(items) == 1 and isinstance(items[0], Symbol) and items[0].is_variable:
+    if _names_a_chunk(items):
+        assert isinstance(items[0], Symbol)
         return n.Request(span, buffer, None, [], chunk=items[0])
     # An !output! may stand among a request's slots, as real models write it.
     outputs, rest, i = [], [], 0
@@ -136,9 +137,21 @@ def _clear(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Span) 
     return n.Clear(marker.span, buffer)
 
 
+def _mod_request(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
+    cur = Cursor(items, end)
+    _isa(cur)  # as in a modification
+    return n.ModRequest(_section_span(marker, items), buffer, _slot_tests(cur, False))
+
+
+def _names_a_chunk(items: tuple[Datum, ...]) -> bool:
+    """`@goal> =c` or `@goal> start`: a lone symbol (a slot would need a value) is a chunk."""
+    return len(items) == 1 and isinstance(items[0], Symbol) and not items[0].name.startswith(":")
+
+
 def _overwrite(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
     span = _section_span(marker, items)
-    if len(items) == 1 and isinstance(items[0], Symbol) and items[0].is_variable:
+    if _names_a_chunk(items):
+        assert isinstance(items[0], Symbol)
         return n.Overwrite(span, buffer, [], chunk=items[0])
     cur = Cursor(items, end)
     _isa(cur)
@@ -148,7 +161,8 @@ def _overwrite(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Sp
 # A section's node from its marker (=goal>), its buffer (GOAL), what follows it and where it ends.
 SectionBuilder = Callable[[Symbol, Symbol, tuple[Datum, ...], Span], n.Node]
 LHS_MARKERS: dict[str, SectionBuilder] = {"=": _buffer_test, "?": _buffer_query}
-RHS_MARKERS: dict[str, SectionBuilder] = {"=": _modify, "+": _request, "-": _clear, "@": _overwrite}
+RHS_MARKERS: dict[str, SectionBuilder] = {"=": _modify, "+": _request, "-": _clear, "@": _overwrite,
+                                           "*": _mod_request}
 
 
 def _eval(bang: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
@@ -174,15 +188,17 @@ def _stop(bang: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
 
 # A command's node from its !command! symbol, what follows it and where it ends.
 BangBuilder = Callable[[Symbol, tuple[Datum, ...], Span], n.Node]
-LHS_BANGS: dict[str, BangBuilder] = {"!EVAL!": _eval, "!BIND!": _bind}
-RHS_BANGS: dict[str, BangBuilder] = {"!EVAL!": _eval, "!BIND!": _bind, "!OUTPUT!": _output, "!STOP!": _stop}
-UNSUPPORTED_BANGS = ("!SAFE-EVAL!", "!SAFE-BIND!", "!MV-BIND!")
+# !safe-eval! and !safe-bind! act as !eval! and !bind! do; ACT-R only lets production
+# compilation go on past them, and this engine does not compile productions.
+LHS_BANGS: dict[str, BangBuilder] = {"!EVAL!": _eval, "!BIND!": _bind, "!SAFE-EVAL!": _eval, "!SAFE-BIND!": _bind}
+RHS_BANGS: dict[str, BangBuilder] = {**LHS_BANGS, "!OUTPUT!": _output, "!STOP!": _stop}
+UNSUPPORTED_BANGS = ("!MV-BIND!",)
 
 
 def _is_marker(item: Datum) -> TypeGuard[Symbol]:
     """`=goal>`: a kind (= ? + - @) and a buffer name between it and `>`."""
-    return (isinstance(item, Symbol) and len(item.name) > 2 and item.name[0] in "=?+-@" and item.name.endswith(">")
-            and not any(c in item.name[1:-1] for c in "=?+@>"))
+    return (isinstance(item, Symbol) and len(item.name) > 2 and item.name[0] in "=?+-@*" and item.name.endswith(">")
+            and not any(c in item.name[1:-1] for c in "=?+@*>"))
 
 
 def _is_bang(item: Datum) -> TypeGuard[Symbol]:
@@ -217,14 +233,14 @@ def _sections(items: tuple[Datum, ...], end: Span, markers: dict[str, SectionBui
                 out.append(markers[kind](head, buffer, body, section_end))
             elif _is_bang(head):
                 if head.name in UNSUPPORTED_BANGS:
-                    raise ShapeError(head.span, f"{head.text} is not supported; use !eval! or !bind!")
+                    raise ShapeError(head.span, f"{head.text} is not supported (no multiple values); use !bind! once per variable")
                 if head.name not in bangs:
                     raise ShapeError(head.span, f"{head.text} cannot stand on the {side} of a production")
                 out.append(bangs[head.name](head, body, section_end))
             else:
                 raise ShapeError(head.span, f"expected a buffer test (=buffer>, ?buffer>) or !command! on the {side}, found {describe(head)}"
                                  if side == "left-hand side" else
-                                 f"expected a buffer action (=buffer>, +buffer>, -buffer>, @buffer>) or !command! on the {side}, found {describe(head)}")
+                                 f"expected a buffer action (=buffer>, +buffer>, -buffer>, @buffer>, *buffer>) or !command! on the {side}, found {describe(head)}")
         except ShapeError as error:
             errors.append(Diagnostic(error.span, error.message))
         i = j

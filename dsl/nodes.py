@@ -174,6 +174,14 @@ class Overwrite(Node):
 
 
 @dataclass
+class ModRequest(Node):
+    """`*buffer> slot value ...`: a modification request, which the buffer's module carries out."""
+    buffer: Symbol
+    slots: list[SlotTest]
+    marker: ClassVar[str] = "*"
+
+
+@dataclass
 class Output(Node):
     value: Datum
 
@@ -185,7 +193,7 @@ class Stop(Node):
 
 # Every kind of item a production's sides hold; each stage has one handler for each of them.
 CONDITIONS: tuple[type[Node], ...] = (BufferTest, BufferQuery, EvalForm, BindForm)
-ACTIONS: tuple[type[Node], ...] = (Modify, Request, Clear, Overwrite, Output, EvalForm, BindForm, Stop)
+ACTIONS: tuple[type[Node], ...] = (Modify, Request, Clear, Overwrite, ModRequest, Output, EvalForm, BindForm, Stop)
 
 
 @dataclass

@@ -30,6 +30,7 @@ class ActionKind(StrEnum):
     REQUEST_CHUNK = "request-chunk"
     CLEAR = "clear"
     OVERWRITE = "overwrite"
+    MOD_REQUEST = "mod-request"
     OUTPUT = "output"
     EVAL = "eval"
     BIND = "bind"

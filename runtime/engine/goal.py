@@ -6,6 +6,8 @@ before a retrieval starts at -2000) makes it and puts it in the buffer, as ACT-R
 """
 from __future__ import annotations
 
+from typing import Any
+
 from runtime.engine.module import BufferSpec, Module, ModuleError, Request
 from runtime.engine.scheduler import MAX
 
@@ -41,3 +43,7 @@ class Goal(Module):
 
     def request(self, request: Request) -> None:
         goal_style_request(self, "GOAL", request)
+
+    def mod_request(self, buffer: str, slots: tuple[tuple[str, Any], ...]) -> None:
+        # at once, before any clear (10) of the same production, as ACT-R's goal-style modules do
+        self.schedule_ms(0, self.modify_held, buffer, slots, details=f"MOD-BUFFER-CHUNK {buffer}", priority=20)

@@ -100,7 +100,13 @@ class Model:
         return f"{source}:{line}"
 
     def do_not_harvest(self) -> set[str]:
-        value = self.params[":DO-NOT-HARVEST"]
+        return self._buffer_names(":DO-NOT-HARVEST")
+
+    def do_not_query(self) -> set[str]:
+        return self._buffer_names(":DO-NOT-QUERY")
+
+    def _buffer_names(self, param: str) -> set[str]:
+        value = self.params[param]
         if value is None:
             return set()
         if isinstance(value, str):

@@ -111,6 +111,17 @@ class Module:
         """Handle a `+buffer>` request for one of this module's buffers."""
         raise ModuleError(f"the {self.name} module takes no requests (+{request.buffer.lower()}>)")
 
+    def mod_request(self, buffer: str, slots: tuple[tuple[str, Any], ...]) -> None:
+        """Handle a `*buffer>` modification request (the slots with their values)."""
+        raise ModuleError(f"the {self.name} module takes no modification requests (*{buffer.lower()}>)")
+
+    def modify_held(self, buffer: str, slots: tuple[tuple[str, Any], ...]) -> None:
+        """A modification request's change of the buffer's chunk, when it comes due."""
+        if self.model.buffers.chunk(buffer) is None:
+            self.model.warn(f"module-mod-request called with no chunk in buffer {buffer}")
+            return
+        self.model.buffers.modify(buffer, slots)
+
     def query(self, buffer: str, query: str, value: Any) -> bool:
         """`?buffer> query value`; the base answers `state free|busy|error` and `error t|nil`.
         `query` and `value` are upper-case symbols (T is True, NIL None). Raise ModuleError for a

@@ -105,6 +105,9 @@ CORE: tuple[Parameter, ...] = (
     Parameter(":UT", None, number_or_nil, "utility threshold"),
     # the goal module's reset puts the goal buffer here in ACT-R 7.27
     Parameter(":DO-NOT-HARVEST", "GOAL", symbols, "buffers that strict harvesting leaves alone"),
+    # … and the goal and declarative modules' resets put their buffers here
+    Parameter(":DO-NOT-QUERY", ("list", ("GOAL", "RETRIEVAL")), symbols,
+              "buffers a request to which adds no implicit ?buffer> state free"),
     Parameter(":CRT", None, t_or_nil),
     Parameter(":CST", None, t_or_nil),
     Parameter(":LHST", True, t_or_nil),
@@ -185,7 +188,7 @@ class Parameters:
 
 
 # ACT-R's hook-style lists: a value adds to the list, NIL empties it
-_ADDITIVE = frozenset({":DO-NOT-HARVEST"})
+_ADDITIVE = frozenset({":DO-NOT-HARVEST", ":DO-NOT-QUERY"})
 
 
 def _added(old: Any, new: Any) -> Any:

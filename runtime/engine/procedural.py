@@ -65,6 +65,7 @@ def _resolve(p: Production, items: tuple[tuple[str, Any, str | None], ...], b: B
 
 
 _CODE = (ActionKind.EVAL, ActionKind.BIND, ActionKind.OUTPUT)
+_ASKS = (ActionKind.REQUEST, ActionKind.REQUEST_CHUNK, ActionKind.MOD_REQUEST)
 
 
 def _order(p: Production) -> int:
@@ -89,14 +90,18 @@ class Production:
     rhs: tuple[Action, ...]
     matches: list[_BufferMatch]
     var_tests: list[tuple[Buffer, str, str, str]]  # (buffer, op, slot, variable)
-    queries: list[tuple[str, str, str, Any]]  # (buffer, op, query, value)
+    lhs_queries: list[tuple[str, str, str, Any]]  # (buffer, op, query, value), as written
     lhs_code: list[Condition]  # !eval! / !bind! conditions, in order
-    reads: list[tuple[str, str]]  # ("BUFFER-READ-ACTION" | "QUERY-BUFFER-ACTION", buffer), LHS order
+    lhs_reads: list[tuple[str, str]]  # ("BUFFER-READ-ACTION" | "QUERY-BUFFER-ACTION", buffer), LHS order
     tested: list[str]
     kept: set[str]
     key: tuple[str, str, Any] | None  # (buffer, slot, value) it is filed under
     requested: list[str]  # buffers of +requests without an explicit -clear, in RHS order
+    unqueried: list[str]  # buffers of + and * requests the LHS does not query, in RHS order
     harvest: list[str] = field(default_factory=list)
+    # the LHS's queries and reads, with ACT-R's implicit `?buffer> state free` for `unqueried`
+    queries: list[tuple[str, str, str, Any]] = field(default_factory=list)
+    reads: list[tuple[str, str]] = field(default_factory=list)
     steps: list[Step] = field(default_factory=list)
     utility: float = 0.0
     # false until spp :u or the first run sets it: ACT-R's default is the :iu in force when first used
@@ -169,8 +174,11 @@ class Procedural(Module):
         requested = list(dict.fromkeys(a["buffer"] for a in table["rhs"]
                                        if a["kind"] in (ActionKind.REQUEST, ActionKind.REQUEST_CHUNK)
                                        and a["buffer"] not in cleared))
+        queried = {q[0] for q in lhs.queries}
+        unqueried = list(dict.fromkeys(a["buffer"] for a in table["rhs"] if a["kind"] in _ASKS
+                                       and a["buffer"] not in queried))
         return Production(table["name"], order, where, table["lhs"], table["rhs"], lhs.matches, lhs.var_tests,
-                          lhs.queries, lhs.code, lhs.reads, lhs.tested, kept, key, requested)
+                          lhs.queries, lhs.code, lhs.reads, lhs.tested, kept, key, requested, unqueried)
 
     def _buffer(self, name: str, where: str) -> Buffer:
         if name not in self.model.buffers:
@@ -324,10 +332,16 @@ class Procedural(Module):
     def wait_for_change(self) -> None:
         """At the start of a run: resolve conflicts once something happens, unless already due."""
         skip = self.model.do_not_harvest()
+        unasked = self.model.do_not_query()
         # ACT-R gives a production without an spp :u the :iu in force when its utility is first used
         iu = self.model.params.values[":IU"]
         for p in self.productions:
             p.harvest = harvested(p.tested, p.kept, skip)
+            # ACT-R 7.27's safe querying: a request to a buffer the LHS does not query waits for its
+            # module to be free, as though `?buffer> state free` were written last on the LHS
+            implied = [b for b in p.unqueried if b not in unasked]
+            p.queries = p.lhs_queries + [(b, "=", "STATE", "FREE") for b in implied]
+            p.reads = p.lhs_reads + [("QUERY-BUFFER-ACTION", b) for b in implied]
             if not p.utility_settled:
                 p.utility, p.utility_settled = iu, True
         values = self.model.params.values
@@ -414,8 +428,11 @@ class Procedural(Module):
         buffers.overwrite(action["buffer"], chunk)
 
     def _module_request(self, p: Production, request: Request) -> None:
+        self._module_call(p, self.model.buffers[request.buffer].module.request, request)
+
+    def _module_call(self, p: Production, call: Callable[..., None], *args: Any) -> None:
         try:
-            self.model.buffers[request.buffer].module.request(request)
+            call(*args)
         except ModuleError as exc:
             raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from exc
 
@@ -537,10 +554,26 @@ def _clear_step(proc: Procedural, p: Production, action: Action) -> Step:
 
 
 def _overwrite_step(proc: Procedural, p: Production, action: Action) -> Step:
-    sched = proc.schedule_ms
-    details = f"OVERWRITE-BUFFER-CHUNK {action['buffer']}"
+    sched, buffer = proc.schedule_ms, action["buffer"]
+    if "chunk" in action:
+        # ACT-R's trace names the chunk (and that the buffer is not marked requested)
+        return lambda b: sched(0, proc._overwrite, p, action, dict(b), priority=90, output=proc._rhs_high,
+                               details=f"OVERWRITE-BUFFER-CHUNK {buffer} {proc._value(p, action['chunk'], b)} NIL")
+    details = f"OVERWRITE-BUFFER-CHUNK-FROM-SPEC {buffer}  NIL"
     return lambda b: sched(0, proc._overwrite, p, action, dict(b), details=details, priority=90,
                            output=proc._rhs_high)
+
+
+def _mod_request_step(proc: Procedural, p: Production, action: Action) -> Step:
+    sched, buffer = proc.schedule_ms, action["buffer"]
+    items = _split(action["slots"])
+    module = proc.model.buffers[buffer].module
+    details = f"MODULE-MOD-REQUEST {buffer}"
+
+    def mod_request(b: Bindings) -> None:
+        sched(0, proc._module_call, p, module.mod_request, buffer, _resolve(p, items, b), details=details,
+              priority=50, output=proc._rhs_high)
+    return mod_request
 
 
 def _output_step(proc: Procedural, p: Production, action: Action) -> Step:
@@ -573,6 +606,7 @@ _CONDITIONS: dict[str, Callable[[_Lhs, Condition], None]] = {
 }
 _ACTIONS: dict[str, Callable[[Procedural, Production, Action], Step]] = {
     ActionKind.MODIFY: _modify_step, ActionKind.REQUEST: _request_step, ActionKind.REQUEST_CHUNK: _request_chunk_step,
-    ActionKind.CLEAR: _clear_step, ActionKind.OVERWRITE: _overwrite_step, ActionKind.OUTPUT: _output_step,
+    ActionKind.CLEAR: _clear_step, ActionKind.OVERWRITE: _overwrite_step, ActionKind.MOD_REQUEST: _mod_request_step,
+    ActionKind.OUTPUT: _output_step,
     ActionKind.EVAL: _eval_step, ActionKind.BIND: _bind_step, ActionKind.STOP: _stop_step,
 }

@@ -91,6 +91,8 @@ def test_imaginal_takes_200_ms_and_is_busy_meanwhile():
     m, sink = run(t)
     assert fired(sink) == ["P", "WAIT", "DONE"]
     assert lines(sink, "IMAGINAL") == [
+        # ACT-R 7.27 queries the state of a buffer a production requests to (safe querying)
+        "     0.000   PROCEDURAL             QUERY-BUFFER-ACTION IMAGINAL",
         "     0.050   PROCEDURAL             MODULE-REQUEST IMAGINAL",
         "     0.050   PROCEDURAL             CLEAR-BUFFER IMAGINAL",
         "     0.050   PROCEDURAL             QUERY-BUFFER-ACTION IMAGINAL",

@@ -37,8 +37,10 @@ class BrokenBody:
 
 def act_tables(extra_request: bool = False) -> dict:
     act = request("motor", "action", "verb pick-place", "object =obj", "arm right", "relation on", "anchor =where")
+    # ACT-R 7.27 would hold AGAIN's request back while the module is busy (an implicit
+    # ?motor> state free) unless the motor buffer is on :do-not-query, as it is here
     return tables("act", {"task": ("state", "obj", "where")},
-                  [sgp((":v", True), (":trace-detail", "HIGH")),
+                  [sgp((":v", True), (":trace-detail", "HIGH"), *([(":do-not-query", "MOTOR")] if extra_request else [])),
                    add_dm(chunk("g", "task", "state start", "obj cup", 'where "saucer"')), goal_focus("g")],
                   [production("move", [match("goal", "task", "state start", "obj =obj", "where =where"),
                                        query("motor", "state free")],
@@ -115,6 +117,19 @@ def test_a_request_while_busy_is_ignored():
     _, sink = run(body, extra_request=True)
     assert len(body.asked) == 1
     assert any("while an action is under way" in line for line in sink.lines())
+
+
+def test_a_second_request_waits_for_the_module_to_be_free():
+    # without :do-not-query, ACT-R's safe querying: AGAIN matches only once the motor is free
+    body = FakeBody(duration_s=0.5)
+    model = Model(act_tables(extra_request=True), modules=[Motor(body)], sgp=[(":do-not-query", None)])
+    sink = RecordingSink()
+    model.add_sink(sink)
+    model.run(10)
+    assert not any("while an action is under way" in line for line in sink.lines())
+    # AGAIN cannot match while the action runs; once it is over MOVED is chosen (tested last)
+    assert [line.split()[-1] for line in sink.lines() if "PRODUCTION-FIRED" in line] == ["MOVE", "MOVED"]
+    assert len(body.asked) == 1
 
 
 def test_no_body_connected():

@@ -20,6 +20,8 @@ MODELS = {
     "partial_negated": "partial matching with a negated slot test, with activation noise",
     "er_ties": ":er t among equal chunks and equal productions",
     "initial_utility": ":iu, spp :u and :reward, utility learning",
+    "goal_requests": "*goal> and *imaginal> modification requests, @goal> chunk, @imaginal> spec, "
+                     "the implicit ?buffer> state free of a request",
 }
 NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties"]
 

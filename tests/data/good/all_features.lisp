@@ -48,4 +48,10 @@
      !stop!)
 
   (spp count-up :u 10 :reward 2)
-  (spp (found) :u 5))
+  (spp (found) :u 5)
+
+  (p start-again
+     =goal> isa big-counter step done
+     ==>
+     !safe-bind! =zero (- 1 1)
+     *goal> step start count =zero))

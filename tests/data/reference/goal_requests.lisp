@@ -5,7 +5,7 @@
   (sgp :v t :trace-detail high)
   (chunk-type step name next)
   (chunk-type note text)
-  (define-chunks (one) (two) (three))
+  (define-chunks (one) (two) (three) (first) (second))
   (add-dm (start isa step name one next two)
           (other isa step name three next two))
   (goal-focus start)
@@ -28,5 +28,5 @@
      =imaginal> isa note text second
      ==>
      !output! (done =goal =imaginal)
-     @imaginal> isa note text third
+     @imaginal> isa note text =goal
      -goal>))
