@@ -8,7 +8,7 @@ from typing import Any
 
 from dsl import nodes as n
 from dsl.errors import Diagnostic, Span
-from dsl.sexpr import Datum, SList, Symbol, describe
+from dsl.sexpr import Datum, Quote, SList, Symbol, describe
 from compiler import builtins
 from compiler.lisp_check import Arity, LispChecker, toplevel_functions
 
@@ -174,7 +174,9 @@ def _variables_in(datum: Datum) -> list[Symbol]:
         return [datum] if datum.is_variable else []
     if isinstance(datum, SList):
         return [v for item in datum.items for v in _variables_in(item)]
-    return []  # an atom other than a symbol, or quoted data: no variables
+    if isinstance(datum, Quote):
+        return _variables_in(datum.datum)  # ACT-R replaces variables in quoted data too
+    return []  # an atom other than a symbol: no variables
 
 
 def check_lisp(expr: Datum, report: Report, context: str, functions: Mapping[str, Arity]) -> None:

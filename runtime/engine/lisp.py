@@ -183,7 +183,8 @@ def _evaluate(expr: Any, env: Env) -> Any:
                 raise LispError(f"variable ={body.lower()} is not bound")
             return env.variables[body]
         if tag == "quote":
-            return body
+            # ACT-R puts the production's values in before it evaluates, quoted data too
+            return _replaced(body, env.variables) if env.variables else body
         if tag == "list":
             return _call(body, env)
         return expr  # strings, characters and #'f evaluate to themselves
@@ -972,9 +973,23 @@ def substitute(value: Any, variables: Mapping[str, Any]) -> Any:
         if value[1] not in variables:
             raise LispError(f"variable ={value[1].lower()} is not bound")
         return variables[value[1]]
-    if is_tagged(value, "list"):
-        return ("list", tuple(substitute(item, variables) for item in value[1]))
+    if is_tagged(value, "list") or is_tagged(value, "quote"):
+        return _walked(value, lambda item: substitute(item, variables))
     return value
+
+
+def _replaced(value: Any, variables: Mapping[str, Any]) -> Any:
+    """`substitute` that leaves a symbol like =x alone when it is no production variable."""
+    if is_tagged(value, "var"):
+        return variables.get(value[1], value)
+    if is_tagged(value, "list") or is_tagged(value, "quote"):
+        return _walked(value, lambda item: _replaced(item, variables))
+    return value
+
+
+def _walked(value: tuple, each: Callable[[Any], Any]) -> tuple:
+    tag, body = value
+    return (tag, tuple(each(item) for item in body)) if tag == "list" else (tag, each(body))
 
 
 def output_text(args: Any, variables: Mapping[str, Any]) -> str:
@@ -984,7 +999,9 @@ def output_text(args: Any, variables: Mapping[str, Any]) -> str:
     tuple holding the items of the output list. A list starting with a string is a format
     control string applied to the rest; any other list prints each item with ~s and a space.
     """
-    if is_tagged(args) or not isinstance(args, tuple):
+    if is_tagged(args, "quote"):
+        args = ("QUOTE", args[1])  # `!output! '(…)` is the list (quote (…)) to ACT-R
+    elif is_tagged(args) or not isinstance(args, tuple):
         if not is_tagged(args, "list"):
             return lisp_repr(substitute(args, variables))
         args = args[1]

@@ -22,6 +22,8 @@ MODELS = {
     "initial_utility": ":iu, spp :u and :reward, utility learning",
     "goal_requests": "*goal> and *imaginal> modification requests, @goal> chunk, @imaginal> spec, "
                      "the implicit ?buffer> state free of a request",
+    "output_forms": "!output! forms (quoted data too), !eval!, !bind!, !safe-eval!, !safe-bind!, !stop!; "
+                    "variables used only by !output!",
 }
 NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties"]
 
