@@ -193,6 +193,7 @@ class _Production:
     report: Report
     variables: _Vars = field(default_factory=_Vars)
     tested: set[str] = field(default_factory=set)
+    queried: set[str] = field(default_factory=set)
     # variables in -, <, >, queries: ACT-R needs them bound by an = test
     tested_only: list[Symbol] = field(default_factory=list)
     # what the right-hand side may use: the left-hand side's bindings, then its own !bind!s
@@ -233,6 +234,10 @@ def _check_buffer_test(cond: n.BufferTest, c: _Production) -> None:
 def _check_buffer_query(cond: n.BufferQuery, c: _Production) -> None:
     if _check_buffer(cond.buffer, c.report):
         _check_query(cond, c.report)
+        if cond.buffer.name in c.queried:  # ACT-R does not define such a production
+            c.report.error(cond.buffer.span, f"production {c.p.name.text} queries ?{cond.buffer.text}> twice; "
+                                             f"ACT-R allows one ?{cond.buffer.text}> condition")
+        c.queried.add(cond.buffer.name)
     for test in cond.tests:
         for var in _variables_in(test.value):
             c.variables.use(var)
@@ -315,7 +320,7 @@ def _check_mod_request(action: n.ModRequest, c: _Production) -> None:
         return
     if action.buffer.name not in builtins.MOD_REQUEST_BUFFERS:
         c.report.error(action.buffer.span, f"{where}: the {action.buffer.text} buffer's module takes no "
-                                           f"modification requests (only {', '.join(b.lower() for b in builtins.MOD_REQUEST_BUFFERS)} do)")
+                                           f"modification requests (only {' and '.join(b.lower() for b in builtins.MOD_REQUEST_BUFFERS)} take them)")
     for slot in action.slots:
         c.use_all(slot.value, where)
 

@@ -24,6 +24,8 @@ MODELS = {
                      "the implicit ?buffer> state free of a request",
     "output_forms": "!output! forms (quoted data too), !eval!, !bind!, !safe-eval!, !safe-bind!, !stop!; "
                     "variables used only by !output!",
+    "retrieval_requests": ":recently-retrieved nil/t/reset, :rt-value, :mp-value, declarative finsts, "
+                          "?retrieval> state/buffer/error/recently-retrieved queries",
 }
 NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties"]
 
