@@ -26,6 +26,10 @@ MODELS = {
                     "variables used only by !output!",
     "retrieval_requests": ":recently-retrieved nil/t/reset, :rt-value, :mp-value, declarative finsts, "
                           "?retrieval> state/buffer/error/recently-retrieved queries",
+    "base_levels": ":bll with :ol nil, :blc, :lf, :le, set-base-levels, references by merging",
+    "base_levels_ol2": ":bll with :ol 2",
+    "spreading": ":mas from :ga and :imaginal-activation, :nsji t, with noise",
+    "spreading_warn": ":nsji warn: negative Sji as 0, with ACT-R's warning",
 }
 NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties"]
 
