@@ -46,6 +46,10 @@ SAFE_FORMS: dict[str, tuple[int, int | None]] = {
     "CDR": (1, 1),
     "LENGTH": (1, 1),
     "RANDOM": (1, 1),
+    # ACT-R's own commands that models call from !eval!
+    "ACT-R-RANDOM": (1, 1),
+    "ACT-R-NOISE": (1, 1),
+    "TRIGGER-REWARD": (1, 2),
     # what models write around their productions: definitions, local variables, control
     "DEFUN": (2, None),
     "SETF": (2, None),

@@ -75,10 +75,12 @@ class Env:
     budget: _Budget = field(default_factory=_Budget)
     # ("command" args...): an ACT-R command of the dispatcher, e.g. one a connected client added
     dispatch: Callable[[str, list[Any]], Any] | None = None
+    # the running model's trigger-reward (None where no model runs, as at the top level)
+    reward: Callable[[Any], None] | None = None
 
     def within(self, values: dict[str, Any], depth: int | None = None) -> Env:
         return Env(self.variables, self.globals, self.rng, self.functions, _Frame(values, self.frame),
-                   self.depth if depth is None else depth, self.budget, self.dispatch)
+                   self.depth if depth is None else depth, self.budget, self.dispatch, self.reward)
 
 
 class _Return(Exception):
@@ -250,7 +252,8 @@ def _apply_defun(fn: Function, values: list[Any], env: Env) -> Any:
     if env.depth >= MAX_DEPTH:
         raise LispError(f"{fn.name}: calls nest more than {MAX_DEPTH} deep (an endless recursion?)", fn.name)
     # the body sees only its parameters and the globals, not the caller's locals
-    inner = Env(env.variables, env.globals, env.rng, env.functions, None, env.depth + 1, env.budget, env.dispatch)
+    inner = Env(env.variables, env.globals, env.rng, env.functions, None, env.depth + 1, env.budget, env.dispatch,
+                env.reward)
     frame: dict[str, Any] = dict(zip(fn.required, values))
     inner = inner.within(frame)
     for k, (name, default) in enumerate(fn.optional):
@@ -730,6 +733,24 @@ def _random(form: str, values: list[Any], env: Env) -> Any:
     return env.rng.random(limit)
 
 
+def _noise(form: str, values: list[Any], env: Env) -> Any:
+    (s,) = _numbers(form, values)
+    if env.rng is None:
+        raise LispError("ACT-R-NOISE: the model has no random generator", form)
+    if s <= 0:
+        raise LispError(f"ACT-R-NOISE: the s value {lisp_repr(s)} is not positive", form)
+    return env.rng.noise(s)
+
+
+def _trigger_reward(form: str, values: list[Any], env: Env) -> Any:
+    if env.reward is None:
+        raise LispError("TRIGGER-REWARD: no model is running", form)
+    if values[0] is None:
+        raise LispError("TRIGGER-REWARD must be called with a non-null value", form)
+    env.reward(values[0])
+    return True
+
+
 def _equalp(a: Any, b: Any) -> bool:
     """EQUALP: numbers by value (1 = 1.0), strings and characters ignoring case, lists item by item."""
     if is_number(a) and is_number(b):
@@ -916,6 +937,9 @@ _FUNCTIONS: dict[str, Callable[[str, list[Any], Env], Any]] = {
     "CDR": _rest,
     "LENGTH": _length,
     "RANDOM": _random,
+    "ACT-R-RANDOM": _random,
+    "ACT-R-NOISE": _noise,
+    "TRIGGER-REWARD": _trigger_reward,
     "STRINGP": _one(lambda v: _truth(is_tagged(v, "str"))),
     "LISTP": _one(lambda v: _truth(v is None or is_tagged(v, "list"))),
     "CONSP": _one(lambda v: _truth(is_tagged(v, "list"))),

@@ -270,7 +270,7 @@ class Procedural(Module):
     def _evaluate(self, p: Production, expr: Any, b: Bindings) -> Any:
         try:
             return lisp.evaluate(expr, lisp.Env(b, self.model.globals, self.rng, self.model.functions,
-                                                dispatch=self.model.dispatch))
+                                                dispatch=self.model.dispatch, reward=self.trigger_reward))
         except LispError as exc:
             raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from exc
 
@@ -447,15 +447,22 @@ class Procedural(Module):
             self.schedule_ms(0, self.trigger_reward, p.reward, details=f"TRIGGER-REWARD {lisp.lisp_princ(p.reward)}",
                              priority=MIN, output="high")
 
-    def trigger_reward(self, amount: float) -> None:
+    def trigger_reward(self, amount: Any) -> None:
         """ACT-R's trigger-reward: the reward propagates (utility module, first at this moment)."""
         self.model.scheduler.schedule_at(self.now_ms, self.reward, amount, module="UTILITY",
                                          details=f"PROPAGATE-REWARD {lisp.lisp_princ(amount)}", priority=MAX,
                                          output="medium")
 
-    def reward(self, amount: float) -> None:
+    def reward(self, amount: Any) -> None:
         """trigger-reward: U ← U + α(R − U) for every production fired since the last reward,
         R discounted by the time since that production was selected."""
+        values = self.model.params.values
+        if not (values[":ESC"] and values[":UL"]):
+            self.model.warn("Trigger-reward can only be used if utility learning is enabled.")
+            return
+        if isinstance(amount, bool) or not isinstance(amount, (int, float)):
+            self._fired_since_reward = []  # ACT-R: a non-numeric reward clears the history
+            return
         alpha = self.param(":ALPHA")
         now = self.now_ms
         for p, selected_ms in self._fired_since_reward:

@@ -30,6 +30,8 @@ MODELS = {
     "base_levels_ol2": ":bll with :ol 2",
     "spreading": ":mas from :ga and :imaginal-activation, :nsji t, with noise",
     "spreading_warn": ":nsji warn: negative Sji as 0, with ACT-R's warning",
+    "procedural_params": ":dat, spp :at, :do-not-harvest, :ul, :alpha, trigger-reward from !eval!, :reward, "
+                         ":egs, chunk-type defaults and :include",
 }
 NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties"]
 
