@@ -48,13 +48,43 @@ REQUEST_PARAMETERS: dict[str, tuple[str, ...]] = {
 
 SGP_PARAMETERS: frozenset[str] = frozenset(
     ":" + name for name in (
-        "ACT ALPHA ANS BLC BLL CHAR-PER-SYLLABLE CMDT CRT CST DAT DCNN DECLARATIVE-FINST-SPAN "
+        "ALPHA ANS BLC BLL CHAR-PER-SYLLABLE CMDT DAT DCNN DECLARATIVE-FINST-SPAN "
         "DECLARATIVE-NUM-FINSTS DIGIT-DETECT-DELAY DIGIT-DURATION DIGIT-RECODE-DELAY DO-NOT-HARVEST DO-NOT-QUERY EGS "
-        "EPL ER ESC GA IMAGINAL-ACTIVATION IMAGINAL-DELAY IU LE LF LHST MAS MD MODEL-WARNINGS MP MS NCNAR "
-        "NEEDS-MOUSE NSJI NU OL OVERSTUFF-AURAL-LOCATION PAS PCT PPM RANDOMIZE-TIME RETRIEVAL-ACTIVATION RHST "
+        "ER ESC GA IMAGINAL-ACTIVATION IMAGINAL-DELAY IU LE LF LHST MAS MD MODEL-WARNINGS MP MS NCNAR "
+        "NEEDS-MOUSE NSJI NU OL OVERSTUFF-AURAL-LOCATION PAS RANDOMIZE-TIME RETRIEVAL-ACTIVATION RHST "
         "RT SACT SEED SHOW-FOCUS SOUND-DECAY-TIME STYLE-WARNINGS SUBVOCALIZE-DETECT-DELAY SYLLABLE-RATE "
         "TONE-DETECT-DELAY TONE-RECODE-DELAY TRACE-DETAIL TRACE-FILTER UL UNSTUFF-AURAL-LOCATION UT "
-        "UTRACE V VIDT VPFT "
+        "V VIDT VPFT "
     ).split())
+
+# ACT-R 7.27 parameters this project does not provide, each with why: a model that sets one is
+# refused rather than run as if the parameter had no effect (docs/actr-features.md).
+_COMPILATION = "production compilation is not implemented"
+_HOOK = "hook parameters take Lisp functions, which a model may not pass"
+_NO_MODULE = "this project has no vision or manual-motor module"
+SGP_REFUSED: dict[str, str] = {
+    ":EPL": _COMPILATION, ":PCT": _COMPILATION, ":TT": _COMPILATION, ":RIR": _COMPILATION,
+    ":PPM": "partial matching of productions is not implemented",
+    ":USE-TREE": "the decision tree of conflict resolution is not implemented",
+    ":DECLARATIVE-STUFFING": "stuffing the retrieval buffer is not implemented",
+    **{":" + name: _HOOK for name in (
+        "ACTIVATION-OFFSETS ADD-PRODUCTION-HOOK AURAL-ENCODING-HOOK AURAL-LOC-HOOK BL-HOOK CHUNK-ADD-HOOK "
+        "CHUNK-MERGE-HOOK CONFLICT-SET-HOOK CYCLE-HOOK DCSC-HOOK NOISE-HOOK PARTIAL-MATCHING-HOOK PPM-HOOK "
+        "RETRIEVAL-REQUEST-HOOK RETRIEVAL-SET-HOOK RETRIEVED-CHUNK-HOOK REWARD-HOOK REWARD-NOTIFY-HOOK SIM-HOOK "
+        "SJI-HOOK SPREADING-HOOK UTILITY-HOOK UTILITY-OFFSETS VISUAL-ENCODING-HOOK W-HOOK").split()},
+    **{":" + name: _NO_MODULE for name in (
+        "AUTO-ATTEND CURSOR-FITTS-COEFF CURSOR-NOISE DEFAULT-TARGET-WIDTH DELETE-VISICON-CHUNKS "
+        "FORCE-VISUAL-COMMANDS INCREMENTAL-MOUSE-MOVES KEY-CLOSURE-TIME MIN-FITTS-TIME MOTOR-BURST-TIME "
+        "MOTOR-FEATURE-PREP-TIME MOTOR-INITIATION-TIME OPTIMIZE-VISUAL OVERSTUFF-VISUAL-LOCATION PECK-FITTS-COEFF "
+        "PIXELS-PER-INCH PROCESS-CURSOR SCENE-CHANGE-THRESHOLD STABLE-LOC-NAMES TRACKING-CLEAR "
+        "UNSTUFF-VISUAL-LOCATION VIEWING-DISTANCE VISUAL-ATTENTION-LATENCY VISUAL-FINST-SPAN "
+        "VISUAL-MOVEMENT-TOLERANCE VISUAL-NUM-FINSTS VISUAL-ONSET-SPAN").split()},
+}
+
+# Traces this project does not print: a model may set them only to NIL (off, their default).
+SGP_TRACES_OFF: dict[str, str] = {
+    ":ACT": "the activation trace", ":CRT": "the conflict-resolution trace", ":CST": "the conflict-set trace",
+    ":ULT": "the utility-learning trace", ":UTRACE": "the utility trace",
+}
 
 SPP_PARAMETERS: frozenset[str] = frozenset({":U", ":REWARD", ":AT", ":FIXED-UTILITY", ":NAME"})

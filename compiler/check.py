@@ -375,7 +375,16 @@ def _known(names: AbstractSet[str], symbols: Iterable[Symbol], report: Report, w
 
 
 def _check_sgp(item: n.Sgp, scope: _Scope, report: Report) -> None:
-    _known(builtins.SGP_PARAMETERS, (p.name for p in item.params), report, "unknown parameter")
+    for p in item.params:
+        name = p.name.name
+        if name in builtins.SGP_REFUSED:
+            report.error(p.name.span, f"parameter {p.name.text} is not supported: {builtins.SGP_REFUSED[name]}")
+        elif name in builtins.SGP_TRACES_OFF:
+            if not (isinstance(p.value, Symbol) and p.value.name == "NIL"):
+                report.error(p.value.span, f"parameter {p.name.text} can only be nil here: "
+                                           f"{builtins.SGP_TRACES_OFF[name]} is not printed")
+        elif name not in builtins.SGP_PARAMETERS:
+            report.error(p.name.span, f"unknown parameter {p.name.text}")
 
 
 def _check_spp(item: n.Spp, scope: _Scope, report: Report) -> None:

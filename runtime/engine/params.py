@@ -115,6 +115,7 @@ CORE: tuple[Parameter, ...] = (
     Parameter(":VPFT", None, t_or_nil, "vary production firing times by :randomize-time"),
     Parameter(":PPM", None, number_or_nil),
     Parameter(":UTRACE", None, t_or_nil),
+    Parameter(":ULT", None, t_or_nil, "the utility-learning trace (not printed)"),
     Parameter(":EPL", None, t_or_nil),
     Parameter(":PCT", None, t_or_nil),
     # declarative

@@ -1,0 +1,2 @@
+(define-model m
+  (sgp :epl t :pct nil :crt nil :cst t :act t :utility-hook nil :visual-num-finsts 4))
