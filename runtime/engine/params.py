@@ -113,11 +113,8 @@ CORE: tuple[Parameter, ...] = (
     Parameter(":LHST", True, t_or_nil),
     Parameter(":RHST", True, t_or_nil),
     Parameter(":VPFT", None, t_or_nil, "vary production firing times by :randomize-time"),
-    Parameter(":PPM", None, number_or_nil),
     Parameter(":UTRACE", None, t_or_nil),
     Parameter(":ULT", None, t_or_nil, "the utility-learning trace (not printed)"),
-    Parameter(":EPL", None, t_or_nil),
-    Parameter(":PCT", None, t_or_nil),
     # declarative
     Parameter(":LF", 1.0, non_negative, "latency factor F"),
     Parameter(":LE", 1.0, non_negative, "latency exponent f"),
