@@ -5,7 +5,9 @@
 1. The tutorial's count model counting 1 → N (N = 1000) with N count-order chunks in memory,
    written as ACT-R source here and compiled, run by this engine; the identical model run by
    pyactr and by python_actr (PyPI `actr`) when they are installed.
-2. The cost of one cycle (firing + retrieval) with 1,000 and with 100,000 distractor chunks of
+2. The same run by this engine with noise on: activation noise (:ans 0.2) on every retrieval
+   and utility noise (:egs 0.3) on every conflict resolution, seeded (:seed (1 0)).
+3. The cost of one cycle (firing + retrieval) with 1,000 and with 100,000 distractor chunks of
    the same chunk-type added to declarative memory.
 
 Times are the CPU time of this process (time.process_time), so other load on the machine
@@ -25,14 +27,18 @@ from compiler.build import load_model  # noqa: E402
 from runtime.engine.model import Model  # noqa: E402
 
 
-def count_model_text(n: int, distractors: int = 0) -> str:
-    """The count model with n count-order facts, and `distractors` chunks of another type."""
+NOISE = ":ans 0.2 :egs 0.3 :rt -10 :seed (1 0)"
+
+
+def count_model_text(n: int, distractors: int = 0, noise: str = "") -> str:
+    """The count model with n count-order facts, and `distractors` chunks of another type;
+    `noise` adds sgp settings (NOISE: activation and utility noise, seeded)."""
     facts = "\n".join(f" (c{i} isa count-order first {i} second {i + 1})" for i in range(1, n + 1))
     others = "".join(f"\n (d{i} isa distractor first {i + 100000} second {i + 100001} kind noise)"
                      for i in range(1, distractors + 1))
     return f"""(clear-all)
 (define-model count-bench
-(sgp :esc t :lf .05 :v nil)
+(sgp :esc t :lf .05 :v nil {noise})
 (chunk-type count-order first second)
 (chunk-type count-from start end count)
 (chunk-type distractor first second kind)
@@ -154,6 +160,9 @@ def main() -> int:
         path = Path(tmp) / "count_bench.lisp"
         path.write_text(count_model_text(n))
         tables = load_model(path)
+        noisy_path = Path(tmp) / "count_bench_noise.lisp"
+        noisy_path.write_text(count_model_text(n, noise=NOISE))
+        noisy = load_model(noisy_path)
 
     print(f"count 1 -> {n}, {n} count-order chunks in memory (best of {args.repeat})")
     elapsed, fired = bench_this(tables, args.repeat)
@@ -165,6 +174,10 @@ def main() -> int:
         else:
             t, f = result
             print(f"  {label:13} {f:6d} firings in {t * 1000:8.1f} ms = {f / t:10,.0f} firings/s")
+
+    elapsed, fired = bench_this(noisy, args.repeat)
+    print(f"  with noise ({NOISE})")
+    print(f"  this engine   {fired:6d} firings in {elapsed * 1000:8.1f} ms = {fired / elapsed:10,.0f} firings/s")
 
     print("cost per cycle (one firing + one retrieval) with distractor chunks of the same type")
     costs = {}

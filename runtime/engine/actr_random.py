@@ -27,13 +27,19 @@ _N = 624
 _WORD = 0xFFFFFFFF
 _TWO_32 = 4294967296.0
 _SINGLE = struct.Struct("<f")
+_pack, _unpack = _SINGLE.pack, _SINGLE.unpack
 
 T = TypeVar("T")
 
 
 def single(x: float) -> float:
-    """x rounded to the nearest IEEE single float, as SBCL's single-float arithmetic rounds."""
-    return _SINGLE.unpack(_SINGLE.pack(x))[0]
+    """x rounded to the nearest IEEE single float, as SBCL's single-float arithmetic rounds.
+    (An operation on two singles done in double floats and then rounded gives the single-float
+    result: a double holds more than twice a single's digits.)"""
+    return _unpack(_pack(x))[0]
+
+
+_LOW, _HIGH = single(0.0001), single(0.9999)
 
 
 def _init_genrand(seed: int) -> list[int]:
@@ -55,6 +61,8 @@ class ActrRandom:
 
     def __init__(self, seed: int = 0) -> None:
         self._mt = random.Random()
+        self._bits = self._mt.getrandbits
+        self._scales: dict[float, float] = {}  # s → s as a single float (a model uses one or two)
         self.initial_seed = seed
         self.count = 0
         self.seed(seed)
@@ -75,7 +83,7 @@ class ActrRandom:
     def word(self) -> int:
         """genrand_int32: the next 32-bit word."""
         self.count += 1
-        return self._mt.getrandbits(32)
+        return self._bits(32)
 
     def below(self, limit: int) -> int:
         """act-r-random of a positive integer: uniform in 0 … limit−1."""
@@ -97,9 +105,18 @@ class ActrRandom:
         return self.uniform(limit)
 
     def noise(self, s: float) -> float:
-        """act-r-noise: a logistic sample of scale s."""
-        p = max(single(0.0001), min(self.uniform(1.0), single(0.9999)))
-        return single(single(s) * single(math.log(single(single(1.0 - p) / p))))
+        """act-r-noise: a logistic sample of scale s (every model's hottest draw, so inlined:
+        p = act-r-random 1.0, kept inside [0.0001, 0.9999], then s·ln((1−p)/p), all in singles)."""
+        scale = self._scales.get(s)
+        if scale is None:
+            scale = self._scales[s] = single(s)
+        p = _unpack(_pack(self.word()))[0] / _TWO_32
+        if p < _LOW:
+            p = _LOW
+        elif p > _HIGH:
+            p = _HIGH
+        ratio = _unpack(_pack(_unpack(_pack(1.0 - p))[0] / p))[0]
+        return _unpack(_pack(scale * _unpack(_pack(math.log(ratio)))[0]))[0]
 
     def randomize_ms(self, ms: int, scale: Any) -> int:
         """randomize-time-ms with `:randomize-time` = scale (NIL: no change, T: 3)."""
