@@ -429,6 +429,27 @@ def check_model(model: n.Model, report: Report, extra_types: dict[str, tuple[str
             _check_production(item, scope, report)
         elif type(item) in COMMAND_CHECKS:
             COMMAND_CHECKS[type(item)](item, scope, report)
+    _check_randomized_modules(model, report)
+
+
+_ON_A_BUFFER = (n.BufferTest, n.BufferQuery, n.Modify, n.Request, n.Clear, n.Overwrite, n.ModRequest)
+
+
+def _check_randomized_modules(model: n.Model, report: Report) -> None:
+    """:randomize-time varies the times of the procedural and imaginal modules only: a model
+    that also uses a module whose times ACT-R would vary is refused, not run unvaried."""
+    used = {node.buffer.name for p in model.items if isinstance(p, n.Production)
+            for node in (*p.lhs, *p.rhs) if isinstance(node, _ON_A_BUFFER)}
+    fixed = sorted(used & builtins.UNRANDOMIZED_BUFFERS)
+    if not fixed:
+        return
+    for item in model.items:
+        if isinstance(item, n.Sgp):
+            for p in item.params:
+                if p.name.name == ":RANDOMIZE-TIME" and not (isinstance(p.value, Symbol) and p.value.name == "NIL"):
+                    report.error(p.name.span, f"{p.name.text} is not supported with the "
+                                              f"{', '.join(b.lower() for b in fixed)} buffer(s): it varies only "
+                                              f"production (:vpft) and imaginal (:vidt) times here")
 
 
 def check_files(files: list[n.ModelFile], report: Report,
