@@ -32,6 +32,8 @@ MODELS = {
     "spreading_warn": ":nsji warn: negative Sji as 0, with ACT-R's warning",
     "procedural_params": ":dat, spp :at, :do-not-harvest, :ul, :alpha, trigger-reward from !eval!, :reward, "
                          ":egs, chunk-type defaults and :include",
+    "lhs_tests": "slot tests = - < > <= >= against constants and variables, - slot nil, buffer queries, "
+                 "+goal>",
 }
 NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties"]
 
