@@ -68,6 +68,8 @@ def _slot_tests(cur: Cursor, allow_modifiers: bool) -> list[n.SlotTest]:
         slot = cur.take("a slot name")
         if not isinstance(slot, Symbol):
             raise ShapeError(slot.span, f"expected a slot name, found {describe(slot)}")
+        if slot.is_variable:
+            raise ShapeError(slot.span, f"a variable slot name ({slot.text}, as p* allows) is not supported")
         if cur.peek() is None:
             raise ShapeError(cur.end, f"missing a value for slot {slot.text}")
         value = cur.take("a value")

@@ -34,6 +34,7 @@ MODELS = {
                          ":egs, chunk-type defaults and :include",
     "lhs_tests": "slot tests = - < > <= >= against constants and variables, - slot nil, buffer queries, "
                  "+goal>",
+    "ties": "equal utilities without :er: the production tested last",
 }
 NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties"]
 
