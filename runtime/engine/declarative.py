@@ -14,8 +14,9 @@ chunks the first by name wins (ACT-R's `string<`), or a random one with `:er t`.
 
 Noise is drawn as Lisp ACT-R draws it, so a seeded run gives its trace: per matching chunk in
 the order its memory lists them (chunks grouped by the set of slots they fill, the group used
-last first, the newest chunk of a group first; under partial matching the reverse), the
-transient noise first, then — the first time the chunk is scored — its permanent noise.
+last first, the newest chunk of a group first; with `:recently-retrieved t` the marked chunks
+oldest mark first; under partial matching the reverse), the transient noise first, then —
+the first time the chunk is scored — its permanent noise.
 
 A request never scans chunks that cannot match: chunks are indexed by (slot, value), and the
 shortest list among the request's `=` tests is the candidate set. Only a request without any
@@ -394,7 +395,12 @@ class Declarative(Module):
                     matching.append(chunk)
         random = values[":ANS"] or values[":PAS"] or values[":ER"]
         if random and len(matching) > 1:
-            matching.sort(key=_listed_first if partial else _listed)
+            if recent is not None and recently is True:
+                # ACT-R takes the marked chunks in the order of its finsts, oldest first
+                rank = {name: i for i, name in enumerate(recent)}
+                matching.sort(key=lambda c: rank[c.name], reverse=partial)
+            else:
+                matching.sort(key=_listed_first if partial else _listed)
         if not esc:
             return Retrieval(self._pick(matching), None, 0)
         sources = self.sources()

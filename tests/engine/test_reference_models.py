@@ -35,8 +35,11 @@ MODELS = {
     "lhs_tests": "slot tests = - < > <= >= against constants and variables, - slot nil, buffer queries, "
                  "+goal>",
     "ties": "equal utilities without :er: the production tested last",
+    "noise_recent": "activation noise among recently retrieved chunks (finst order)",
+    "noise_recent_partial": "… under partial matching",
 }
-NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties"]
+NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties", "noise_recent",
+         "noise_recent_partial", "spreading", "procedural_params"]
 
 
 def run(capsys, name: str, *extra: str) -> tuple[int, str, str]:
