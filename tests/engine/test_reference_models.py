@@ -37,6 +37,7 @@ MODELS = {
     "ties": "equal utilities without :er: the production tested last",
     "noise_recent": "activation noise among recently retrieved chunks (finst order)",
     "noise_recent_partial": "… under partial matching",
+    "partial_similarity": "partial matching with :ms and :md of the model's own",
 }
 NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties", "noise_recent",
          "noise_recent_partial", "spreading", "procedural_params"]
