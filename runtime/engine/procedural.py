@@ -178,7 +178,8 @@ class Procedural(Module):
         unqueried = list(dict.fromkeys(a["buffer"] for a in table["rhs"] if a["kind"] in _ASKS
                                        and a["buffer"] not in queried))
         return Production(table["name"], order, where, table["lhs"], table["rhs"], lhs.matches, lhs.var_tests,
-                          lhs.queries, lhs.code, lhs.reads, lhs.tested, kept, key, requested, unqueried)
+                          lhs.queries, lhs.code, lhs.reads, lhs.tested, kept, key, requested, unqueried,
+                          queries=list(lhs.queries), reads=list(lhs.reads))
 
     def _buffer(self, name: str, where: str) -> Buffer:
         if name not in self.model.buffers:
