@@ -140,6 +140,8 @@ class Model:
         for name, value in self.overrides:
             self.sgp(name, value)
         self._sync_trace()
+        for text in self.procedural.definition_warnings:
+            self.warn(text)
 
     def sgp(self, name: str, value: Any, loc: tuple[int, int] | None = None) -> None:
         try:

@@ -84,6 +84,8 @@ class Module:
     name: ClassVar[str] = ""
     buffers: ClassVar[tuple[BufferSpec, ...]] = ()
     parameters: ClassVar[tuple[Parameter, ...]] = ()
+    # slot names the module's chunks use beyond ACT-R's own (no "undefined slots" warning for them)
+    slots: ClassVar[tuple[str, ...]] = ()
     # the model that took the module; set once by `attach`, before any other method runs
     model: Model
     # `schedule` in whole milliseconds (set by `attach`): the way every event of the module

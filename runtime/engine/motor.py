@@ -56,6 +56,7 @@ class ActionRecord:
 class Motor(Module):
     name = "MOTOR"
     buffers = (BufferSpec("MOTOR"),)
+    slots = ("VERB", "ARM", "RELATION", "ANCHOR", "CAUSE", "REASON")
 
     def __init__(self, port: BodyPort | None = None) -> None:
         super().__init__()

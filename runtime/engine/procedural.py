@@ -32,7 +32,7 @@ from runtime.engine.scheduler import MAX, MIN, Event, Waiting, seconds_to_ms
 from runtime.engine.slot_equality import slot_equal, slot_key
 from runtime.engine.slotmath import compare
 from ruletables.codec import is_var
-from ruletables.schema import Action, ActionKind, Condition, ConditionKind, ProductionTable
+from ruletables.schema import Action, ActionKind, CommandName, Condition, ConditionKind, ProductionTable
 
 Bindings = dict[str, Any]
 Step = Callable[[Bindings], object]  # one RHS action, its constants and variables sorted out once
@@ -65,6 +65,15 @@ def _resolve(p: Production, items: tuple[tuple[str, Any, str | None], ...], b: B
 
 
 _CODE = (ActionKind.EVAL, ActionKind.BIND, ActionKind.OUTPUT)
+
+# The slot names Lisp ACT-R 7.27 has before a model defines any (its modules' chunk-types).
+ACTR_SLOTS = frozenset(
+    "NAME CLEAR STATE BUFFER ERROR ONSET OFFSET DURATION PITCH KIND LOCATION ID SET-AUDLOC-DEFAULT CONTENT EVENT "
+    "ACTION SLOTS RESULT SIMPLE CMD STYLE HAND FINGER R THETA OBJECT LOC KEY TO-KEY OFFSETS STRING SPEAK SUBVOCALIZE "
+    "TICKS SCREEN-POS VALUE STATUS COLOR HEIGHT WIDTH TEXT OVAL LINE END1-X END1-Y END2-X END2-Y SCREEN-X SCREEN-Y "
+    "DISTANCE SIZE SET-VISLOC-DEFAULT SCALE PHRASE! OBJECTS WORDS COLORS LEFT RIGHT EMPTY-SPACE RECENTLY-RETRIEVED "
+    "MP-VALUE RT-VALUE SCENE-CHANGE-VALUE SCENE-CHANGE MODALITY PREPARATION EXECUTION PROCESSOR LAST-COMMAND "
+    "ATTENDED NEAREST CENTER FINISHED".split())
 _ASKS = (ActionKind.REQUEST, ActionKind.REQUEST_CHUNK, ActionKind.MOD_REQUEST)
 
 
@@ -125,6 +134,7 @@ class Procedural(Module):
         self._fired_since_reward: list[tuple[Production, int]] = []
         self.disabled: set[str] = set()  # production names pdisable took out of conflict resolution
         self.firings = 0  # productions fired since reset, for statistics
+        self.definition_warnings: list[str] = []  # what ACT-R warns of as it defines the productions
         self.last_fired: Production | None = None  # for fault reports: what ran last
         self._lhs_trace = True
         self._rhs_high: str | None = "high"
@@ -134,6 +144,7 @@ class Procedural(Module):
 
     def load(self, tables: tuple[ProductionTable, ...]) -> None:
         self.productions = [self._compile(i, p) for i, p in enumerate(tables)]
+        self.definition_warnings = _undefined_slot_warnings(tables, self._known_slots())
         for p in self.productions:
             p.steps = self._compile_rhs(p)
         self._by_name = {p.name: p for p in self.productions}
@@ -151,6 +162,18 @@ class Procedural(Module):
                         {v: sorted(ps + self._unkeyed, key=_order) if len(groups) == 1 else ps
                          for v, ps in table.items()})
                        for (b, slot), table in groups.items()]
+
+    def _known_slots(self) -> set[str]:
+        """The slots defined before the productions: ACT-R's, the model's chunk-types' and chunks',
+        and those of this project's own modules."""
+        model = self.model
+        known = set(ACTR_SLOTS)
+        known.update(slot for info in model.chunk_types.values() for slot in info["slots"])
+        known.update(slot for m in model.modules.values() for slot in m.slots)
+        for name, args, _ in model.tables.get("COMMANDS", ()):
+            if name in (CommandName.ADD_DM, CommandName.DEFINE_CHUNKS):
+                known.update(slot for spec in args for slot, _ in spec["slots"])
+        return known
 
     def _compile(self, order: int, table: ProductionTable) -> Production:
         where = self.model.where(table.get("loc"))
@@ -470,6 +493,30 @@ class Procedural(Module):
             if not p.fixed:
                 p.utility += alpha * (amount - (now - selected_ms) / 1000 - p.utility)
         self._fired_since_reward = []
+
+
+def _statement_slots(item: Condition | Action) -> list[str]:
+    """The chunk slots one LHS or RHS statement names (not request parameters or queries)."""
+    if item["kind"] == ConditionKind.MATCH or item["kind"] == ActionKind.REQUEST:
+        return [slot for _, slot, _ in item["tests"] if not slot.startswith(":")]
+    if item["kind"] in (ActionKind.MODIFY, ActionKind.OVERWRITE, ActionKind.MOD_REQUEST):
+        slots: Any = item.get("slots", ())  # an overwrite with a chunk has none
+        return [slot for slot, _ in slots]
+    return []
+
+
+def _undefined_slot_warnings(tables: tuple[ProductionTable, ...], known: set[str]) -> list[str]:
+    """ACT-R's "Production P uses previously undefined slots (…)", one per statement that names
+    slots nobody defined yet, in definition order; each such slot is defined from then on. ACT-R
+    lists a statement's new slots last-named first."""
+    warnings = []
+    for table in tables:
+        for item in (*table["lhs"], *table["rhs"]):
+            new = list(dict.fromkeys(s for s in _statement_slots(item) if s not in known))
+            if new:
+                warnings.append(f"Production {table['name']} uses previously undefined slots ({' '.join(reversed(new))}).")
+                known.update(new)
+    return warnings
 
 
 # ---------------------------------------------------------------------- one handler per kind

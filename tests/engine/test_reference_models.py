@@ -38,6 +38,7 @@ MODELS = {
     "noise_recent": "activation noise among recently retrieved chunks (finst order)",
     "noise_recent_partial": "… under partial matching",
     "partial_similarity": "partial matching with :ms and :md of the model's own",
+    "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
 }
 NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties", "noise_recent",
          "noise_recent_partial", "spreading", "procedural_params"]
