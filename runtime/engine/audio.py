@@ -240,7 +240,8 @@ class Audio(Module):
         if not matches:
             self.schedule_ms(0, self._find_failed, details="find-sound-failure", output="medium")
             return
-        evt = matches[0] if len(matches) == 1 else self.rng.pick(matches)
+        # ACT-R's random-item, which draws from the stream even when one sound matches
+        evt = self.rng.pick(matches)
         if stuffed and self.model.buffers.chunk("AURAL-LOCATION") is not None:
             self.schedule_ms(0, self.model.buffers.overwrite, "AURAL-LOCATION", evt.event,
                              details=f"OVERWRITE-BUFFER-CHUNK AURAL-LOCATION {evt.event.name} NIL", priority=10)
