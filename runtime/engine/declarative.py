@@ -402,7 +402,7 @@ class Declarative(Module):
             else:
                 matching.sort(key=_listed_first if partial else _listed)
         if not esc:
-            return Retrieval(self._pick(matching), None, 0)
+            return Retrieval(self._pick(matching), None, 0)  # ACT-R picks among them as they are listed
         sources = self.sources()
         best: list[Chunk] = []
         best_a = -math.inf
@@ -414,7 +414,8 @@ class Declarative(Module):
                 best.append(chunk)
         if not best or best_a < threshold:
             return Retrieval(None, None, self.latency_ms(threshold))
-        return Retrieval(self._pick(best), best_a, self.latency_ms(best_a))
+        # ACT-R gathers the tied by pushing each onto its list: the last scored comes first
+        return Retrieval(self._pick(best[::-1]), best_a, self.latency_ms(best_a))
 
     def _spec_of(self, request: Request) -> Request:
         """`+retrieval> =chunk` asks, as in ACT-R 7, for a chunk with that chunk's slot values."""
@@ -425,12 +426,11 @@ class Declarative(Module):
         return Request(request.buffer, None, tests, request.params, production=request.production)
 
     def _pick(self, tied: list[Chunk]) -> Chunk | None:
-        """One of the equally good chunks, `tied` in the order they were scored."""
+        """One of the equally good chunks, in the order ACT-R holds them."""
         if len(tied) <= 1:
             return tied[0] if tied else None
         if self.model.params.values[":ER"]:
-            # ACT-R gathers the tied by pushing each onto its list: the last scored comes first
-            return self.rng.pick(tied[::-1])
+            return self.rng.pick(tied)
         return min(tied, key=lambda c: c.name)
 
     def query(self, buffer: str, query: str, value: Any) -> bool:

@@ -19,6 +19,7 @@ MODELS = {
     "randomize_time": ":randomize-time with :vpft and :vidt, with utility noise",
     "partial_negated": "partial matching with a negated slot test, with activation noise",
     "er_ties": ":er t among equal chunks and equal productions",
+    "er_ties_noesc": ":er t without :esc (exact matching: no activations)",
     "initial_utility": ":iu, spp :u and :reward, utility learning",
     "goal_requests": "*goal> and *imaginal> modification requests, @goal> chunk, @imaginal> spec, "
                      "the implicit ?buffer> state free of a request",
@@ -40,7 +41,7 @@ MODELS = {
     "partial_similarity": "partial matching with :ms and :md of the model's own",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
 }
-NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties", "noise_recent",
+NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 
