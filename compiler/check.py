@@ -319,8 +319,9 @@ def _check_mod_request(action: n.ModRequest, c: _Production) -> None:
     if where is None:
         return
     if action.buffer.name not in builtins.MOD_REQUEST_BUFFERS:
+        takers = " and ".join(b.lower() for b in builtins.MOD_REQUEST_BUFFERS)
         c.report.error(action.buffer.span, f"{where}: the {action.buffer.text} buffer's module takes no "
-                                           f"modification requests (only {' and '.join(b.lower() for b in builtins.MOD_REQUEST_BUFFERS)} take them)")
+                                           f"modification requests (only {takers} take them)")
     for slot in action.slots:
         c.use_all(slot.value, where)
 
