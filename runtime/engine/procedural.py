@@ -238,6 +238,9 @@ class Procedural(Module):
             if key in (":U", ":UTILITY"):
                 p.utility, p.utility_settled = float(value), True
             elif key == ":REWARD":
+                if not self.param(":UL"):  # ACT-R refuses it, with this warning
+                    self.model.warn("PARAMETER REWARD CAN ONLY BE SET WHEN UL IS T.")
+                    continue
                 p.reward = value  # a number (kept as written, for the trace) or NIL
             elif key == ":AT":
                 p.action_time = float(value)

@@ -21,6 +21,7 @@ MODELS = {
     "er_ties": ":er t among equal chunks and equal productions",
     "er_ties_noesc": ":er t without :esc (exact matching: no activations)",
     "initial_utility": ":iu, spp :u and :reward, utility learning",
+    "reward_without_ul": "spp :reward refused without :ul, with ACT-R's warning",
     "goal_requests": "*goal> and *imaginal> modification requests, @goal> chunk, @imaginal> spec, "
                      "the implicit ?buffer> state free of a request",
     "output_forms": "!output! forms (quoted data too), !eval!, !bind!, !safe-eval!, !safe-bind!, !stop!; "
