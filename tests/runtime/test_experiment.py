@@ -78,14 +78,8 @@ def test_with_activation_noise_the_seed_chooses_between_alternative_turns():
     scene = scene_spec(tables["DOMAIN"])
     quiet = {_branch(TrialRunner(tables, scene, seed=s).run(spec), fork) for s in range(6)}
     assert len(quiet) == 1
-    runs = [TrialRunner(tables, scene, seed=s, sgp=((":ANS", 0.5),)).run(spec) for s in range(12)]
-    noisy = {_branch(run, fork) for run in runs}
-    assert noisy - {None} == {"Sorry human, the table is too heavy for me", "It's a stupid action..."}
-    # the same noise may also keep a word from being recognised (ACT-R's stream: with seed 1
-    # "table" falls below the threshold), and the dialogue then never reaches the fork
-    for run in runs:
-        if _branch(run, fork) is None:
-            assert "UNKNOWN-WORD" in [name for _, name in run.firings] and fork not in [line.text for line in run.lines]
+    noisy = {_branch(TrialRunner(tables, scene, seed=s, sgp=((":ANS", 0.5),)).run(spec), fork) for s in range(12)}
+    assert noisy == {"Sorry human, the table is too heavy for me", "It's a stupid action..."}
 
 
 def test_a_second_protocol_covers_every_context_and_runs_with_trials(tmp_path):
