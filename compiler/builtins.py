@@ -38,7 +38,7 @@ REQUEST_SLOTS: dict[str, tuple[str, ...]] = {
 }
 
 # The buffers of modules whose times ACT-R varies with :randomize-time and this project does not.
-UNRANDOMIZED_BUFFERS: frozenset[str] = frozenset({"AURAL", "AURAL-LOCATION", "VOCAL", "MOTOR"})
+UNRANDOMIZED_BUFFERS: frozenset[str] = frozenset({"MOTOR"})
 
 # The buffers whose modules take modification requests (*buffer>), as in ACT-R 7.27.
 MOD_REQUEST_BUFFERS: tuple[str, ...] = ("GOAL", "IMAGINAL")

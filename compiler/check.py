@@ -437,8 +437,9 @@ _ON_A_BUFFER = (n.BufferTest, n.BufferQuery, n.Modify, n.Request, n.Clear, n.Ove
 
 
 def _check_randomized_modules(model: n.Model, report: Report) -> None:
-    """:randomize-time varies the times of the procedural and imaginal modules only: a model
-    that also uses a module whose times ACT-R would vary is refused, not run unvaried."""
+    """:randomize-time varies the times of the procedural, imaginal, aural and vocal modules: a
+    model that also uses the motor buffer (the robot's body, whose times ACT-R's manual module
+    would vary) is refused, not run unvaried."""
     used = {node.buffer.name for p in model.items if isinstance(p, n.Production)
             for node in (*p.lhs, *p.rhs) if isinstance(node, _ON_A_BUFFER)}
     fixed = sorted(used & builtins.UNRANDOMIZED_BUFFERS)
@@ -449,8 +450,8 @@ def _check_randomized_modules(model: n.Model, report: Report) -> None:
             for p in item.params:
                 if p.name.name == ":RANDOMIZE-TIME" and not (isinstance(p.value, Symbol) and p.value.name == "NIL"):
                     report.error(p.name.span, f"{p.name.text} is not supported with the "
-                                              f"{', '.join(b.lower() for b in fixed)} buffer(s): it varies only "
-                                              f"production (:vpft) and imaginal (:vidt) times here")
+                                              f"{', '.join(b.lower() for b in fixed)} buffer(s): it varies production (:vpft), "
+                                              f"imaginal (:vidt), aural and vocal times here")
 
 
 def check_files(files: list[n.ModelFile], report: Report,

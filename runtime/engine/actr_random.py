@@ -9,7 +9,9 @@ it and turns its words into numbers, so a model with `:seed` gives Lisp ACT-R's 
   noise ACT-R adds is single-float arithmetic, which `noise` reproduces bit for bit.
 * `act-r-noise s`: s·ln((1−p)/p), p = act-r-random 1.0 kept inside [0.0001, 0.9999].
 * `randomize-time-ms t` (with `:randomize-time n`, T meaning 3): t − r + act-r-random(2r+1),
-  r = t/n rounded to the nearest integer (an exact half to the even one, as Lisp's `round`).
+  r = t/n rounded to the nearest integer (an exact half to the even one, as Lisp's `round`);
+  `randomize-time t` (seconds, the motor-style modules' feature preparation): t/n · (n − 1 +
+  act-r-random 2.0), in single floats.
 
 The words come from CPython's own MT19937 (`random.Random`), whose state is set to the one
 `init_genrand` makes: its `getrandbits(32)` is mt19937ar's `genrand_int32`, word for word.
@@ -124,6 +126,14 @@ class ActrRandom:
             return ms
         step = round(Fraction(ms, 3 if scale is True else int(scale)))
         return ms - step + self.below(1 + 2 * step)
+
+    def randomize_s(self, seconds: float, scale: Any) -> float:
+        """randomize-time of a time in seconds, a single float as ACT-R computes it:
+        t/n · (n − 1 + act-r-random 2.0)."""
+        if scale is None or seconds == 0:
+            return seconds
+        n = 3 if scale is True else int(scale)
+        return single(single(single(seconds) / n) * single(n - 1 + self.uniform(2.0)))
 
     def pick(self, items: Sequence[T]) -> T:
         """random-item: one of the items."""

@@ -8,7 +8,9 @@ default spec). `+aural-location>` finds a detectable event by its features; `+au
 max(d/2, d − 0.15), d the word's duration, which is its articulation time). An event leaves the
 audicon `:sound-decay-time` after it ends.
 
-Times are whole milliseconds, as ACT-R keeps them for sounds; an event chunk's ONSET and
+`:randomize-time` varies the detect delays of words, digits and tones (a digit's duration
+too) and the time to encode a sound, as ACT-R does. Times are whole milliseconds, as ACT-R
+keeps them for sounds; an event chunk's ONSET and
 OFFSET slots are milliseconds too, DURATION seconds.
 """
 from __future__ import annotations
@@ -129,19 +131,26 @@ class Audio(Module):
         if articulation is None:
             raise ModuleError("word sounds need the speech module for their duration")
         duration = articulation.articulation_ms(word)
-        return self.new_sound(("str", word), duration, seconds_to_ms(self.param(":DIGIT-DETECT-DELAY")),
+        return self.new_sound(("str", word), duration, self._varied(":DIGIT-DETECT-DELAY"),
                               word_recode_ms(duration), onset_s, location, WORD, "WORD")
 
     def new_digit_sound(self, digit: int | float, onset_s: float | None = None) -> SoundEvent:
-        return self.new_sound(digit, seconds_to_ms(self.param(":DIGIT-DURATION")),
-                              seconds_to_ms(self.param(":DIGIT-DETECT-DELAY")),
+        duration = self._varied(":DIGIT-DURATION")  # drawn before the delay, as ACT-R draws them
+        return self.new_sound(digit, duration, self._varied(":DIGIT-DETECT-DELAY"),
                               seconds_to_ms(self.param(":DIGIT-RECODE-DELAY")), onset_s, EXTERNAL, "DIGIT", "DIGIT")
 
     def new_tone_sound(self, frequency: int | float, duration_s: float, onset_s: float | None = None) -> SoundEvent:
         pitch = "HIGH" if frequency > 1500 else "LOW" if frequency < 900 else "MIDDLE"
-        return self.new_sound(frequency, seconds_to_ms(duration_s), seconds_to_ms(self.param(":TONE-DETECT-DELAY")),
+        return self.new_sound(frequency, seconds_to_ms(duration_s), self._varied(":TONE-DETECT-DELAY"),
                               seconds_to_ms(self.param(":TONE-RECODE-DELAY")), onset_s, EXTERNAL, "TONE", "TONE",
                               pitch)
+
+    def _vary_ms(self, ms: int) -> int:
+        """A time as :randomize-time varies it (ACT-R varies the audio module's times always)."""
+        return self.rng.randomize_ms(ms, self.param(":RANDOMIZE-TIME"))
+
+    def _varied(self, name: str) -> int:
+        return self._vary_ms(seconds_to_ms(self.param(name)))
 
     def new_sound(self, content: Any, duration_ms: int, delay_ms: int, recode_ms: int,
                   onset_s: float | None = None, location: str = EXTERNAL, kind: str = "SPEECH",
@@ -334,10 +343,10 @@ class Audio(Module):
         self.error = False
         self.busy = True
         if evt is None:
-            self.schedule(self.param(":DIGIT-RECODE-DELAY"), self._attend_failed,
-                          details="attend-sound-failure", output="medium")
+            self.schedule_ms(self._varied(":DIGIT-RECODE-DELAY"), self._attend_failed,
+                             details="attend-sound-failure", output="medium")
             return
-        self.schedule_ms(evt.recode_ms, self._encoded, evt, details=f"AUDIO-ENCODING-COMPLETE {ident}",
+        self.schedule_ms(self._vary_ms(evt.recode_ms), self._encoded, evt, details=f"AUDIO-ENCODING-COMPLETE {ident}",
                          output="high")
 
     def _attend_failed(self) -> None:

@@ -6,7 +6,8 @@ movement, 2 when only the text differs from the last one prepared, 0 for the sam
 syllable-rate·length/char-per-syllable). What the module says is heard again: at initiation
 the audicon gets a word sound at location SELF (subvocalised: an INTERNAL sound with the
 subvocalize detect delay and no recoding time). This is the phonological loop the inner
-voice runs on.
+voice runs on. `:randomize-time` varies the preparation time, as ACT-R's motor-style modules
+vary it.
 
 Whoever wants to hear the utterances (a text-to-speech voice, a trial log) registers a
 listener; the engine never imports them.
@@ -18,6 +19,7 @@ from dataclasses import dataclass
 from enum import StrEnum
 from typing import TYPE_CHECKING, Any
 
+from runtime.engine.actr_random import single
 from runtime.engine.audio import INTERNAL, SELF, WORD, Audio
 from runtime.engine.lisp import is_tagged, lisp_princ
 from runtime.engine.module import BufferSpec, Module, ModuleError, Request, register_module
@@ -202,8 +204,17 @@ class Speech(Module):
         self._change(preparation="BUSY", processor="BUSY")
         features = self._features(movement)
         self.last_prepared = movement
-        self.schedule_ms(features * FEATURE_PREP_MS, self._prepared, movement,
+        self.schedule_ms(self._preparation_ms(features), self._prepared, movement,
                          details=f"PREPARATION-COMPLETE {movement.label}", output="high")
+
+    def _preparation_ms(self, features: int) -> int:
+        """The features' preparation time, varied by :randomize-time as ACT-R varies it: in
+        seconds, as single floats, then rounded to whole ms."""
+        scale = self.param(":RANDOMIZE-TIME")
+        if scale is None:
+            return features * FEATURE_PREP_MS
+        seconds = self.rng.randomize_s(single(single(FEATURE_PREP_MS / 1000) * features), scale)
+        return round(single(seconds * 1000))
 
     def _prepared(self, movement: _Movement) -> None:
         self._change(preparation="FREE")

@@ -17,6 +17,8 @@ MODELS = {
     "noise_retrieval": "transient and permanent activation noise, chunks of two slot signatures",
     "noise_utility": "utility noise, a production below :ut",
     "randomize_time": ":randomize-time with :vpft and :vidt, with utility noise",
+    "randomize_voice": ":randomize-time with the vocal module's preparation and the aural module's detect "
+                       "delays and encoding, with :vpft",
     "partial_negated": "partial matching with a negated slot test, with activation noise",
     "er_ties": ":er t among equal chunks and equal productions",
     "er_ties_noesc": ":er t without :esc (exact matching: no activations)",
@@ -42,7 +44,7 @@ MODELS = {
     "partial_similarity": "partial matching with :ms and :md of the model's own",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
 }
-NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
+NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 
