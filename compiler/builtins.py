@@ -40,6 +40,9 @@ REQUEST_SLOTS: dict[str, tuple[str, ...]] = {
 # The buffers of modules whose times ACT-R varies with :randomize-time and this project does not.
 UNRANDOMIZED_BUFFERS: frozenset[str] = frozenset({"MOTOR"})
 
+# The buffers production compilation composes (ACT-R's goal and retrieval styles).
+COMPILED_BUFFERS: frozenset[str] = frozenset({"GOAL", "RETRIEVAL"})
+
 # The buffers whose modules take modification requests (*buffer>), as in ACT-R 7.27.
 MOD_REQUEST_BUFFERS: tuple[str, ...] = ("GOAL", "IMAGINAL")
 
@@ -53,20 +56,20 @@ SGP_PARAMETERS: frozenset[str] = frozenset(
     ":" + name for name in (
         "ALPHA ANS BLC BLL CHAR-PER-SYLLABLE CMDT DAT DCNN DECLARATIVE-FINST-SPAN "
         "DECLARATIVE-NUM-FINSTS DIGIT-DETECT-DELAY DIGIT-DURATION DIGIT-RECODE-DELAY DO-NOT-HARVEST DO-NOT-QUERY EGS "
-        "ER ESC GA IMAGINAL-ACTIVATION IMAGINAL-DELAY IU LE LF LHST MAS MD MODEL-WARNINGS MP MS NCNAR "
-        "NEEDS-MOUSE NSJI NU OL OVERSTUFF-AURAL-LOCATION PAS RANDOMIZE-TIME RETRIEVAL-ACTIVATION RHST "
+        "EPL ER ESC GA IMAGINAL-ACTIVATION IMAGINAL-DELAY IU LE LF LHST MAS MD MODEL-WARNINGS MP MS NCNAR "
+        "NEEDS-MOUSE NSJI NU OL OVERSTUFF-AURAL-LOCATION PAS PCT RANDOMIZE-TIME RETRIEVAL-ACTIVATION RHST "
         "RT SACT SEED SHOW-FOCUS SOUND-DECAY-TIME STYLE-WARNINGS SUBVOCALIZE-DETECT-DELAY SYLLABLE-RATE "
-        "TONE-DETECT-DELAY TONE-RECODE-DELAY TRACE-DETAIL TRACE-FILTER UL UNSTUFF-AURAL-LOCATION UT "
+        "TONE-DETECT-DELAY TONE-RECODE-DELAY TRACE-DETAIL TRACE-FILTER TT UL UNSTUFF-AURAL-LOCATION UT "
         "V VIDT VPFT "
     ).split())
 
 # ACT-R 7.27 parameters this project does not provide, each with why: a model that sets one is
 # refused rather than run as if the parameter had no effect (docs/actr-features.md).
-_COMPILATION = "production compilation is not implemented"
+_INDIRECT = "compiling indirect actions (:cia) and retaining indirect retrievals (:rir) are not implemented"
 _HOOK = "hook parameters take Lisp functions, which a model may not pass"
 _NO_MODULE = "this project has no vision or manual-motor module"
 SGP_REFUSED: dict[str, str] = {
-    ":EPL": _COMPILATION, ":PCT": _COMPILATION, ":TT": _COMPILATION, ":RIR": _COMPILATION,
+    ":CIA": _INDIRECT, ":RIR": _INDIRECT,
     ":PPM": "partial matching of productions is not implemented",
     ":USE-TREE": "the decision tree of conflict resolution is not implemented",
     ":DECLARATIVE-STUFFING": "stuffing the retrieval buffer is not implemented",

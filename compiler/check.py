@@ -431,6 +431,7 @@ def check_model(model: n.Model, report: Report, extra_types: dict[str, tuple[str
         elif type(item) in COMMAND_CHECKS:
             COMMAND_CHECKS[type(item)](item, scope, report)
     _check_randomized_modules(model, report)
+    _check_compiled_buffers(model, report)
 
 
 _ON_A_BUFFER = (n.BufferTest, n.BufferQuery, n.Modify, n.Request, n.Clear, n.Overwrite, n.ModRequest)
@@ -452,6 +453,34 @@ def _check_randomized_modules(model: n.Model, report: Report) -> None:
                     report.error(p.name.span, f"{p.name.text} is not supported with the "
                                               f"{', '.join(b.lower() for b in fixed)} buffer(s): it varies production (:vpft), "
                                               f"imaginal (:vidt), aural and vocal times here")
+
+
+def _set_params(model: n.Model, name: str) -> list[n.Param]:
+    """The sgp settings of one parameter in a model, other than NIL."""
+    return [p for item in model.items if isinstance(item, n.Sgp) for p in item.params
+            if p.name.name == name and not (isinstance(p.value, Symbol) and p.value.name == "NIL")]
+
+
+def _check_compiled_buffers(model: n.Model, report: Report) -> None:
+    """Production compilation composes the goal and retrieval styles of buffer: a model that
+    turns it on with other buffers in its productions is refused, not compiled differently
+    from ACT-R. So are !safe-eval! and !safe-bind!, which ACT-R compiles and !eval! and !bind!
+    (what they act as here) it does not."""
+    settings = _set_params(model, ":EPL")
+    if not settings:
+        return
+    productions = [p for p in model.items if isinstance(p, n.Production)]
+    used = {node.buffer.name for p in productions for node in (*p.lhs, *p.rhs) if isinstance(node, _ON_A_BUFFER)}
+    others = sorted(used - builtins.COMPILED_BUFFERS)
+    if others:
+        report.error(settings[0].name.span, f"{settings[0].name.text} is not supported with the "
+                                            f"{', '.join(b.lower() for b in others)} buffer(s): production "
+                                            f"compilation composes the goal and retrieval buffers only")
+    for p in productions:
+        for node in (*p.lhs, *p.rhs):
+            if isinstance(node, (n.EvalForm, n.BindForm)) and node.safe:
+                report.error(node.span, f"{'!safe-eval!' if isinstance(node, n.EvalForm) else '!safe-bind!'} "
+                                        f"is not supported with :epl (production compilation)")
 
 
 def check_files(files: list[n.ModelFile], report: Report,

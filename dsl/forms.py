@@ -169,13 +169,13 @@ RHS_MARKERS: dict[str, SectionBuilder] = {"=": _modify, "+": _request, "-": _cle
 
 def _eval(bang: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
     expr = match_all(Seq((("expr", AnyDatum("an expression")),)), items, end)["expr"]
-    return n.EvalForm(bang.span, expr)
+    return n.EvalForm(bang.span, expr, safe=bang.name == "!SAFE-EVAL!")
 
 
 def _bind(bang: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
     found = match_all(Seq((("var", Sym("a variable (=name)", test=lambda s: s.is_variable)),
                            ("expr", AnyDatum("an expression")))), items, end)
-    return n.BindForm(bang.span, found["var"], found["expr"])
+    return n.BindForm(bang.span, found["var"], found["expr"], safe=bang.name == "!SAFE-BIND!")
 
 
 def _output(bang: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
@@ -191,7 +191,7 @@ def _stop(bang: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
 # A command's node from its !command! symbol, what follows it and where it ends.
 BangBuilder = Callable[[Symbol, tuple[Datum, ...], Span], n.Node]
 # !safe-eval! and !safe-bind! act as !eval! and !bind! do; ACT-R only lets production
-# compilation go on past them, and this engine does not compile productions.
+# compilation go on past them, and the checker refuses them with :epl.
 LHS_BANGS: dict[str, BangBuilder] = {"!EVAL!": _eval, "!BIND!": _bind, "!SAFE-EVAL!": _eval, "!SAFE-BIND!": _bind}
 RHS_BANGS: dict[str, BangBuilder] = {**LHS_BANGS, "!OUTPUT!": _output, "!STOP!": _stop}
 UNSUPPORTED_BANGS = ("!MV-BIND!",)

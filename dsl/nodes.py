@@ -132,6 +132,7 @@ class BufferQuery(Node):
 @dataclass
 class EvalForm(Node):
     expr: Datum
+    safe: bool = False  # written !safe-eval!
     marker: ClassVar[str] = "!eval!"
 
 
@@ -139,6 +140,7 @@ class EvalForm(Node):
 class BindForm(Node):
     var: Symbol
     expr: Datum
+    safe: bool = False  # written !safe-bind!
     marker: ClassVar[str] = "!bind!"
 
 

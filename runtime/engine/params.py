@@ -34,6 +34,10 @@ def non_negative(v: Any) -> bool:
     return _is_number(v) and v >= 0
 
 
+def positive(v: Any) -> bool:
+    return _is_number(v) and v > 0
+
+
 def positive_int(v: Any) -> bool:
     return isinstance(v, int) and not isinstance(v, bool) and v > 0
 
@@ -67,7 +71,7 @@ def seed_pair(v: Any) -> bool:
 
 
 _WHAT: dict[Callable[[Any], bool], str] = {number: "a number", number_or_nil: "a number or NIL", t_or_nil: "T or NIL",
-         non_negative: "a non-negative number", positive_int: "a positive integer",
+         non_negative: "a non-negative number", positive: "a positive number", positive_int: "a positive integer",
          optimized_learning: "T, NIL or a positive integer", detail: "LOW, MEDIUM or HIGH",
          symbols: "a symbol or a list of symbols", anything: "any value",
          seed_pair: "a list of two non-negative integers", t_nil_or_int: "T, NIL or an integer"}
@@ -115,6 +119,10 @@ CORE: tuple[Parameter, ...] = (
     Parameter(":VPFT", None, t_or_nil, "vary production firing times by :randomize-time"),
     Parameter(":UTRACE", None, t_or_nil),
     Parameter(":ULT", None, t_or_nil, "the utility-learning trace (not printed)"),
+    # production compilation
+    Parameter(":EPL", None, t_or_nil, "production compilation"),
+    Parameter(":PCT", None, t_or_nil, "the production-compilation trace"),
+    Parameter(":TT", 2.0, positive, "the longest time between two productions that are composed"),
     # declarative
     Parameter(":LF", 1.0, non_negative, "latency factor F"),
     Parameter(":LE", 1.0, non_negative, "latency exponent f"),

@@ -26,12 +26,13 @@ from typing import Any
 
 from runtime.engine import lisp
 from runtime.engine.buffers import Buffer, harvested
+from runtime.engine.compilation import Compilation, production_text
 from runtime.engine.errors import LispError, ModuleError, ProductionError
 from runtime.engine.module import Module, Request
 from runtime.engine.scheduler import MAX, MIN, Event, Waiting, seconds_to_ms
 from runtime.engine.slot_equality import slot_equal, slot_key
 from runtime.engine.slotmath import compare
-from ruletables.codec import is_var
+from ruletables.codec import is_tagged, is_var
 from ruletables.schema import Action, ActionKind, CommandName, Condition, ConditionKind, ProductionTable
 
 Bindings = dict[str, Any]
@@ -118,6 +119,8 @@ class Production:
     reward: float | int | None = None
     action_time: float | None = None
     fixed: bool = False  # :fixed-utility — utility learning leaves it alone
+    doc: str | None = None
+    last_utility: float | None = None  # its utility (noise included) when it last matched
 
 
 class Procedural(Module):
@@ -139,14 +142,20 @@ class Procedural(Module):
         self._lhs_trace = True
         self._rhs_high: str | None = "high"
         self._rhs_medium: str | None = "medium"
+        self.compilation = Compilation(self)
+        self._user_productions = 0  # the model's own; the ones after them production compilation made
 
     # ------------------------------------------------------------------ building
 
     def load(self, tables: tuple[ProductionTable, ...]) -> None:
         self.productions = [self._compile(i, p) for i, p in enumerate(tables)]
+        self._user_productions = len(self.productions)
         self.definition_warnings = _undefined_slot_warnings(tables, self._known_slots())
         for p in self.productions:
             p.steps = self._compile_rhs(p)
+        self._index()
+
+    def _index(self) -> None:
         self._by_name = {p.name: p for p in self.productions}
         groups: dict[tuple[str, str], dict[Any, list[Production]]] = {}
         self._unkeyed = []
@@ -202,7 +211,7 @@ class Procedural(Module):
                                        and a["buffer"] not in queried))
         return Production(table["name"], order, where, table["lhs"], table["rhs"], lhs.matches, lhs.var_tests,
                           lhs.queries, lhs.code, lhs.reads, lhs.tested, kept, key, requested, unqueried,
-                          queries=list(lhs.queries), reads=list(lhs.reads))
+                          queries=list(lhs.queries), reads=list(lhs.reads), doc=table.get("doc"))
 
     def _buffer(self, name: str, where: str) -> Buffer:
         if name not in self.model.buffers:
@@ -217,11 +226,16 @@ class Procedural(Module):
         self.firings = 0
         self.last_fired = None
         self.disabled.clear()  # ACT-R's reset defines the productions afresh, all enabled
+        if len(self.productions) > self._user_productions:  # … and only the model's own
+            del self.productions[self._user_productions:]
+            self._index()
         for p in self.productions:
             p.utility_settled = False
             p.reward = None
             p.action_time = None
             p.fixed = False
+            p.last_utility = None
+        self.compilation.reset(self.productions)
 
     def find(self, name: str) -> Production | None:
         return self._by_name.get(name)
@@ -337,6 +351,7 @@ class Procedural(Module):
             if b is None:
                 continue
             u = p.utility + self.rng.noise(egs) if egs else p.utility
+            p.last_utility = u
             if threshold is not None and u < threshold:
                 continue
             if not best or u > best_u:
@@ -363,12 +378,7 @@ class Procedural(Module):
         # ACT-R gives a production without an spp :u the :iu in force when its utility is first used
         iu = self.model.params.values[":IU"]
         for p in self.productions:
-            p.harvest = harvested(p.tested, p.kept, skip)
-            # ACT-R 7.27's safe querying: a request to a buffer the LHS does not query waits for its
-            # module to be free, as though `?buffer> state free` were written last on the LHS
-            implied = [b for b in p.unqueried if b not in unasked]
-            p.queries = p.lhs_queries + [(b, "=", "STATE", "FREE") for b in implied]
-            p.reads = p.lhs_reads + [("QUERY-BUFFER-ACTION", b) for b in implied]
+            self._settle(p, skip, unasked)
             if not p.utility_settled:
                 p.utility, p.utility_settled = iu, True
         values = self.model.params.values
@@ -377,6 +387,15 @@ class Procedural(Module):
         self._rhs_high, self._rhs_medium = ("high", "medium") if values[":RHST"] is True else (None, None)
         if self._waiting is None and self._due is None and not self.busy:
             self._wait()
+
+    def _settle(self, p: Production, skip: set[str], unasked: set[str]) -> None:
+        """What a production's harvesting and queries are under the parameters of this run."""
+        p.harvest = harvested(p.tested, p.kept, skip)
+        # ACT-R 7.27's safe querying: a request to a buffer the LHS does not query waits for its
+        # module to be free, as though `?buffer> state free` were written last on the LHS
+        implied = [b for b in p.unqueried if b not in unasked]
+        p.queries = p.lhs_queries + [(b, "=", "STATE", "FREE") for b in implied]
+        p.reads = p.lhs_reads + [("QUERY-BUFFER-ACTION", b) for b in implied]
 
     def _wait(self) -> None:
         self._waiting = self.schedule_after_change(self.conflict_resolution, details="CONFLICT-RESOLUTION",
@@ -428,7 +447,65 @@ class Procedural(Module):
         self._learn(p, selected_ms)
         self._due = sched(0, self.conflict_resolution, details="CONFLICT-RESOLUTION",
                           priority=MIN, output="medium", maintenance=True)
+        if self.model.params.values[":EPL"]:
+            self.compilation.fired(p, b)
         self.busy = False
+
+    # ------------------------------------------------------------------ compiled productions
+
+    def add_compiled(self, compilation: Compilation, doc: str, conditions: list, actions: list,
+                     p1: Production, p2: Production) -> None:
+        """The production compilation composed of p1 and p2: new, made again, or a user's."""
+        name = self.model.chunks.new_name("PRODUCTION")
+        while name in self._by_name:
+            name = self.model.chunks.new_name("PRODUCTION")
+        table: ProductionTable = {"name": name, "loc": None, "doc": doc,  # type: ignore[typeddict-item]
+                                  "lhs": tuple(_condition_table(c) for c in conditions),
+                                  "rhs": tuple(_action_table(a) for a in actions)}
+        p3 = self._compile(len(self.productions), table)
+        values = self.model.params.values
+        trace = values[":PCT"] and values[":V"]
+        old = compilation.duplicate(p3, doc)
+        if old is None:
+            p3.steps = self._compile_rhs(p3)
+            self._settle(p3, self.model.do_not_harvest(), self.model.do_not_query())
+            if trace:
+                self.model.output("  New production:\n")
+                self.model.output(production_text(name, doc, conditions, actions))
+            dat = values[":DAT"]
+            p3.action_time = max(dat if p.action_time is None else p.action_time for p in (p1, p2))
+            rewards = [p.reward for p in (p1, p2) if isinstance(p.reward, (int, float))]
+            p3.reward = max(rewards) if rewards else p1.reward if p1.reward is not None else p2.reward
+            p3.utility, p3.utility_settled = values[":NU"], True
+            self.productions.append(p3)
+            self._index()
+            compilation.added(p3, doc)
+            shown = p3
+        elif not compilation.shapes[old.name].user:
+            if trace:
+                self.model.output(f"  Recreating production {old.name}")
+            if values[":UL"] and not old.fixed:
+                old.utility += values[":ALPHA"] * (p1.utility - old.utility)
+            shown = old
+        else:
+            if trace:
+                self.model.output(f"  Result is production {old.name}\n  No actions taken.")
+            return
+        if trace:
+            self._print_parameters(shown)
+
+    def _print_parameters(self, p: Production) -> None:
+        """spp's listing of a production's parameters, as ACT-R prints it."""
+        values = self.model.params.values
+        out = self.model.output
+        out(f"Parameters for production {p.name}:")
+        if values[":ESC"]:
+            out(f" :utility {_fixed(p.last_utility)}")
+        out(f" :u  {_fixed(p.utility)}")
+        out(f" :at {_fixed(p.action_time if p.action_time is not None else values[':DAT'])}")
+        if values[":ESC"] and values[":UL"]:
+            out(f" :reward {_fixed(p.reward)}")
+            out(f" :fixed-utility {_fixed(True if p.fixed else None)}")
 
     def _output_text(self, p: Production, args: tuple, b: Bindings) -> str:
         try:
@@ -496,6 +573,35 @@ class Procedural(Module):
             if not p.fixed:
                 p.utility += alpha * (amount - (now - selected_ms) / 1000 - p.utility)
         self._fired_since_reward = []
+
+
+def _fixed(value: Any) -> str:
+    """~6,3F for a number, ~6@s for anything else."""
+    if isinstance(value, (int, float)) and not isinstance(value, bool):
+        return f"{value:6.3f}"
+    return f"{lisp.lisp_repr(value):>6}"
+
+
+def _condition_table(item: tuple) -> Condition:
+    (op, buffer, _), slots = item
+    if op == "?":
+        return {"kind": ConditionKind.QUERY, "buffer": buffer, "tests": tuple(slots)}
+    return {"kind": ConditionKind.MATCH, "buffer": buffer, "isa": None, "tests": tuple(slots)}
+
+
+def _action_table(item: tuple) -> Action:
+    (op, buffer, _), slots = item
+    if op == "!":
+        if buffer == "STOP":
+            return {"kind": ActionKind.STOP}
+        value = slots[0]
+        return {"kind": ActionKind.OUTPUT, "args": value[1] if is_tagged(value, "list") else value}
+    if op == "-":
+        return {"kind": ActionKind.CLEAR, "buffer": buffer}
+    if op == "+":
+        return {"kind": ActionKind.REQUEST, "buffer": buffer, "isa": None, "tests": tuple(slots)}
+    kind = ActionKind.MODIFY if op == "=" else ActionKind.MOD_REQUEST
+    return {"kind": kind, "buffer": buffer, "slots": tuple((slot, v) for _, slot, v in slots or ())}
 
 
 def _statement_slots(item: Condition | Action) -> list[str]:

@@ -42,6 +42,9 @@ MODELS = {
     "noise_recent": "activation noise among recently retrieved chunks (finst order)",
     "noise_recent_partial": "… under partial matching",
     "partial_similarity": "partial matching with :ms and :md of the model's own",
+    "compile_count": "production compilation (:epl, :pct): goal and retrieval styles, a retrieved chunk "
+                     "instantiated, productions made again (utility learned from the first parent), a pair "
+                     "the retrieval style forbids",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
 }
 NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",

@@ -1,0 +1,34 @@
+;; Production compilation (:epl, :pct): counting by retrievals (the retrieval style) and goal
+;; modifications (the goal style), composed into productions that count without retrieving;
+;; a restart with its reward; composing a pair again strengthens the production made before.
+(clear-all)
+(define-model compile-count
+  (sgp :esc t :ul t :epl t :pct t :v t)
+  (chunk-type count-order first second)
+  (chunk-type count start state)
+  (add-dm (start isa chunk) (counting isa chunk))
+  (add-dm (a isa count-order first 1 second 2)
+          (b isa count-order first 2 second 3)
+          (c isa count-order first 3 second 4)
+          (g isa count start 1 state start))
+  (goal-focus g)
+
+  (p start
+     =goal> isa count start =n state start
+     ==>
+     +retrieval> isa count-order first =n
+     =goal> state counting)
+
+  (p increment
+     =goal> isa count start =n state counting
+     =retrieval> isa count-order first =n second =m
+     ==>
+     !output! (=m)
+     =goal> start =m state start)
+
+  (p restart
+     =goal> isa count state counting
+     ?retrieval> buffer failure
+     ==>
+     =goal> start 1 state start)
+  (spp restart :reward 10))
