@@ -45,9 +45,12 @@ MODELS = {
     "compile_count": "production compilation (:epl, :pct): goal and retrieval styles, a retrieved chunk "
                      "instantiated, productions made again (utility learned from the first parent), a pair "
                      "the retrieval style forbids",
+    "compile_goal": "production compilation's other outcomes: a user's production made again, productions "
+                    "invalid for compilation, :tt, a cleared buffer, !stop! first, a query kept",
+    "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
 }
-NOISY = ["noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
+NOISY = ["compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 
