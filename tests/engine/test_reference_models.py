@@ -47,6 +47,8 @@ MODELS = {
                      "the retrieval style forbids",
     "compile_goal": "production compilation's other outcomes: a user's production made again, productions "
                     "invalid for compilation, :tt, a cleared buffer, !stop! first, a query kept",
+    "compile_requests": "production compilation of +goal> and *goal> requests, a retrieval harvested and "
+                        "requested again, an unharvested retrieval buffer, the goal's buffer variable",
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
 }
