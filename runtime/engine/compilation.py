@@ -2,10 +2,10 @@
 
 When a production fires within `:tt` of the one before, the two may be composed into a new
 production that does in one step what they did in two: each buffer the pair uses is composed
-by the rules of its compilation style — the goal style (goal buffer) and the retrieval style
-(retrieval buffer, whose request and harvest drop out, the retrieved chunk's values
-instantiated into the new production). The checker refuses `:epl` in models whose productions
-use buffers of the other styles.
+by the rules of its compilation style — the goal style (goal buffer), the imaginal style
+(imaginal buffer) and the retrieval style (retrieval buffer, whose request and harvest drop
+out, the retrieved chunk's values instantiated into the new production). The checker refuses
+`:epl` in models whose productions use buffers of the other styles.
 
 The new production is named PRODUCTION0, PRODUCTION1 … with the parents' names (and the chunk
 a dropped retrieval brought) as its documentation, starts at `:nu`, and joins conflict
@@ -41,8 +41,8 @@ Rep = tuple[list[Item], list[Item]]  # (conditions, actions)
 Pair = list  # [variable, value]: one binding, mutable so that mappings can share it
 Alist = list  # of Pairs
 
-GOAL_STYLE, RETRIEVAL_STYLE = "GOAL", "RETRIEVAL"
-STYLES = {"GOAL": GOAL_STYLE, "RETRIEVAL": RETRIEVAL_STYLE}
+GOAL_STYLE, IMAGINAL_STYLE, RETRIEVAL_STYLE = "GOAL", "IMAGINAL", "RETRIEVAL"
+STYLES = {"GOAL": GOAL_STYLE, "IMAGINAL": IMAGINAL_STYLE, "RETRIEVAL": RETRIEVAL_STYLE}
 
 
 # ---------------------------------------------------------------------- Lisp's list operations
@@ -329,6 +329,8 @@ class _Pair:
 
 
 def _map_pairs(pair: _Pair, p1_slots: list, p2_slots: list, slots: Iterable[str]) -> list:
+    """For each slot both set and test: the second's variable stands for the first's value, or
+    the first's variable for the second's constant."""
     out: list = []
     for slot in slots:
         for a in (x for x in p1_slots if x[0] == "=" and x[1] == slot):
@@ -341,24 +343,48 @@ def _equal_slots(*lists: list) -> list[str]:
     return remove_duplicates(x[1] for slots in lists for x in slots if x[0] == "=")
 
 
-def map_goal(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> list:
-    i1, i2 = pair.usage(buffer)
-    c2 = _slots_of(_find(p2s[0], "=", buffer))
-    if i1 in (4, 12, 13, 44) and i2 in (8, 9, 12, 13, 40, 44):
-        a1 = _slots_of(_find(p1s[1], "+", buffer))
+@dataclass(frozen=True)
+class _Cases:
+    """Which usages of a buffer each of ACT-R's mappings of a goal-like style applies to."""
+
+    request: tuple[tuple[int, ...], tuple[int, ...]]  # a + in the first, a test in the second
+    modify: tuple[tuple[int, ...], tuple[int, ...]]  # an = action in the first
+    mod_request: tuple[tuple[int, ...], tuple[int, ...]]  # a * action in the first
+    tested: tuple[tuple[int, ...], tuple[int, ...]]  # only a test in the first
+    tested_op: str  # the op of the first's statement the tested case reads (the goal style's finds none)
+
+
+def _within(cases: tuple[tuple[int, ...], tuple[int, ...]], i1: int, i2: int) -> bool:
+    return i1 in cases[0] and i2 in cases[1]
+
+
+def _map_goal_like(cases: _Cases) -> Callable[[_Pair, str, Rep, Rep], list]:
+    def mapping(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> list:
+        i1, i2 = pair.usage(buffer)
+        c2 = _slots_of(_find(p2s[0], "=", buffer))
         a2 = _slots_of(_find(p2s[1], "=", buffer) or _find(p2s[1], "*", buffer))
-        return _map_pairs(pair, a1, c2, _equal_slots(a1, c2, a2))
-    if (i1 == 9 and i2 in (8, 9, 12, 13)) or (i1 == 40 and i2 in (8, 12, 40, 44)):
-        c1 = _slots_of(_find(p1s[0], "=", buffer))
-        a1 = _slots_of(_find(p1s[1], "=" if i1 == 9 else "*", buffer))
-        a2 = _slots_of(_find(p2s[1], "=", buffer) or _find(p2s[1], "*", buffer))
-        changed = {x[1] for x in a1}
-        p1_slots = [x for x in c1 if x[0] == "=" and x[1] not in changed] + a1
-        return _map_pairs(pair, p1_slots, c2, _equal_slots(p1_slots, c2, a2))
-    if i1 == 8 and i2 in (8, 9, 12, 13, 40, 44):
-        c1 = _slots_of(_find(p1s[0], "+", buffer))  # ACT-R looks for a + condition here: there is none
-        return _map_pairs(pair, c1, c2, [s for s in _equal_slots(c1) if s in _equal_slots(c2)])
-    return []
+        if _within(cases.request, i1, i2):
+            a1 = _slots_of(_find(p1s[1], "+", buffer))
+            return _map_pairs(pair, a1, c2, _equal_slots(a1, c2, a2))
+        if _within(cases.modify, i1, i2) or _within(cases.mod_request, i1, i2):
+            c1 = _slots_of(_find(p1s[0], "=", buffer))
+            a1 = _slots_of(_find(p1s[1], "=" if _within(cases.modify, i1, i2) else "*", buffer))
+            changed = {x[1] for x in a1}
+            p1_slots = [x for x in c1 if x[0] == "=" and x[1] not in changed] + a1
+            return _map_pairs(pair, p1_slots, c2, _equal_slots(p1_slots, c2, a2))
+        if _within(cases.tested, i1, i2):
+            c1 = _slots_of(_find(p1s[0], cases.tested_op, buffer))
+            return _map_pairs(pair, c1, c2, intersection(_equal_slots(c1), _equal_slots(c2)))
+        return []
+    return mapping
+
+
+map_goal = _map_goal_like(_Cases(((4, 12, 13, 44), (8, 9, 12, 13, 40, 44)), ((9,), (8, 9, 12, 13)),
+                                 ((40,), (8, 12, 40, 44)), ((8,), (8, 9, 12, 13, 40, 44)), "+"))
+map_imaginal = _map_goal_like(_Cases(((4, 12, 13, 20, 28, 29), (8, 9, 12, 13, 24, 25, 28, 29, 40, 56)),
+                                     ((9, 25), (8, 9, 12, 13, 24, 25, 28, 29)),
+                                     ((40, 56), (8, 9, 24, 25, 40, 56)),
+                                     ((8, 24), (8, 9, 12, 13, 24, 25, 28, 29, 40, 56)), "="))
 
 
 def _slots_of(item: Item | None) -> list:
@@ -389,7 +415,7 @@ def _value(alist: Alist, key: Any) -> Any:
     return None if found is None else found[1]
 
 
-def _union_actions(a1: Item, a2: Item, bindings: Alist) -> Item:
+def _union_actions(a1: Item, a2: Item) -> Item:
     """ACT-R's buffer+-union: the first's slots the second does not set, then the second's."""
     names = [x[1] for x in a2[1] or ()]
     remain = [x for x in a1[1] or () if not (x[0] == "=" and x[1] in names)]
@@ -417,26 +443,15 @@ def compose_goal(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> tuple[list[Ite
     a1m, a2m = _find(p1s[1], "=", buffer), _find(p2s[1], "=", buffer)
     a1p, a2p = _find(p1s[1], "+", buffer), _find(p2s[1], "+", buffer)
     a1r, a2r = _find(p1s[1], "*", buffer), _find(p2s[1], "*", buffer)
-    bindings = pair.b1 + pair.instan
     if i1 in (4, 12, 13, 44):
-        later = (_union_actions(a1p, a2m, bindings) if a1p and a2m else _union_actions(a1p, a2r, bindings)
+        later = (_union_actions(a1p, a2m) if a1p and a2m else _union_actions(a1p, a2r)
                  if a1p and a2r else a1p)
         return _listed(c1), _listed(a1m or a1r, later)
     if i1 in (0, 8):
         return _listed(_union_conditions(c1, c2, a1m)), _listed(a2m, a2r, a2p)
     if i1 in (9, 40):
-        cond = _union_conditions(c1, c2, a1m or a1r)
-        if i2 == 8 and not pair.compiler.unharvested(buffer) and a1m is not None and not a1m[1]:
-            mod = None
-        elif a1r and a2m:
-            mod = _union_actions(a1r, a2m, bindings)
-        elif a1m or a2m:
-            mod = _union_actions(a1m or (a2m[0], ()), a2m or (a1m[0], ()), bindings) if a1m and a2m else a1m or a2m
-        elif a1r or a2r:
-            mod = _union_actions(a1r, a2r, bindings) if a1r and a2r else a1r or a2r
-        else:
-            mod = None
-        return _listed(cond), _listed(mod, a2p)
+        return (_listed(_union_conditions(c1, c2, a1m or a1r)),
+                _listed(_merged_mods(pair, buffer, i2, (8,), a1m, a2m, a1r, a2r), a2p))
     return [], []
 
 
@@ -572,18 +587,156 @@ def goal_reason(i1: int, i2: int, failed: Check | bool | None) -> str:
     return "one production makes a modification and the other makes a modification request"
 
 
-def check_goal_consistency(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> bool:
-    i1, _ = pair.usage(buffer)
-    op = {4: "+", 12: "+", 13: "+", 44: "+", 9: "=", 40: "*"}.get(i1)
-    if op is None:
+def _consistency(ops: dict[int, str]) -> Check:
+    """ACT-R's check-consistency: what the first production's action on the buffer sets (by its
+    usage: a request, a modification or a modification request) is what the second tests."""
+    def check(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> bool:
+        op = ops.get(pair.usage(buffer)[0])
+        if op is None:
+            return True
+        action = replace_variables(_slots_of(_find(p1s[1], op, buffer)), pair.b1)
+        condition = replace_variables(_slots_of(_find(p2s[0], "=", buffer)), pair.b2)
+        for test in condition:
+            setting = [a for a in action if a[1] == test[1]]
+            if setting and not all(slot_equal(a[2], test[2]) for a in setting):
+                return False
         return True
-    action = replace_variables(_slots_of(_find(p1s[1], op, buffer)), pair.b1)
-    condition = replace_variables(_slots_of(_find(p2s[0], "=", buffer)), pair.b2)
-    for test in condition:
-        setting = [a for a in action if a[1] == test[1]]
-        if setting and not all(slot_equal(a[2], test[2]) for a in setting):
-            return False
-    return True
+    return check
+
+
+check_goal_consistency = _consistency({4: "+", 12: "+", 13: "+", 44: "+", 9: "=", 40: "*"})
+check_imaginal_consistency = _consistency({4: "+", 12: "+", 13: "+", 20: "+", 28: "+", 29: "+", 9: "=", 25: "=",
+                                           40: "*", 56: "*"})
+
+
+def compose_imaginal(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> tuple[list[Item], list[Item]]:
+    i1, i2 = pair.usage(buffer)
+    c1, c2 = _find(p1s[0], "=", buffer), _find(p2s[0], "=", buffer)
+    q1, q2 = _find(p1s[0], "?", buffer), _find(p2s[0], "?", buffer)
+    a1m, a2m = _find(p1s[1], "=", buffer), _find(p2s[1], "=", buffer)
+    a1p, a2p = _find(p1s[1], "+", buffer), _find(p2s[1], "+", buffer)
+    a1r, a2r = _find(p1s[1], "*", buffer), _find(p2s[1], "*", buffer)
+    if i1 in (4, 12, 13, 20, 28, 29):
+        later = (_union_actions(a1p, a2m) if a1p and a2m else _union_actions(a1p, a2r)
+                 if a1p and a2r else a1p)
+        return _listed(c1, q1), _listed(a1m or a1r, later)
+    if i1 in (0, 8, 16, 24):
+        if q1 is None and q2 is not None and not pair.compiler.unharvested(buffer):
+            kept = tuple(x for x in q2[1] if x != ("=", "BUFFER", "EMPTY"))
+            q2 = (q2[0], kept) if kept else None
+        return _listed(_union_conditions(c1, c2, a1m), q1 or q2), _listed(a2m, a2r, a2p)
+    if i1 in (9, 40, 25, 56):
+        # a modification request followed by a state free query: the query goes
+        query = q1 or (q2 if not (i1 == 40 and i2 in (24, 25, 56)) else None)
+        return _listed(_union_conditions(c1, c2, a1m or a1r), query), _listed(_merged_mods(pair, buffer, i2, (8, 24),
+                                                                                         a1m, a2m, a1r, a2r), a2p)
+    return [], []
+
+
+def _merged_mods(pair: _Pair, buffer: str, i2: int, harvesting: tuple[int, ...], a1m: Item | None,
+                 a2m: Item | None, a1r: Item | None, a2r: Item | None) -> Item | None:
+    """The one modification (or modification request) the pair's make together."""
+    if i2 in harvesting and not pair.compiler.unharvested(buffer) and a1m is not None and not a1m[1]:
+        return None
+    if a1r and a2m:
+        return _union_actions(a1r, a2m)
+    if a1m or a2m:
+        return _union_actions(a1m, a2m) if a1m and a2m else a1m or a2m
+    if a1r or a2r:
+        return _union_actions(a1r, a2r) if a1r and a2r else a1r or a2r
+    return None
+
+
+def _i_b_c3(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> bool:
+    return all(x == ("=", "STATE", "FREE") for x in _query_slots(p2s, buffer))
+
+
+def _i_b_c4(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> bool:
+    return _i_b_c3(pair, buffer, p1s, p2s) and _no_rhs_goal_ref(pair, buffer, p1s, p2s)
+
+
+def _i_b_c5(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> bool:
+    return pair.compiler.unharvested(buffer)
+
+
+def _i_b_c6(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> bool:
+    return _i_b_c5(pair, buffer, p1s, p2s) and _r_b_c2(pair, buffer, p1s, p2s)
+
+
+def _i_b_c7(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> bool:
+    return _i_b_c5(pair, buffer, p1s, p2s) and _no_rhs_goal_ref(pair, buffer, p1s, p2s)
+
+
+def _i_b_c8(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> bool:
+    return _i_b_c5(pair, buffer, p1s, p2s) and _i_b_c3(pair, buffer, p1s, p2s)
+
+
+def _i_b_c10(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> bool:
+    return _r_b_c2(pair, buffer, p1s, p2s) and _no_goal_harvesting_or_null_mod(pair, buffer, p1s, p2s)
+
+
+_IMAGINAL_CHECKS: dict[str, Check] = {
+    "I-B-C1": _r_b_c1, "I-B-C2": _r_b_c2, "I-B-C3": _i_b_c3, "I-B-C4": _i_b_c4, "I-B-C5": _i_b_c5,
+    "I-B-C6": _i_b_c6, "I-B-C7": _i_b_c7, "I-B-C8": _i_b_c8, "I-B-C9": _no_goal_harvesting_or_null_mod,
+    "I-B-C10": _i_b_c10, "NO-RHS-IMAGINAL-REF": _no_rhs_goal_ref}
+IMAGINAL_TABLE = _table(
+    "56 56 I-B-C3;56 40 T;56 25 I-B-C3;56 24 I-B-C8;56 16 I-B-C1;56 9 T;56 8 I-B-C5;56 0 T;"
+    "40 56 I-B-C3;40 40 T;40 25 I-B-C3;40 24 I-B-C8;40 16 I-B-C1;40 9 T;40 8 I-B-C5;40 0 T;"
+    + "".join(f"{i} 56 I-B-C4;{i} 40 NO-RHS-IMAGINAL-REF;{i} 25 I-B-C3;{i} 24 I-B-C8;{i} 16 I-B-C1;"
+              f"{i} 9 NO-RHS-IMAGINAL-REF;{i} 8 I-B-C7;{i} 0 T;" for i in (29, 28, 20, 13, 12, 4))
+    + "25 29 I-B-C2;25 28 I-B-C2;25 25 I-B-C2;25 24 I-B-C10;25 20 I-B-C2;25 16 I-B-C2;25 13 T;25 12 T;25 9 T;"
+    "25 8 I-B-C9;25 4 T;25 0 T;"
+    "24 56 I-B-C6;24 40 I-B-C6;24 29 I-B-C6;24 28 I-B-C6;24 25 I-B-C6;24 24 I-B-C6;24 20 I-B-C2;24 16 I-B-C2;"
+    "24 13 I-B-C5;24 12 I-B-C5;24 9 I-B-C5;24 8 I-B-C5;24 4 T;24 0 T;"
+    "16 56 I-B-C2;16 40 T;16 29 I-B-C2;16 28 I-B-C2;16 25 I-B-C2;16 24 I-B-C2;16 20 I-B-C2;16 16 I-B-C2;"
+    "16 13 T;16 12 T;16 9 T;16 8 T;16 4 T;16 0 T;"
+    "9 29 T;9 28 T;9 25 T;9 24 I-B-C9;9 20 T;9 16 T;9 13 T;9 12 T;9 9 T;9 8 I-B-C9;9 4 T;9 0 T;"
+    "8 56 I-B-C5;8 40 I-B-C5;8 29 I-B-C5;8 28 I-B-C5;8 25 I-B-C5;8 24 I-B-C5;8 20 T;8 16 T;8 13 I-B-C5;"
+    "8 12 I-B-C5;8 9 I-B-C5;8 8 I-B-C5;8 4 T;8 0 T;"
+    "0 56 T;0 40 T;0 29 T;0 28 T;0 25 T;0 24 T;0 20 T;0 16 T;0 13 T;0 12 T;0 9 T;0 8 T;0 4 T",
+    _IMAGINAL_CHECKS)
+
+_I_STRICT = ("strict harvesting is enabled for the buffer and the combined production would leave the buffer with a "
+             "chunk while the original pair would have left it empty")
+_IMAGINAL_FAILURES: dict[Check, str] = {
+    _no_rhs_goal_ref: "the buffer variable cannot be used in the actions of the second production if there is a "
+                      "request in the first production.",
+    _r_b_c1: "when the first production makes a request and the second does not harvest it the second can only query "
+             "for state busy or buffer empty.",
+    _r_b_c2: "the queries in both productions must be the same.",
+    _i_b_c3: "when the first production makes a request and the second harvests it the second can only query for "
+             "state free.",
+    _i_b_c4: "when the first production makes a request and the second harvests it the second can only query for "
+             "state free and the buffer variable cannot be used in the actions of the second.",
+    _i_b_c5: "strict harvesting is enabled for the buffer and either the first production cleared the buffer or the "
+             "combined production would leave the buffer with a chunk while the original pair would have left it "
+             "empty.",
+    _i_b_c6: f"either {_I_STRICT} or the queries in the productions are not the same.",
+    _i_b_c7: f"either {_I_STRICT} or the buffer variable cannot be used in the actions of the second production if "
+             f"there is a request in the first production.",
+    _i_b_c8: f"either {_I_STRICT} or the first production makes a request and the second harvests it so it can only "
+             f"query for state free."}
+_I_CLEARED = (2, 6, 10, 11, 14, 15, 42, 43, 46, 47, 18, 22, 26, 27, 30, 31, 58, 59, 63, 62)
+_I_REQUESTS = (4, 12, 13, 20, 28, 29)
+
+
+def imaginal_reason(i1: int, i2: int, failed: Check | bool | None) -> str:
+    if callable(failed) and failed in _IMAGINAL_FAILURES:
+        return _IMAGINAL_FAILURES[failed]
+    for index, which in ((i1, "first"), (i2, "second")):
+        if index in _I_CLEARED:
+            return f"the buffer is explicitly cleared in the {which} production."
+        if index in (44, 45, 60, 61):
+            return f"the {which} production makes both a request and a modification request."
+        if index in (41, 57):
+            return f"the {which} production makes both a modification and a modification request."
+        if which == "second" and index in (40, 56):
+            return "the first production makes a modification and the second makes a modification request."
+    if i1 in _I_REQUESTS:
+        return "both productions make requests."
+    if i2 in _I_REQUESTS:
+        return "the first production makes a modification request and the second makes a request."
+    return "the first production makes a modification request and the other makes a modification."
 
 
 @dataclass(frozen=True)
@@ -598,6 +751,8 @@ class Style:
 
 STYLE_RULES = {
     GOAL_STYLE: Style(GOAL_TABLE, map_goal, compose_goal, check_goal_consistency, False, goal_reason),
+    IMAGINAL_STYLE: Style(IMAGINAL_TABLE, map_imaginal, compose_imaginal, check_imaginal_consistency, False,
+                          imaginal_reason),
     RETRIEVAL_STYLE: Style(RETRIEVAL_TABLE, map_retrieval, compose_retrieval, None, True, retrieval_reason),
 }
 

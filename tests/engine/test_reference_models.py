@@ -49,6 +49,8 @@ MODELS = {
                     "invalid for compilation, :tt, a cleared buffer, !stop! first, a query kept",
     "compile_requests": "production compilation of +goal> and *goal> requests, a retrieval harvested and "
                         "requested again, an unharvested retrieval buffer, the goal's buffer variable",
+    "compile_imaginal": "production compilation of the imaginal style (+imaginal>, =imaginal>, *imaginal>, "
+                        "-imaginal>), paired associates with rewards, compiled productions firing",
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
 }

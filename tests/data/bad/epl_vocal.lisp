@@ -1,7 +1,7 @@
 (define-model m
   (sgp :epl t :pct t)
-  (p note
+  (p say
      =goal> state start
      ==>
-     +imaginal> item 1
-     =goal> state noted))
+     +vocal> cmd speak string "one"
+     =goal> state said))
