@@ -21,7 +21,8 @@ def _parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run a model or a domain trial")
     run.add_argument("source", metavar="FILE|DIR")
     source = run.add_mutually_exclusive_group()
-    source.add_argument("--say", metavar="TEXT")
+    source.add_argument("--say", action="append", metavar="TEXT",
+                        help="the partner's command (domain runs; repeat for a session of several)")
     source.add_argument("--hear", metavar="WAV")
     run.add_argument("--context", metavar="ID")
     run.add_argument("--no-inner-speech", action="store_true")

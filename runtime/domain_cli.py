@@ -16,7 +16,7 @@ from runtime.experiment import experiment_json, run_blocks
 from runtime.options import OptionError, check_domain
 from runtime.partner import Heard
 from runtime.scene_from_domain import DomainError, scene_spec
-from runtime.trial import ROBOT_SPEECH, Line, TrialRunner, TrialSpec
+from runtime.trial import ROBOT_SPEECH, Line, TrialResult, TrialRunner, TrialSpec
 
 _STYLE = {"inner": ("\x1b[3;33m", "  (thinks) "), "overt": ("\x1b[1;31m", "ROBOT:     "),
           "partner": ("\x1b[1;34m", "PARTNER:   "), "log": ("\x1b[2m", "  [log]    ")}
@@ -121,9 +121,9 @@ def heard(tables: dict[str, Any], text: str, confidence: float) -> Heard:
 
 
 def _heard(args: argparse.Namespace, tables: dict[str, Any]) -> Heard | None:
-    """The partner's command: --say, or what the recogniser hears in --hear (and how sure)."""
+    """The partner's (first) command: --say, or what the recogniser hears in --hear (and how sure)."""
     if args.say:
-        return Heard(args.say)
+        return Heard(args.say[0])
     from runtime.voice import VoiceError
     from runtime.voice.hear import domain_grammar
     from runtime.voice.stt import hear_file
@@ -169,11 +169,15 @@ def run_domain(args: argparse.Namespace) -> int:
     if args.trace:
         sinks = (JsonLinesSink(sys.stdout) if args.trace == "json" else ActrTextSink(sys.stdout),)
     try:
-        result = runner.run(spec, inner_speech=not args.no_inner_speech, sinks=sinks, body=body)
+        if args.say and len(args.say) > 1:
+            results = _session(runner, context, args, body, sinks)
+        else:
+            results = [runner.run(spec, inner_speech=not args.no_inner_speech, sinks=sinks, body=body)]
     except DomainError as error:
         return _fail(str(error))
-    print(f"\n{'success' if result.success else 'failure'}: {result.verdict.task} — {result.verdict.reason}")
-    print(f"t_e {result.te_ms} ms, t_d {result.td_ms} ms, transparent: {result.transparent}")
+    for result in results:
+        print(f"\n{'success' if result.success else 'failure'}: {result.verdict.task} — {result.verdict.reason}")
+        print(f"t_e {result.te_ms} ms, t_d {result.td_ms} ms, transparent: {result.transparent}")
     if args.gif:
         frames = body.record_gif(args.gif)
         print(f"wrote {args.gif} ({frames} frames)")
@@ -181,10 +185,26 @@ def run_domain(args: argparse.Namespace) -> int:
         body.snapshot_png(args.png)
         print(f"wrote {args.png}")
     if args.json:
-        Path(args.json).write_text(json.dumps(result.to_json(), indent=1) + "\n", encoding="utf-8")
-    if result.interrupted:
-        return _fail(f"the trial was interrupted: {result.error}")
+        written = results[0].to_json() if len(results) == 1 else {"session": [r.to_json() for r in results]}
+        Path(args.json).write_text(json.dumps(written, indent=1) + "\n", encoding="utf-8")
+    interrupted = next((r for r in results if r.interrupted), None)
+    if interrupted is not None:
+        return _fail(f"the trial was interrupted: {interrupted.error}")
     return 0
+
+
+def _session(runner: TrialRunner, context: str, args: argparse.Namespace, body, sinks) -> list[TrialResult]:
+    """Each --say in turn, in one world and one mind (runtime.session); the --reply answers
+    the robot's questions in order, whichever command it asks them in."""
+    from runtime.partner import protocol_answers
+    from runtime.session import Session
+
+    session = Session(runner, context, inner_speech=not args.no_inner_speech, sinks=sinks, body=body)
+    answer = protocol_answers(tuple(args.reply))
+    for say in args.say:
+        if session.command(say, answer).interrupted:
+            break
+    return session.results
 
 
 def experiment(args: argparse.Namespace) -> int:

@@ -1,7 +1,9 @@
 """`innerspeech talk DIR`: a person is the partner. They type (or, with --mic, say) a command;
 the robot's inner and overt speech appear as it thinks and talks; when it asks, the session
-waits for the person's answer; actions show their progress; the session ends with the trial's
-measures. Model time stands still while the person types."""
+waits for the person's answer; actions show their progress; each command ends with its
+measures. The session goes on, command after command, in one world and one mind
+(runtime.session), until an empty line, Ctrl-C or the end of input. Model time stands still
+while the person types."""
 from __future__ import annotations
 
 import argparse
@@ -11,7 +13,8 @@ from typing import Any, Callable
 from runtime.domain_cli import heard, make_runner, open_in_context, printer, show_action
 from runtime.partner import Heard
 from runtime.scene_from_domain import DomainError, name
-from runtime.trial import TrialSpec
+from runtime.session import Session
+from runtime.trial import TrialResult
 
 PROMPT = "you> "
 
@@ -55,6 +58,11 @@ def _progress(phase: str, fraction: float) -> None:
     print(f"\r          ... {phase} {fraction:4.0%}", end="\n" if fraction >= 1 else "", flush=True)
 
 
+def _verdict(result: TrialResult) -> None:
+    print(f"\n{'success' if result.success else 'failure'}: {result.verdict.task} — {result.verdict.reason}")
+    print(f"t_e {result.te_ms} ms, t_d {result.td_ms} ms, transparent: {result.transparent}", flush=True)
+
+
 def talk(args: argparse.Namespace) -> int:
     opened = open_in_context(args)  # --context, before anything else happens
     if isinstance(opened, int):
@@ -64,28 +72,32 @@ def talk(args: argparse.Namespace) -> int:
     hear = _listener(args, tables)
     if hear is None:
         return 1
+    session: Session | None = None
     try:
         print(_describe(domain, context))
-        print("Tell the robot what to do (Ctrl-C or an empty line ends the session).", flush=True)
+        print("Tell the robot what to do, one command after another "
+              "(Ctrl-C or an empty line ends the session).", flush=True)
         command = hear(PROMPT)
-        if command is None:
-            print("session ended")
-            return 0
-        runner = make_runner(tables, args, live=printer(sys.stdout.isatty()), live_action=show_action,
-                             live_progress=_progress)
+        if command is not None:
+            runner = make_runner(tables, args, live=printer(sys.stdout.isatty()), live_action=show_action,
+                                 live_progress=_progress)
+            session = Session(runner, context, inner_speech=not args.no_inner_speech)
 
         def answer(question: str) -> str | Heard | None:
             return hear(PROMPT)
 
-        first = command if isinstance(command, Heard) else Heard(command)
-        result = runner.run(TrialSpec(0, context, first.text, (), None, first.unclear),
-                            inner_speech=not args.no_inner_speech, answer=answer)
+        while command is not None and session is not None:
+            _verdict(session.command(command, answer))
+            command = hear(PROMPT)
     except KeyboardInterrupt:
-        print("\nsession ended")
-        return 0
+        print()
     except DomainError as error:
         print(f"innerspeech: {error}", file=sys.stderr)
         return 1
-    print(f"\n{'success' if result.success else 'failure'}: {result.verdict.task} — {result.verdict.reason}")
-    print(f"t_e {result.te_ms} ms, t_d {result.td_ms} ms, transparent: {result.transparent}")
+    finally:
+        if session is not None:
+            session.close()
+    done = session.results if session is not None else []
+    print(f"session ended after {len(done)} command{'' if len(done) == 1 else 's'}"
+          f" ({sum(r.success for r in done)} done right)")
     return 0

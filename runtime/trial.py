@@ -9,7 +9,7 @@ decision and before this one took effect (the next motion routine, or the end of
 """
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any
@@ -221,6 +221,10 @@ class TrialRunner:
                 body.close()
         return self._poses
 
+    def lay_out(self, body: Body, table: set[str]) -> None:
+        """The objects of `table` where the complete setting has them, the rest at their start."""
+        self._reset(body, {obj: self._setting()[obj] for obj in sorted(table)})
+
     def _reset(self, body: Body, table) -> None:
         """Lay the table out; a layout the body cannot make is the domain's error, at its DSL line."""
         try:
@@ -240,7 +244,7 @@ class TrialRunner:
             body = self.new_body()
         body.state = RobotState(state or name(context["state"]))
         try:
-            self._reset(body, {obj: self._setting()[obj] for obj in sorted(table)})
+            self.lay_out(body, table)
             return self._run(spec, inner_speech, sinks, answer, body, context, table)
         finally:
             if own:
@@ -248,62 +252,98 @@ class TrialRunner:
 
     def _run(self, spec: TrialSpec, inner_speech: bool, sinks: Iterable[TraceSink], answer: Answerer | None,
              body: Body, context: dict[str, Any], table: set[str]) -> TrialResult:
+        return self.command(self.mind(inner_speech, body, context, sinks), spec, answer, table)
+
+    def mind(self, inner_speech: bool, body: Body, context: dict[str, Any],
+             sinks: Iterable[TraceSink] = ()) -> "Mind":
+        """The model of a trial (or of a session's commands), knowing the context, with its
+        modules, its port to `body` and the trace the measures read."""
         base = self._blocks.setdefault(inner_speech, block_tables(self.tables, inner_speech))
         tables = {**base, "COMMANDS": base["COMMANDS"] + (("add-dm", context_facts(self.domain, context),
                                                            context["loc"]),)}
-        lines: list[Line] = []
-
-        def emit(line: Line) -> None:
-            lines.append(line)
-            if self.live is not None:
-                self.live(line)
-
-        firings = _Firings(lambda t, text: emit(Line(t, Speaker.ROBOT, LineKind.LOG, text)))
+        mind = Mind(inner_speech, live=self.live)
+        mind.firings = _Firings(lambda t, text: mind.emit(Line(t, Speaker.ROBOT, LineKind.LOG, text)))
         live_action = self.live_action
-        port = RobotPort(body, on_action=None if live_action is None else
-                         lambda record: live_action(record.to_json()), progress=self.live_progress)
-        speech, audio, motor = Speech(), Audio(), Motor(port)
-        speech.measure = self.measure_speech
-        model = Model(tables, modules=[speech, audio, motor], seed=self.seed, sinks=[firings, *sinks],
-                      sgp=self.sgp)
-        middleware = Middleware.for_domain(self.domain, lambda w: speech.articulation_ms(w) / 1000)
-        partner = Partner(Heard(spec.say, spec.unclear), answer or protocol_answers(spec.replies), middleware,
-                          on_say=lambda said: emit(Line(said.t, Speaker.PARTNER, LineKind.PARTNER, said.text,
-                                                    said.duration_s)))
+        mind.port = RobotPort(body, on_action=None if live_action is None else
+                              lambda record: live_action(record.to_json()), progress=self.live_progress)
+        mind.speech, mind.audio = Speech(), Audio()
+        mind.speech.measure = self.measure_speech
+        mind.model = Model(tables, modules=[mind.speech, mind.audio, Motor(mind.port)], seed=self.seed,
+                           sinks=[mind.firings, *sinks], sgp=self.sgp)
+        mind.middleware = Middleware.for_domain(self.domain, lambda w: mind.speech.articulation_ms(w) / 1000)
+        mind.speech.add_listener(mind.heard)
+        return mind
 
-        def heard(utterance: Utterance) -> None:
-            emit(Line(utterance.start_s, Speaker.ROBOT, LineKind(utterance.kind), utterance.text,
-                      utterance.duration_s))
-            if utterance.kind == Voice.OVERT:
-                partner.hear(audio, utterance.text, utterance.start_s, utterance.duration_s)
-
-        speech.add_listener(heard)
-        partner.start(audio, 0.0)
+    def command(self, mind: "Mind", spec: TrialSpec, answer: Answerer | None, table: set[str],
+                start_s: float = 0.0, earlier: Mapping[str, bool] | None = None) -> TrialResult:
+        """The partner says `spec`'s command at `start_s` (model time), the model runs until it
+        has nothing left to do, and the outcome is judged and measured from `start_s` on.
+        `table` is what stands on the setting surface as the command is given; `earlier`, the
+        partner's answers to conflicts before this command (judge)."""
+        mind.lines = []
+        firsts = len(mind.firings.firings), len(mind.port.actions)
+        partner = Partner(Heard(spec.say, spec.unclear), answer or protocol_answers(spec.replies), mind.middleware,
+                          on_say=lambda said: mind.emit(Line(said.t, Speaker.PARTNER, LineKind.PARTNER, said.text,
+                                                             said.duration_s)))
+        mind.partner = partner
+        partner.start(mind.audio, start_s)
         error, stop = None, ""
         try:
-            stop = model.run(TIME_LIMIT_S)
+            stop = mind.model.run(start_s - mind.model.time + TIME_LIMIT_S)
         except Exception as exc:  # a fault mid-run ends this trial, recorded as interrupted
             fault = fault_of(exc)
             error = fault.message if fault is not None else f"{type(exc).__name__}: {exc}"
-        lines.sort(key=lambda line: (line.t, line.speaker != Speaker.PARTNER))
+        lines = sorted(mind.lines, key=lambda line: (line.t, line.speaker != Speaker.PARTNER))
+        firings = mind.firings.firings[firsts[0]:]
+        actions = mind.port.actions[firsts[1]:]
+        body = mind.port.body
         try:
-            verdict = judge(self.domain, middleware, table, spec.say, partner.answers_given(), partner.questions > 0,
-                            body, {a.object for a in port.actions if a.executed})
+            verdict = judge(self.domain, mind.middleware, table, spec.say, partner.answers_given(),
+                            partner.questions > 0, body, {a.object for a in actions if a.executed}, earlier or {})
         except Exception as exc:  # a body left in a state the judge cannot read
             error = error or f"judging the final state failed: {type(exc).__name__}: {exc}"
             verdict = Verdict(False, spec.say, "")
         if error is not None:
             verdict = Verdict(False, verdict.task, f"the trial was interrupted: {error}")
-        end_s = firings.firings[-1][0] / 1000 if firings.firings else 0.0
-        motion_s = [a.t for a in port.actions]
+        end_s = firings[-1][0] / 1000 if firings else start_s
+        motion_s = [a.t for a in actions]
         tags = self.domain["tags"]
         return TrialResult(
-            spec, inner_speech, verdict,
-            conflicts_ms=_conflicts(firings.firings, set(tags["CONFLICT"]), set(tags["DECISION"])),
-            te_ms=round(1000 * (motion_s[0] if motion_s else end_s)),
-            transparent=_transparent(firings.firings, set(tags["DECISION"]), lines, motion_s, end_s),
-            lines=lines, actions=[a.to_json() for a in port.actions], firings=firings.firings, end_s=end_s,
+            spec, mind.inner_speech, verdict,
+            conflicts_ms=_conflicts(firings, set(tags["CONFLICT"]), set(tags["DECISION"])),
+            te_ms=round(1000 * ((motion_s[0] if motion_s else end_s) - start_s)),
+            transparent=_transparent(firings, set(tags["DECISION"]), lines, motion_s, end_s, start_s),
+            lines=lines, actions=[a.to_json() for a in actions], firings=firings, end_s=end_s,
             error=error, stop=stop)
+
+
+@dataclass
+class Mind:
+    """One model with its modules and its port to the body, kept across a session's
+    commands; `lines` and `partner` are those of the command running now."""
+
+    inner_speech: bool
+    live: Callable[[Line], None] | None = None
+    model: Model = field(init=False)
+    speech: Speech = field(init=False)
+    audio: Audio = field(init=False)
+    port: RobotPort = field(init=False)
+    firings: "_Firings" = field(init=False)
+    middleware: Middleware = field(init=False)
+    lines: list[Line] = field(default_factory=list)
+    partner: Partner | None = None
+
+    def emit(self, line: Line) -> None:
+        self.lines.append(line)
+        if self.live is not None:
+            self.live(line)
+
+    def heard(self, utterance: Utterance) -> None:
+        """What the robot says is a line of the dialogue; said aloud, the partner hears it."""
+        self.emit(Line(utterance.start_s, Speaker.ROBOT, LineKind(utterance.kind), utterance.text,
+                       utterance.duration_s))
+        if utterance.kind == Voice.OVERT and self.partner is not None:
+            self.partner.hear(self.audio, utterance.text, utterance.start_s, utterance.duration_s)
 
 
 def _conflicts(firings: list[tuple[int, str]], conflict: set[str], decision: set[str]) -> list[int]:
@@ -320,12 +360,13 @@ def _conflicts(firings: list[tuple[int, str]], conflict: set[str], decision: set
     return durations
 
 
-def _transparent(firings, decision: set[str], lines: list[Line], motion_s: list[float], end_s: float) -> bool:
+def _transparent(firings, decision: set[str], lines: list[Line], motion_s: list[float], end_s: float,
+                 start_s: float = 0.0) -> bool:
     """Every decision has something the robot said after the previous decision and before
     this one took effect: a refusal is said before the refusing rule fires, a choice of arm
     as it is made."""
     said = [line.t for line in lines if line.kind in ROBOT_SPEECH]
-    previous = 0.0
+    previous = start_s
     for t_ms, production in firings:
         if production not in decision:
             continue

@@ -120,10 +120,8 @@ class Declarative(Module):
 
     def _store(self, chunks: Iterable[Chunk]) -> None:
         # written for add-dm's thousands of chunks at once: everything it needs looked up once
-        keys, now, pas, rng = self.model.chunks.merge_key, self.now_ms, self.param(":PAS"), self.rng
-        stored, by_key, by_slot, fan = self.chunks, self._by_key, self._by_slot, self._fan
+        keys, now, pas, rng, stored = self.model.chunks.merge_key, self.now_ms, self.param(":PAS"), self.rng, self.chunks
         for chunk in chunks:
-            key = keys(chunk)
             chunk.in_dm = True
             chunk.origin = None
             chunk.creation_ms = now
@@ -132,21 +130,52 @@ class Declarative(Module):
             if pas:
                 chunk.permanent_noise = logistic_noise(rng, pas)
             stored.append(chunk)
-            by_key.setdefault(key, chunk)
-            for pair in key:
-                value = pair[1]
-                equal_as = slot_key(value)
-                # the key's own (slot, value) pair indexes the chunk where ACT-R's equality is Python's
-                entry = pair if equal_as is value else (pair[0], equal_as)
-                held = by_slot.get(entry)
-                if held is None:
-                    by_slot[entry] = chunk
-                elif isinstance(held, list):
-                    held.append(chunk)
-                else:
-                    by_slot[entry] = [held, chunk]
-                if type(value) is str and value[:1] != ":":  # is_chunk_value, inline on this hot path
-                    fan[value] += 1
+            self._index(chunk, keys(chunk))
+
+    def _index(self, chunk: Chunk, key: MergeKey) -> None:
+        by_slot, fan = self._by_slot, self._fan
+        self._by_key.setdefault(key, chunk)
+        for pair in key:
+            value = pair[1]
+            equal_as = slot_key(value)
+            # the key's own (slot, value) pair indexes the chunk where ACT-R's equality is Python's
+            entry = pair if equal_as is value else (pair[0], equal_as)
+            held = by_slot.get(entry)
+            if held is None:
+                by_slot[entry] = chunk
+            elif isinstance(held, list):
+                held.append(chunk)
+            else:
+                by_slot[entry] = [held, chunk]
+            if type(value) is str and value[:1] != ":":  # is_chunk_value, inline on this hot path
+                fan[value] += 1
+
+    def _unindex(self, chunk: Chunk, key: MergeKey) -> None:
+        if self._by_key.get(key) is chunk:
+            del self._by_key[key]
+        for slot, value in key:
+            entry = (slot, slot_key(value))
+            held = self._by_slot.get(entry)
+            if isinstance(held, list):
+                held.remove(chunk)
+            elif held is chunk:
+                del self._by_slot[entry]
+            if is_chunk_value(value):
+                self._fan[value] -= 1
+
+    def modify(self, name: str, slots: dict[str, Any]) -> Chunk:
+        """`mod-chunk` of a chunk in memory: its slots change in place, and the change counts
+        as an encoding of it (a reference now, as when a copy merges back); its name, creation
+        time and earlier references stay. Memory's indexes follow the new contents."""
+        chunk = self._known(name)
+        store = self.model.chunks
+        self._unindex(chunk, store.merge_key(chunk))
+        chunk.slots.update(slots)
+        chunk.modified()
+        self._index(chunk, store.merge_key(chunk))
+        chunk.n_refs += 1
+        chunk.ref_times_ms.append(self.now_ms)
+        return chunk
 
     def _merge_cleared(self, buffer: Buffer, chunk: Chunk) -> None:
         self.add(chunk)

@@ -28,7 +28,10 @@
   (sgp :esc t :lf 0.05 :bll 0.5 :rt -2 :egs 0 :trace-detail low)
 
   (chunk-type task state step mode verb act vtext obj otext rel rtext anchor atext
-              erel eanchor absent arm question answer turn why risk benefit negotiable unclear)
+              erel eanchor absent arm question answer turn why risk benefit negotiable unclear
+              partner recalled kept resume)
+  ;; What a partner answered to a conflict (a session's partner, named in its goals).
+  (chunk-type partner-wish wish-of obj rel anchor answer)
   (add-dm (begin isa task state listen mode command))
   (goal-focus begin)
 
@@ -59,7 +62,8 @@
      =retrieval> isa word pos verb act =a syntax =s
    ==>
      =goal> state listen mode command verb =a act =a vtext =s obj nil otext nil rel nil rtext nil
-            anchor nil atext nil erel nil eanchor nil absent nil arm nil question nil answer nil)
+            anchor nil atext nil erel nil eanchor nil absent nil arm nil question nil answer nil
+            recalled nil kept nil)
 
   (p encode-object
      =goal> isa task state recall obj nil
@@ -452,6 +456,75 @@
      +retrieval> isa turns-link chain etiquette inner-turn-1 nil
      =goal> state next step dilemma)
 
+  ;; ---- what this partner wanted before ---------------------------------------------------
+  ;; In a session the goal names the partner. Before asking, the robot recalls whether this
+  ;; partner resolved the same conflict before; the answer is kept as a chunk of its own,
+  ;; which decays as memory does, so a wish heard once long ago is asked for again.
+  (p recall-partner-wish
+     =goal> isa task state ready step contravene - partner nil partner =p obj =o rel =r anchor =y recalled nil
+   ==>
+     +retrieval> isa partner-wish wish-of =p obj =o rel =r anchor =y
+     =goal> state recall-wish recalled t)
+
+  (p partner-wanted-it
+     =goal> isa task state recall-wish otext =o rtext =r atext =a
+     =retrieval> isa partner-wish answer yes
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "Last time you wanted the " =o " " =r " the " =a)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step remembered answer yes)
+
+  (p partner-did-not-want-it
+     =goal> isa task state recall-wish otext =o rtext =r atext =a
+     =retrieval> isa partner-wish answer no
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "Last time you did not want the " =o " " =r " the " =a)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step remembered answer no)
+
+  (p partner-wish-forgotten
+     =goal> isa task state recall-wish
+     ?retrieval> buffer failure
+   ==>
+     =goal> state ready step contravene)
+
+  (p follow-remembered-wish
+     =goal> isa task state ready step remembered answer yes
+   ==>
+     +retrieval> isa turns-link chain remembered-yes inner-turn-1 nil
+     =goal> state next step dilemma)
+
+  (p follow-etiquette-as-before
+     =goal> isa task state ready step remembered - answer yes
+   ==>
+     +retrieval> isa turns-link chain remembered-no inner-turn-1 nil
+     =goal> state next step dilemma)
+
+  ;; The partner's answer (or the one recalled, which rehearses it) is kept before it is
+  ;; followed, and kept again once the robot has done what the partner wanted.
+  (p keep-partner-wish
+     =goal> isa task state ready step dilemma - partner nil partner =p obj =o rel =r anchor =y answer =a kept nil
+     ?imaginal> state free
+   ==>
+     +imaginal> isa partner-wish wish-of =p obj =o rel =r anchor =y answer =a
+     =goal> state keeping resume ready kept t)
+
+  (p rehearse-partner-wish
+     =goal> isa task state finishing kept t partner =p obj =o rel =r anchor =y answer yes
+     ?imaginal> state free
+   ==>
+     +imaginal> isa partner-wish wish-of =p obj =o rel =r anchor =y answer yes
+     =goal> state keeping resume finishing kept rehearsed)
+
+  (p partner-wish-kept
+     =goal> isa task state keeping resume =s
+     =imaginal> isa partner-wish
+   ==>
+     -imaginal>
+     =goal> state =s resume nil)
+
   (p dilemma-yes
      =goal> isa task state ready step dilemma answer yes
    ==>
@@ -782,6 +855,8 @@
 
   ;; Inner speech outranks the routines wherever both could fire.
   (spp (say-task-with-place say-task) :u 10)
+  ;; Memory of the partner before the question and before the decision.
+  (spp (recall-partner-wish keep-partner-wish rehearse-partner-wish) :u 10)
 )
 
 ;; ---- the chains this model starts by name: a domain's chain of the same name replaces one -
@@ -806,6 +881,10 @@
   "Ok, I prefer to follow your desire ...")
 (chain etiquette-no :after etiquette :on no
   "Ok, I will follow the etiquette")
+(chain remembered-yes
+  "So I will do as you wish")
+(chain remembered-no
+  "So I will follow the etiquette")
 (chain battery
   "My battery is low!"
   "I cannot move my arms"
@@ -855,7 +934,9 @@
   object-unknown discrepancy-unresolved no-anchor recall-anchor anchor-on-table anchor-not-on-table
   ask-etiquette give-needs-no-etiquette recall-etiquette etiquette-complies etiquette-near-anchor
   etiquette-gives-place etiquette-differs etiquette-differs-in-anchor etiquette-near-elsewhere
-  no-etiquette contravene dilemma-yes dilemma-no recall-rule-anchor rule-anchor-on-table rule-anchor-absent
+  no-etiquette contravene dilemma-yes dilemma-no
+  recall-partner-wish partner-wanted-it partner-did-not-want-it partner-wish-forgotten follow-remembered-wish
+  follow-etiquette-as-before keep-partner-wish rehearse-partner-wish partner-wish-kept recall-rule-anchor rule-anchor-on-table rule-anchor-absent
   check-right-arm check-right-arm-to-hand right-arm-ok right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy explain-limit
   check-left-arm check-left-arm-to-hand left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails

@@ -344,3 +344,23 @@ def test_mp_value_and_rt_value_apply_to_one_request():
     found = d.retrieve(Request("RETRIEVAL", None, tests, {":MP-VALUE": 1.0}))
     assert found.chunk.name == "F1" and found.activation == pytest.approx(-0.25)
     assert d.retrieve(Request("RETRIEVAL", None, tests, {":MP-VALUE": 1.0, ":RT-VALUE": 0.0})).chunk is None
+
+
+# ---------------------------------------------------------------- mod-chunk of a chunk in memory
+
+
+def test_a_modified_chunk_is_found_by_its_new_contents_only_and_gains_a_reference():
+    m = model_with(sgp((":esc", True), (":bll", 0.5), (":ol", None), (":rt", -10)),
+                   add_dm(chunk("where-a", None, "obj a", "place basket"), chunk("where-b", None, "obj b", "place basket")))
+    d = m.declarative
+    at(m, 4.0)
+    d.modify("WHERE-A", {"PLACE": "TABLE"})
+    by_place = lambda place: d.retrieve(Request("RETRIEVAL", None, (("=", "PLACE", place),))).chunk
+    assert by_place("TABLE") is d.get("WHERE-A")
+    assert by_place("BASKET") is d.get("WHERE-B")  # where-a no longer holds basket
+    assert d.fan("BASKET") == 2 and d.fan("TABLE") == 2
+    a = d.get("WHERE-A")
+    assert a.creation_ms == 0 and a.ref_times_ms == [0, 4000]
+    # equal contents now merge into the modified chunk, not into a stale key
+    copy = m.chunks.create(None, {"OBJ": "A", "PLACE": "TABLE"})
+    assert d.add(copy) is a and a.n_refs == 3

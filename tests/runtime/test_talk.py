@@ -1,5 +1,6 @@
 """`innerspeech talk` in a pseudo-terminal: a person types the paper's trial 16 and answers
-the robot's question; the inner turns appear, the robot acts, the session reports success."""
+the robot's question; the inner turns appear, the robot acts, the command reports success;
+the session goes on, in the same world and mind, until an empty line."""
 from __future__ import annotations
 
 import sys
@@ -28,6 +29,53 @@ def test_trial16_typed_in_a_terminal():
     child.expect_exact("(thinks) Ok, I prefer to follow your desire ...")
     child.expect(r"ACTION:\s+pick-place napkin on the fork \(right arm, [0-9.]+ s\) done")
     child.expect(r"success: place napkin on fork")
+    child.expect_exact("you> ")
+    child.sendline("")
+    child.expect_exact("session ended after 1 command (1 done right)")
+    child.expect(pexpect.EOF)
+    child.close()
+    assert child.exitstatus == 0
+
+
+def test_a_session_goes_on_and_remembers():
+    """The issue's scenario: the partner wants the knife on the plate (asked, yes); then at
+    the right of the plate, from where the knife is now; then on the plate again, which the
+    robot does without asking, saying to itself what the partner wanted last time."""
+    child = _session("--context", "I1")
+    child.expect_exact("you> ")
+    child.sendline("Place the knife on the plate")
+    child.expect_exact("ROBOT:     Sorry, do you desire that?")
+    child.expect_exact("you> ")
+    child.sendline("yes")
+    child.expect(r"ACTION:\s+pick-place knife on the plate \(right arm, [0-9.]+ s\) done")
+    child.expect_exact("success: place knife on plate")
+    child.expect_exact("you> ")
+    child.sendline("Place the knife at the right of the plate")
+    child.expect_exact("(thinks) It is on the table, I can take it from there")
+    child.expect(r"ACTION:\s+pick-place knife at the right of the plate \(right arm, [0-9.]+ s\) done")
+    child.expect_exact("success: place knife right plate")
+    child.expect_exact("you> ")
+    child.sendline("Place the knife on the plate")
+    child.expect_exact("(thinks) Last time you wanted the knife on the plate")
+    child.expect(r"ACTION:\s+pick-place knife on the plate \(right arm, [0-9.]+ s\) done")
+    assert "?" not in child.before  # nothing was asked before acting
+    child.expect_exact("success: place knife on plate")
+    child.expect_exact("you> ")
+    child.sendline("")
+    child.expect_exact("session ended after 3 commands (3 done right)")
+    child.expect(pexpect.EOF)
+    child.close()
+    assert child.exitstatus == 0
+
+
+def test_end_of_input_ends_the_session():
+    child = _session("--context", "I1")
+    child.expect_exact("you> ")
+    child.sendline("Give me the napkin")
+    child.expect_exact("success: give napkin")
+    child.expect_exact("you> ")
+    child.sendeof()
+    child.expect_exact("session ended after 1 command (1 done right)")
     child.expect(pexpect.EOF)
     child.close()
     assert child.exitstatus == 0

@@ -1,0 +1,144 @@
+"""A session: one context, then command after command, in one world and one mind.
+
+The body keeps its scene (objects stay where the last command put them) and the model its
+memory. What the robot did changes what it believes, the ACT-R way: the belief about an
+object it moved (its inner-where chunk) is modified, which counts as a reference to it. A
+conflict the partner resolved is kept by the model itself as a chunk about this partner
+(runtime/models/inner-speech.lisp, "what this partner wanted before"), which decays with
+base-level learning; without inner speech the routines keep nothing.
+
+The knowledge the designer gave the robot (its words, chains, rules, what stands where at
+the start) is long practised: a session gives it, once, the base level of `PRACTICE_REFS`
+references spread over `PRACTICE_S` seconds before the session, so that a session lasting
+minutes does not forget its own vocabulary, while what one partner said once fades.
+"""
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+
+from runtime.body.interface import Body
+from runtime.body.robot import RobotState
+from runtime.engine.trace import TraceSink
+from runtime.judge import consent
+from runtime.partner import Answerer, Heard
+from runtime.scene_from_domain import name
+from runtime.trial import Mind, TrialResult, TrialRunner, TrialSpec
+
+PRACTICE_REFS = 100
+PRACTICE_S = 10000.0
+# Model seconds between the end of one command and the partner's next one, when no pause is given.
+TURN_GAP_S = 1.0
+# Who the partner is when the session does not say: what the robot remembers is about them.
+PARTNER = "partner"
+
+
+def setting_objects(body: Body, setting: str) -> set[str]:
+    """The objects that stand on the setting surface now (not handed over, not elsewhere)."""
+    on = set()
+    for obj in body.spec.objects:
+        pose = body.object_pose(obj.name)
+        if pose is None:
+            continue
+        surface = body.world.surface_under(pose[0][0], pose[0][1])
+        if surface is not None and surface.name == setting:
+            on.add(obj.name)
+    return on
+
+
+@dataclass
+class Session:
+    runner: TrialRunner
+    context: str
+    inner_speech: bool = True
+    partner: str = PARTNER
+    sinks: Iterable[TraceSink] = ()
+    body: Body | None = None
+    # the partner's answers to conflicts so far, as the experimenter records them (judge)
+    consents: dict[str, bool] = field(default_factory=dict)
+    results: list[TrialResult] = field(default_factory=list)
+    _mind: Mind | None = None
+    _own_body: bool = False
+
+    def __post_init__(self) -> None:
+        context = self.runner.domain["contexts"][self.context]
+        if self.body is None:
+            self.body, self._own_body = self.runner.new_body(), True
+        self.body.state = RobotState(name(context["state"]))
+        self.runner.lay_out(self.body, {name(o) for o in context["table"]})
+        self._mind = self.runner.mind(self.inner_speech, self.body, context, self.sinks)
+        model = self._mind.model
+        model.declarative.set_all_base_levels(PRACTICE_REFS, -PRACTICE_S)
+        # A sound the robot did not attend to (its own last "Done!") must not hold the
+        # aural-location buffer against the partner's next command: ACT-R's unstuffing.
+        model.sgp(":UNSTUFF-AURAL-LOCATION", True)
+
+    @property
+    def mind(self) -> Mind:
+        assert self._mind is not None
+        return self._mind
+
+    @property
+    def setting(self) -> str:
+        return name(self.runner.domain["scene"]["setting"])
+
+    def close(self) -> None:
+        if self._own_body and self.body is not None:
+            self.body.close()
+
+    def command(self, say: str | Heard, answer: Answerer, pause_s: float = 0.0, replies: tuple[str, ...] = ()) -> TrialResult:
+        """The partner's next command, `pause_s` model seconds after the last one ended."""
+        heard = say if isinstance(say, Heard) else Heard(say)
+        model = self.mind.model
+        start = model.time + (TURN_GAP_S + pause_s if self.results else 0.0)
+        self._focus_new_task()
+        assert self.body is not None
+        table = setting_objects(self.body, self.setting)
+        spec = TrialSpec(len(self.results) + 1, self.context, heard.text, replies, None, heard.unclear)
+        result = self.runner.command(self.mind, spec, answer, table, start, self.consents)
+        self._believe(result)
+        answers = tuple(line.text for line in result.lines if line.kind == "partner")[1:]
+        given = consent(self.mind.middleware, heard.text, answers) if self._asked(result) else None
+        if given is not None:
+            self.consents[given[0]] = given[1]
+        self.results.append(result)
+        return result
+
+    @staticmethod
+    def _asked(result: TrialResult) -> bool:
+        return any(line.kind == "overt" and line.text.rstrip().endswith("?") for line in result.lines)
+
+    def _focus_new_task(self) -> None:
+        """A new goal for the next command, as an experimenter's goal-focus between runs; the
+        first command's too, so that every goal names the partner."""
+        model = self.mind.model
+        goal = model.chunks.create("TASK", {**model.type_defaults("TASK"), "STATE": "LISTEN", "MODE": "COMMAND",
+                                            "PARTNER": self.partner.upper()}, "TASK")
+        model.goal.focus(goal.name)
+
+    def _believe(self, result: TrialResult) -> None:
+        """What the robot did is what it now believes about where the objects are."""
+        declarative = self.mind.model.declarative
+        for action in result.actions:
+            if not action["executed"]:
+                continue
+            obj = action["object"].upper()
+            on_setting = action["object"] in setting_objects(self.body, self.setting) if self.body else False
+            declarative.modify(f"WHERE-{obj}", {"PLACE": self.setting.upper() if on_setting else None,
+                                                "ON-SETTING": True if on_setting else None})
+
+
+def run_session(runner: TrialRunner, context: str, commands: Iterable[tuple[str, tuple[str, ...], float]],
+                inner_speech: bool = True, partner: str = PARTNER,
+                answer: Callable[[tuple[str, ...]], Answerer] | None = None) -> list[TrialResult]:
+    """Every command of a session in turn: (what the partner says, its replies, the pause before it)."""
+    from runtime.partner import protocol_answers
+
+    session = Session(runner, context, inner_speech, partner)
+    try:
+        for say, replies, pause in commands:
+            session.command(say, (answer or protocol_answers)(replies), pause, replies)
+        return session.results
+    finally:
+        session.close()
+
