@@ -86,6 +86,7 @@ class DomainCheck:
         self.etiquette = _of(files, n.Etiquette)
         self.evaluations = _of(files, n.Evaluation)
         self.trials = _of(files, n.Trial)
+        self.sessions = _of(files, n.Session)
         self.stop_words = [w for s in _of(files, n.StopWords) for w in s.words]
         self.tags = _of(files, n.Tag)
         self.references = _declared(_of(files, n.ReferenceResults), lambda r: r.block, report, "reference-results for")
@@ -95,7 +96,7 @@ class DomainCheck:
     def present(self) -> bool:
         return any((self.objects, self.surfaces, self.containers, self.scenes, self.robots, self.words, self.tags,
                     self.references, self.etiquette, self.evaluations,
-                    self.chains, self.contexts, self.trials, self.stop_words))
+                    self.chains, self.contexts, self.trials, self.sessions, self.stop_words))
 
     def nouns(self) -> set[str]:
         return {w.word.name for w in self.words if w.pos == "noun"}
@@ -315,12 +316,27 @@ class DomainCheck:
                 self.report.error(trial.span, f"trial {trial.id.text} has no :say (what the partner says to start it)")
             elif not trial.say.value.strip():
                 self.report.error(trial.say.span, f"trial {trial.id.text} says nothing")
-            if trial.context is None:
-                self.report.error(trial.span, f"trial {trial.id.text} has no :context")
-            elif trial.context.name not in self.contexts:
-                known = ", ".join(sorted(self.contexts)) or "none defined"
-                self.report.error(trial.context.span, f"trial {trial.id.text} names an unknown context "
-                                                      f"{trial.context.text} (known: {known})")
+            self._known_context(f"trial {trial.id.text}", trial.span, trial.context)
+        sessions: dict[Any, n.Session] = {}
+        for session in self.sessions:
+            what = f"session {session.id.text}"
+            if session.id.value in sessions:
+                self.report.error(session.id.span, f"duplicate {what} (first at "
+                                                   f"{first_at(sessions[session.id.value].span, session.span)})")
+            sessions[session.id.value] = session
+            self._known_context(what, session.span, session.context)
+            for command in session.commands:
+                if not command.say.value.strip():
+                    self.report.error(command.say.span, f"a command of {what} says nothing")
+                if command.after is not None and command.after.value < 0:
+                    self.report.error(command.after.span, f"{what}: :after must be seconds, 0 or more")
+
+    def _known_context(self, what: str, span: Span, context: Symbol | None) -> None:
+        if context is None:
+            self.report.error(span, f"{what} has no :context")
+        elif context.name not in self.contexts:
+            known = ", ".join(sorted(self.contexts)) or "none defined"
+            self.report.error(context.span, f"{what} names an unknown context {context.text} (known: {known})")
 
 
 def _strongly_connected(graph: dict[str, list[str]]) -> list[list[str]]:
@@ -415,7 +431,7 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
             "INNER-TURN-1": ("str", src), "INNER-TURN-2": ("str", dst), "KIND": kind.upper(), "CUE": cue,
             "CHAIN": chain.name.name}, span, sources))
     has_domain = any((check.objects, check.surfaces, check.words, check.etiquette, check.evaluations,
-                      check.chains, check.contexts, check.trials))
+                      check.chains, check.contexts, check.trials, check.sessions))
     if not has_domain:
         return chunks, None
     anchor = next((e.anchor.name for e in check.etiquette if e.anchor is not None), None)
@@ -446,6 +462,12 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
                          "say": t.say.value if t.say else None, "replies": tuple(r.value for r in t.replies),
                          "conflict": t.conflict.name if t.conflict else None, "loc": sources.loc(t.span)}
                         for t in check.trials),
+        "sessions": tuple({"id": s.id.value, "context": s.context.name if s.context else None,
+                           "partner": s.partner.name if s.partner else None,
+                           "commands": tuple({"say": c.say.value, "replies": tuple(r.value for r in c.replies),
+                                              "after": c.after.value if c.after is not None else 0}
+                                             for c in s.commands), "loc": sources.loc(s.span)}
+                          for s in check.sessions),
         "references": {block: {k: v.value for k, v in r.figures.items()} for block, r in check.references.items()},
         "evaluations": tuple({"verb": ev.verb.name, "obj1": ev.obj1.name, "obj2": ev.obj2.name if ev.obj2 else None,
                               "risk": ev.risk.value, "benefit": ev.benefit.value, "negotiable": ev.negotiable}

@@ -1,5 +1,5 @@
 """Shapes of the domain forms (scene, vocabulary, etiquette, evaluations, chains) and of the
-protocol forms (context, trial), registered with the top-level form table."""
+protocol forms (context, trial, session), registered with the top-level form table."""
 from __future__ import annotations
 
 from collections.abc import Callable
@@ -138,6 +138,22 @@ def _trial(found: dict[str, Any], span: Span) -> n.Node:
     return n.Trial(span, found["id"], get("context"), get("say"), get("replies", []), get("conflict"))
 
 
+_SESSION_COMMAND = ListOf(Seq((("command", Sym("command", names=("COMMAND",))), ("say", STRING),
+                                ("keys", Keywords({":replies": ListOf(Many(STRING), "a list of strings"),
+                                                   ":after": NUMBER})))),
+                          "(command \"...\" [:replies (\"...\")] [:after seconds])")
+
+
+def _session(found: dict[str, Any], span: Span) -> n.Node:
+    opts = _props(found["opts"])
+    commands = []
+    for c in found["commands"]:
+        keys = _unkey(c["keys"])
+        commands.append(n.SessionCommand(c["_span"], c["say"], keys.get("replies", (None, []))[1],
+                                         keys.get("after", (None, None))[1]))
+    return n.Session(span, found["id"], opts.get("context"), opts.get("partner"), commands)
+
+
 # What a production tag tells the runtime: inner-speech productions are switched off without
 # inner speech; a conflict production's firing starts t_d; a decision must be spoken first.
 TAGS = ("INNER-SPEECH", "CONFLICT", "DECISION")
@@ -190,4 +206,9 @@ TOPLEVEL_FORMS.update({
                        ("keys", Keywords({":context": NAME, ":say": STRING,
                                           ":replies": ListOf(Many(STRING), "a list of strings"), ":conflict": CONFLICT})))),
                   _trial, "(trial N :context ID :say \"...\" [:replies (\"...\")] [:conflict KIND])"),
+    "SESSION": Form(Seq((("id", Of((Number,), "a session number")),
+                         ("opts", _Options({"context": NAME, "partner": NAME})),
+                         ("commands", Many(_SESSION_COMMAND, least=1)))),
+                    _session, "(session N :context ID [:partner NAME] (command \"...\" [:replies (\"...\")] "
+                              "[:after seconds]) ...)"),
 })

@@ -350,3 +350,19 @@ class Trial(Node):
     say: String | None
     replies: list[String]
     conflict: Symbol | None
+
+
+@dataclass
+class SessionCommand(Node):
+    say: String
+    replies: list[String]
+    after: Number | None  # model seconds of pause before it
+
+
+@dataclass
+class Session(Node):
+    """One context, then a sequence of commands and replies, in one world and one mind."""
+    id: Number
+    context: Symbol | None
+    partner: Symbol | None
+    commands: list[SessionCommand]

@@ -95,6 +95,14 @@ def _parser() -> argparse.ArgumentParser:
     exp.add_argument("--seed", default=None, metavar="N")
     exp.add_argument("--mode", default="kinematic", metavar="kinematic|dynamic")
 
+    sessions = sub.add_parser("sessions", help="run the protocol's sessions (command after command, one world "
+                                                "and one mind), with inner speech and without")
+    sessions.add_argument("source", metavar="DIR")
+    sessions.add_argument("--json", metavar="OUT")
+    sessions.add_argument("--report", metavar="DIR")
+    sessions.add_argument("--seed", default=None, metavar="N")
+    sessions.add_argument("--mode", default="kinematic", metavar="kinematic|dynamic")
+
     sweep = sub.add_parser("sweep", help="the experiment over a grid of parameters and seeds, on Ray")
     sweep.add_argument("source", metavar="DIR")
     sweep.add_argument("--grid", action="append", default=[], metavar=":NAME=V1,V2,...",
@@ -149,6 +157,10 @@ def main(argv: list[str] | None = None) -> int:
         from runtime import domain_cli
 
         return domain_cli.experiment(args)
+    if args.command == "sessions":
+        from runtime import domain_cli
+
+        return domain_cli.sessions(args)
     if args.command == "serve":
         from runtime.serve import server
 

@@ -284,3 +284,40 @@ def experiment(args: argparse.Namespace) -> int:
             return _fail(f"cannot write the report in {args.report}: {error.strerror or error}{kept}")
         print(f"wrote {path}")
     return 0
+
+
+def sessions(args: argparse.Namespace) -> int:
+    """The protocol's sessions with inner speech and without (runtime.session_report)."""
+    from runtime.session_report import run_sessions, sessions_json, write_session_report
+
+    tables = open_domain(args)
+    if tables is None:
+        return 1
+    if not tables["DOMAIN"]["sessions"]:
+        return _fail(f"{args.source}: the protocol has no sessions: a (session N :context ID (command \"...\") ...) form")
+    runner = make_runner(tables, args)
+    try:
+        runs = run_sessions(runner)
+    except DomainError as error:
+        return _fail(str(error))
+    for run in runs:
+        for block in run.blocks:
+            first, again = run.first_and_again(block.inner_speech)
+            print(f"session {run.session['id']} {'with' if block.inner_speech else 'without'} inner speech: "
+                  f"N {block.n}  Ts {block.ts}  t_d {block.td_mean_ms / 1000:.1f} s  t_e {block.te_mean_ms / 1000:.1f} s"
+                  f"  questions {' '.join(map(str, run.questions(block.inner_speech)))}"
+                  f"  (per command {first:.2f} asked first, {again:.2f} asked again)")
+    if args.json:
+        try:
+            write_atomic(Path(args.json), json.dumps(sessions_json(runs), indent=1) + "\n")
+        except OSError as error:
+            return _fail(f"cannot write {args.json}: {error.strerror or error}")
+        print(f"wrote {args.json}")
+    if args.report:
+        settings = f"Domain `{args.source}`, seed {args.seed or 0}, {args.mode} execution."
+        try:
+            path = write_session_report(runs, Path(args.report), settings)
+        except OSError as error:
+            return _fail(f"cannot write the report in {args.report}: {error.strerror or error}")
+        print(f"wrote {path}")
+    return 0

@@ -14,16 +14,17 @@ minutes does not forget its own vocabulary, while what one partner said once fad
 """
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 from dataclasses import dataclass, field
+from typing import Any
 
 from runtime.body.interface import Body
 from runtime.body.robot import RobotState
 from runtime.engine.trace import TraceSink
 from runtime.judge import consent
-from runtime.partner import Answerer, Heard
+from runtime.partner import Answerer, Heard, is_question, protocol_answers
 from runtime.scene_from_domain import name
-from runtime.trial import Mind, TrialResult, TrialRunner, TrialSpec
+from runtime.trial import LineKind, Mind, TrialResult, TrialRunner, TrialSpec
 
 PRACTICE_REFS = 100
 PRACTICE_S = 10000.0
@@ -44,6 +45,11 @@ def setting_objects(body: Body, setting: str) -> set[str]:
         if surface is not None and surface.name == setting:
             on.add(obj.name)
     return on
+
+
+def questions(result: TrialResult) -> int:
+    """How many questions the robot put to the partner during a command."""
+    return sum(line.kind == LineKind.OVERT and is_question(line.text) for line in result.lines)
 
 
 @dataclass
@@ -98,15 +104,12 @@ class Session:
         result = self.runner.command(self.mind, spec, answer, table, start, self.consents)
         self._believe(result)
         answers = tuple(line.text for line in result.lines if line.kind == "partner")[1:]
-        given = consent(self.mind.middleware, heard.text, answers) if self._asked(result) else None
+        given = consent(self.mind.middleware, heard.text, answers) if questions(result) else None
         if given is not None:
             self.consents[given[0]] = given[1]
         self.results.append(result)
         return result
 
-    @staticmethod
-    def _asked(result: TrialResult) -> bool:
-        return any(line.kind == "overt" and line.text.rstrip().endswith("?") for line in result.lines)
 
     def _focus_new_task(self) -> None:
         """A new goal for the next command, as an experimenter's goal-focus between runs; the
@@ -128,17 +131,13 @@ class Session:
                                                 "ON-SETTING": True if on_setting else None})
 
 
-def run_session(runner: TrialRunner, context: str, commands: Iterable[tuple[str, tuple[str, ...], float]],
-                inner_speech: bool = True, partner: str = PARTNER,
-                answer: Callable[[tuple[str, ...]], Answerer] | None = None) -> list[TrialResult]:
-    """Every command of a session in turn: (what the partner says, its replies, the pause before it)."""
-    from runtime.partner import protocol_answers
-
-    session = Session(runner, context, inner_speech, partner)
+def run_session(runner: TrialRunner, session: dict[str, Any], inner_speech: bool = True) -> list[TrialResult]:
+    """A protocol's (session ...): every command in turn, each question answered with the
+    next of that command's :replies, each command :after its pause."""
+    live = Session(runner, session["context"], inner_speech, (session["partner"] or PARTNER).lower())
     try:
-        for say, replies, pause in commands:
-            session.command(say, (answer or protocol_answers)(replies), pause, replies)
-        return session.results
+        for command in session["commands"]:
+            live.command(command["say"], protocol_answers(command["replies"]), command["after"], command["replies"])
+        return live.results
     finally:
-        session.close()
-
+        live.close()
