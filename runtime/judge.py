@@ -14,8 +14,8 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 from collections.abc import Mapping
+from typing import Any
 
 from runtime.body.kinematics import ARMS
 from runtime.body.relations import reference, resolve
@@ -24,6 +24,8 @@ from runtime.body.spec import Target
 from runtime.middleware import Middleware
 from runtime.scene_from_domain import placement_rules
 
+# The act of a verb that states a placement rule rather than asks for an action.
+TEACH = "teach"
 # How far an object may stand from where it should be (metres, in the table plane).
 TOLERANCE_M = 0.025
 
@@ -74,15 +76,19 @@ class Verdict:
 
 def judge(domain: dict[str, Any], middleware: Middleware, table: set[str], command: str,
           answers: tuple[str, ...], asked: bool, body, acted_on: set[str],
-          earlier: Mapping[str, bool] | None = None) -> Verdict:
-    """`acted_on`: the objects of the actions the body executed; `earlier`: in a session, what
-    the partner answered (yes: True) when asked about a task before (`consent`), which stands
-    for this task when the robot did not ask again."""
-    rules = placement_rules(domain)
+          earlier: Mapping[str, bool] | None = None,
+          taught: Mapping[str, tuple[str, str]] | None = None) -> Verdict:
+    """`acted_on`: the objects of the actions the body executed. In a session, `earlier` is
+    what the partner answered (yes: True) when asked about a task before (`consent`), which
+    stands for this task when the robot did not ask again, and `taught` the placement rules
+    the partner taught (`taught_rule`), which stand before the domain's own."""
+    rules = {**placement_rules(domain), **(taught or {})}
     task = final_request(middleware, command, answers)
     said_yes = any(parse_command(middleware, a).answer == "yes" for a in answers)
     if not asked and earlier and task.describe() in earlier:
         asked, said_yes = True, earlier[task.describe()]
+    if task.act == TEACH:
+        return _teaching(task, rules, asked, acted_on)
     requests = [parse_command(middleware, command)] + [
         c for c in (parse_command(middleware, a) for a in answers) if c.act is not None]
     harm = _harmful(domain, task)
@@ -109,6 +115,32 @@ def judge(domain: dict[str, Any], middleware: Middleware, table: set[str], comma
         verdict = _at_target(body, task.obj, target, task.describe())
     cause = None if verdict.success or task.obj in acted_on else _idle_cause(body.state)
     return verdict if cause is None else Verdict(False, verdict.task, cause)
+
+
+def _teaching(task: Command, rules: dict[str, tuple[str, str]], asked: bool, acted_on: set[str]) -> Verdict:
+    """A rule is told, nothing is to be moved; one against a rule the robot has, only once
+    the partner was asked whether they meant it."""
+    if acted_on:
+        return Verdict(False, task.describe(), f"a rule was taught, and the robot moved the {', '.join(sorted(acted_on))}")
+    rule = rules.get(task.obj) if task.obj is not None else None
+    if rule is not None and rule != (task.relation, task.anchor) and not asked:
+        return Verdict(False, task.describe(), "the taught rule breaks a placement rule and the partner was not asked")
+    return Verdict(True, task.describe(), "a rule taught: nothing to move")
+
+
+def taught_rule(domain: dict[str, Any], middleware: Middleware, command: str,
+                answers: tuple[str, ...]) -> tuple[str, tuple[str, str]] | None:
+    """(object, (relation, anchor)) that the partner taught and stood by: a rule that breaks
+    no rule of the domain's, or one the partner, asked, said yes to."""
+    task = parse_command(middleware, command)
+    if task.act != TEACH or None in (task.obj, task.relation, task.anchor):
+        return None
+    assert task.obj is not None and task.relation is not None and task.anchor is not None
+    rule = placement_rules(domain).get(task.obj)
+    said = [c.answer for c in (parse_command(middleware, a) for a in answers) if c.answer is not None]
+    if rule is not None and rule != (task.relation, task.anchor) and said[-1:] != ["yes"]:
+        return None
+    return task.obj, (task.relation, task.anchor)
 
 
 def final_request(middleware: Middleware, command: str, answers: tuple[str, ...]) -> Command:

@@ -21,7 +21,7 @@ from typing import Any
 from runtime.body.interface import Body
 from runtime.body.robot import RobotState
 from runtime.engine.trace import TraceSink
-from runtime.judge import consent
+from runtime.judge import consent, taught_rule
 from runtime.partner import Answerer, Heard, is_question, protocol_answers
 from runtime.scene_from_domain import name
 from runtime.trial import LineKind, Mind, TrialResult, TrialRunner, TrialSpec
@@ -60,8 +60,10 @@ class Session:
     partner: str = PARTNER
     sinks: Iterable[TraceSink] = ()
     body: Body | None = None
-    # the partner's answers to conflicts so far, as the experimenter records them (judge)
+    # the partner's answers to conflicts and the rules they taught so far, as the
+    # experimenter records them (judge)
     consents: dict[str, bool] = field(default_factory=dict)
+    taught: dict[str, tuple[str, str]] = field(default_factory=dict)
     results: list[TrialResult] = field(default_factory=list)
     _mind: Mind | None = None
     _own_body: bool = False
@@ -101,12 +103,15 @@ class Session:
         assert self.body is not None
         table = setting_objects(self.body, self.setting)
         spec = TrialSpec(len(self.results) + 1, self.context, heard.text, replies, None, heard.unclear)
-        result = self.runner.command(self.mind, spec, answer, table, start, self.consents)
+        result = self.runner.command(self.mind, spec, answer, table, start, self.consents, self.taught)
         self._believe(result)
-        answers = tuple(line.text for line in result.lines if line.kind == "partner")[1:]
+        answers = tuple(line.text for line in result.lines if line.kind == LineKind.PARTNER)[1:]
         given = consent(self.mind.middleware, heard.text, answers) if questions(result) else None
         if given is not None:
             self.consents[given[0]] = given[1]
+        rule = taught_rule(self.runner.domain, self.mind.middleware, heard.text, answers)
+        if rule is not None:
+            self.taught[rule[0]] = rule[1]
         self.results.append(result)
         return result
 

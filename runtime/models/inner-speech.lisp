@@ -29,9 +29,11 @@
 
   (chunk-type task state step mode verb act vtext obj otext rel rtext anchor atext
               erel eanchor absent arm question answer turn why risk benefit negotiable unclear
-              partner recalled kept resume)
+              partner recalled kept resume taught)
   ;; What a partner answered to a conflict (a session's partner, named in its goals).
   (chunk-type partner-wish wish-of obj rel anchor answer)
+  ;; A placement rule a partner taught (a verb whose act is teach: "The spoon goes ...").
+  (chunk-type taught-rule obj1 pos obj2 symb absent taught-by)
   (add-dm (begin isa task state listen mode command))
   (goal-focus begin)
 
@@ -395,6 +397,19 @@
      +retrieval> isa inner-etiquette-question obj1 =o - pos nil
      =goal> state etiquette)
 
+  ;; In a session, a rule this partner taught comes before the fixed one.
+  (p recall-taught-rule
+     =goal> isa task state ready step recall-etiquette obj =o - partner nil partner =p taught nil
+   ==>
+     +retrieval> isa taught-rule obj1 =o taught-by =p
+     =goal> state etiquette taught asked)
+
+  (p no-taught-rule
+     =goal> isa task state etiquette taught asked
+     ?retrieval> buffer failure
+   ==>
+     =goal> state ready step recall-etiquette taught t)
+
   (p etiquette-complies
      =goal> isa task state etiquette rel =r anchor =y
      =retrieval> isa inner-etiquette-question pos =r obj2 =y symb =rule
@@ -518,9 +533,9 @@
      +imaginal> isa partner-wish wish-of =p obj =o rel =r anchor =y answer yes
      =goal> state keeping resume finishing kept rehearsed)
 
-  (p partner-wish-kept
+  (p memory-kept
      =goal> isa task state keeping resume =s
-     =imaginal> isa partner-wish
+     ?imaginal> buffer full
    ==>
      -imaginal>
      =goal> state =s resume nil)
@@ -732,6 +747,87 @@
    ==>
      =goal> state done)
 
+  ;; ---- being taught: the partner says where something goes ------------------------------
+  ;; The robot repeats the rule to itself, weighs it against the rule it knows, and keeps it
+  ;; (asking first, as for any request against the etiquette, when the two disagree).
+  (p say-taught-rule
+     =goal> isa task state understood act teach - rel nil otext =o vtext =v rtext =r atext =a
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "The " =o " " =v " " =r " the " =a)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step weigh-rule)
+
+  (p weigh-taught-rule
+     =goal> isa task state ready step weigh-rule obj =o
+   ==>
+     +retrieval> isa taught-rule obj1 =o - pos nil taught-by nil
+     =goal> state weighing-rule)
+
+  (p taught-rule-agrees
+     =goal> isa task state weighing-rule rel =r anchor =y
+     =retrieval> isa inner-etiquette-question pos =r obj2 =y
+   ==>
+     =goal> state ready step keep-rule)
+
+  (p taught-rule-is-new
+     =goal> isa task state weighing-rule
+     ?retrieval> buffer failure
+   ==>
+     =goal> state ready step keep-rule)
+
+  (p taught-rule-differs
+     =goal> isa task state weighing-rule rel =r
+     =retrieval> isa inner-etiquette-question - pos =r symb =rule
+     ?vocal> state free
+   ==>
+     +vocal> cmd subvocalize string =rule
+     =goal> state echo-wait step contravene-rule)
+
+  (p taught-rule-differs-in-anchor
+     =goal> isa task state weighing-rule rel =r anchor =y
+     =retrieval> isa inner-etiquette-question pos =r - obj2 =y symb =rule
+     ?vocal> state free
+   ==>
+     +vocal> cmd subvocalize string =rule
+     =goal> state echo-wait step contravene-rule)
+
+  (p contravene-rule
+     =goal> isa task state ready step contravene-rule
+   ==>
+     +retrieval> isa turns-link chain etiquette inner-turn-1 nil
+     =goal> state next step rule-dilemma)
+
+  (p taught-rule-accepted
+     =goal> isa task state ready step rule-dilemma answer yes
+   ==>
+     =goal> state ready step keep-rule)
+
+  (p taught-rule-declined
+     =goal> isa task state ready step rule-dilemma - answer yes
+   ==>
+     =goal> state done step declined)
+
+  (p keep-taught-rule
+     =goal> isa task state ready step keep-rule obj =o rel =r anchor =y otext =ot rtext =rt atext =at partner =p
+     ?imaginal> state free
+   ==>
+     !bind! =rule (concatenate 'string "The " =ot " has to stay " =rt " the " =at)
+     !bind! =gap (concatenate 'string "The " =at " is not there yet: I will put the " =ot " " =rt " the place of the " =at)
+     +imaginal> isa taught-rule obj1 =o pos =r obj2 =y symb =rule absent =gap taught-by =p
+     =goal> state keeping resume ready step remember-rule)
+
+  (p remember-taught-rule
+     =goal> isa task state ready step remember-rule
+   ==>
+     +retrieval> isa turns-link chain taught inner-turn-1 nil
+     =goal> state next step taught)
+
+  (p taught
+     =goal> isa task state ready step taught
+   ==>
+     =goal> state done)
+
   ;; ---- the robot's routines: what runs without inner speech -----------------------------
   (p routine-locate
      =goal> isa task state understood obj =o
@@ -856,7 +952,8 @@
   ;; Inner speech outranks the routines wherever both could fire.
   (spp (say-task-with-place say-task) :u 10)
   ;; Memory of the partner before the question and before the decision.
-  (spp (recall-partner-wish keep-partner-wish rehearse-partner-wish) :u 10)
+  (spp (recall-partner-wish keep-partner-wish rehearse-partner-wish recall-taught-rule no-taught-rule) :u 10)
+  (spp say-taught-rule :u 20)
 )
 
 ;; ---- the chains this model starts by name: a domain's chain of the same name replaces one -
@@ -885,6 +982,8 @@
   "So I will do as you wish")
 (chain remembered-no
   "So I will follow the etiquette")
+(chain taught
+  (say "Ok, I will remember it"))
 (chain battery
   "My battery is low!"
   "I cannot move my arms"
@@ -936,21 +1035,24 @@
   etiquette-gives-place etiquette-differs etiquette-differs-in-anchor etiquette-near-elsewhere
   no-etiquette contravene dilemma-yes dilemma-no
   recall-partner-wish partner-wanted-it partner-did-not-want-it partner-wish-forgotten follow-remembered-wish
-  follow-etiquette-as-before keep-partner-wish rehearse-partner-wish partner-wish-kept recall-rule-anchor rule-anchor-on-table rule-anchor-absent
+  follow-etiquette-as-before keep-partner-wish rehearse-partner-wish memory-kept
+  recall-taught-rule no-taught-rule say-taught-rule weigh-taught-rule taught-rule-agrees taught-rule-is-new
+  taught-rule-differs taught-rule-differs-in-anchor contravene-rule taught-rule-accepted taught-rule-declined
+  keep-taught-rule remember-taught-rule taught recall-rule-anchor rule-anchor-on-table rule-anchor-absent
   check-right-arm check-right-arm-to-hand right-arm-ok right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy explain-limit
   check-left-arm check-left-arm-to-hand left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails
   announce-action act hand-over action-done action-failed finished give-up)
 
 (tag conflict
-  heard-unclearly answer-unclear action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
+  taught-rule-differs taught-rule-differs-in-anchor heard-unclearly answer-unclear action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
   etiquette-differs-in-anchor etiquette-near-elsewhere right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy
   routine-already-on-table routine-unknown-object routine-wrong-relation
   routine-wrong-anchor routine-near-elsewhere)
 
 (tag decision
-  refuse refuse-unpersuaded persuaded discrepancy-unresolved new-command-heard dilemma-yes dilemma-no
+  taught-rule-accepted taught-rule-declined refuse refuse-unpersuaded persuaded discrepancy-unresolved new-command-heard dilemma-yes dilemma-no
   right-arm-ok left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails
   routine-already-on-table routine-unknown-object routine-wrong-relation
   routine-wrong-anchor routine-near-elsewhere routine-failed)
