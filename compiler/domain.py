@@ -29,6 +29,8 @@ PAPER_TYPES: dict[str, tuple[str, ...]] = {
 # The word sound the middleware gives the audicon for a hearing the recogniser was not sure
 # of: no spoken word has this form, so only the domain's UNCLEAR word chunk matches it.
 UNCLEAR_SYNTAX = "?"
+# What a pronoun of the vocabulary may stand for: the last object named, or the last place.
+PRONOUN_SENSES = ("OBJECT", "PLACE")
 
 # Generic spatial relations and how a sentence names them.
 RELATION_PHRASES = {
@@ -118,6 +120,7 @@ class DomainCheck:
         check_scene(self)
         self._etiquette()
         self._evaluations()
+        self._pronouns()
         self._chains()
         self._protocol()
         check_contract(self)
@@ -188,6 +191,12 @@ class DomainCheck:
                     self.report.error(rule.obj.span, f"the etiquette places {rule.obj.text} twice "
                                                      f"(first at {first_at(placed[rule.obj.name].span, rule.span)})")
                 placed[rule.obj.name] = rule
+
+    def _pronouns(self) -> None:
+        for word in self.words:
+            if word.pos == "pronoun" and word.sense.name not in PRONOUN_SENSES:
+                self.report.error(word.sense.span, f"a pronoun stands for an object or a place (:sense object or "
+                                                   f":sense place), not {word.sense.text}")
 
     def _evaluations(self) -> None:
         verbs = {w.word.name for w in self.words if w.pos == "verb"}
@@ -407,6 +416,8 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
         chunks.append(_chunk("WORD-UNCLEAR-HEARING", "WORD", {"SYNTAX": ("str", UNCLEAR_SYNTAX), "POS": "UNCLEAR"},
                              check.words[0].span, sources))
     for word in check.words:
+        if word.pos == "pronoun":  # resolved to the words it stands for before the model hears them
+            continue
         chunks.append(_chunk(f"WORD-{word.word.name}", "WORD", {
             "SYNTAX": ("str", word.word.text.lower()), "SENSE": word.sense.name, "POS": word.pos.upper(),
             "ACT": word.act.name if word.act else None,

@@ -52,9 +52,10 @@ def _word_entries(pos: str) -> Callable[[list[Symbol | dict[str, Any]]], list[n.
 _WORD: Pattern[Symbol | dict[str, Any]] = Alt(
     (NAME, ListOf(Seq((("word", NAME), ("opts", Keywords({":sense": NAME, ":act": NAME})))), "(word :sense s :act a)")),
     "a word or (word :sense s :act a)")
-_GROUPS = {"VERBS": "verb", "NOUNS": "noun", "POSITIONS": "position", "ANSWERS": "answer"}
-VOCAB_GROUP = ListOf(Seq((("group", Sym("verbs, nouns, positions or answers", names=tuple(_GROUPS))), ("words", Many(_WORD)))),
-                     "(verbs|nouns|positions|answers word ...)")
+_GROUPS = {"VERBS": "verb", "NOUNS": "noun", "POSITIONS": "position", "ANSWERS": "answer", "PRONOUNS": "pronoun"}
+VOCAB_GROUP = ListOf(Seq((("group", Sym("verbs, nouns, positions, answers or pronouns", names=tuple(_GROUPS))),
+                          ("words", Many(_WORD)))),
+                     "(verbs|nouns|positions|answers|pronouns word ...)")
 
 
 def _vocabulary(found: list[dict[str, Any]], span: Span) -> n.Node:
@@ -177,7 +178,8 @@ TOPLEVEL_FORMS.update({
     "OBJECT": Form(Seq((("name", NAME), ("props", Keywords(_keys(OBJECT_PROPS), required=(":shape", ":size", ":mass", ":on", ":at"))))),
                    lambda f, s: n.ObjectDecl(s, f["name"], _unkey(_props(f["props"]))),
                    "(object NAME :shape box|cylinder :size (x y z)|(r h) :mass kg :on CONTAINER|SURFACE :at (x y) [:yaw rad] [:color (r g b)])"),
-    "VOCABULARY": Form(Many(VOCAB_GROUP), _vocabulary, "(vocabulary (verbs w (w :act a) ...) (nouns ...) (positions ...) (answers ...))"),
+    "VOCABULARY": Form(Many(VOCAB_GROUP), _vocabulary, "(vocabulary (verbs w (w :act a) ...) (nouns ...) (positions ...) (answers ...) "
+                                                        "[(pronouns (w :sense object|place) ...)])"),
     "STOP-WORDS": Form(Many(NAME), lambda f, s: n.StopWords(s, f), "(stop-words word ...)"),
     "ETIQUETTE": Form(Seq((("anchor", Opt(Seq((("key", Sym(":anchor", names=(":ANCHOR",))), ("anchor", NAME)))) ),
                            ("rules", Many(RULE)))), _etiquette,

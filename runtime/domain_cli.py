@@ -202,7 +202,7 @@ def _session(runner: TrialRunner, context: str, args: argparse.Namespace, body, 
     session = Session(runner, context, inner_speech=not args.no_inner_speech, sinks=sinks, body=body)
     answer = protocol_answers(tuple(args.reply))
     for say in args.say:
-        if session.command(say, answer).interrupted:
+        if any(result.interrupted for result in session.say(say, answer)):
             break
     return session.results
 

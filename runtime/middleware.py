@@ -14,6 +14,7 @@ from compiler.domain import UNCLEAR_SYNTAX
 # How long the speaker must stay silent before the listener takes the turn as over.
 END_OF_TURN_PAUSE_S = 0.5
 SILENCE = "SILENCE"
+PRONOUN = "PRONOUN"
 
 
 @dataclass(frozen=True)
@@ -50,7 +51,9 @@ class Middleware:
         return words
 
     def content(self, sentence: str, start_s: float = 0.0) -> list[TaggedWord]:
-        return [w for w in self.tag(sentence, start_s) if not w.stop]
+        """The words the model hears: not the stop-words, nor a pronoun (runtime.requests
+        resolves one to the words it stands for before)."""
+        return [w for w in self.tag(sentence, start_s) if not w.stop and w.pos != PRONOUN]
 
     def duration_s(self, sentence: str) -> float:
         return sum(self.articulation_s(token) for token in tokenise(sentence))

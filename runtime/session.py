@@ -22,6 +22,7 @@ from runtime.body.interface import Body
 from runtime.body.robot import RobotState
 from runtime.engine.trace import TraceSink
 from runtime.judge import consent, taught_rule
+from runtime.requests import Referents, tasks
 from runtime.partner import Answerer, Heard, is_question, protocol_answers
 from runtime.scene_from_domain import name
 from runtime.trial import LineKind, Mind, TrialResult, TrialRunner, TrialSpec
@@ -65,6 +66,7 @@ class Session:
     consents: dict[str, bool] = field(default_factory=dict)
     taught: dict[str, tuple[str, str]] = field(default_factory=dict)
     results: list[TrialResult] = field(default_factory=list)
+    referents: Referents = field(default_factory=Referents)  # what "it" and "there" stand for
     _mind: Mind | None = None
     _own_body: bool = False
 
@@ -94,8 +96,18 @@ class Session:
         if self._own_body and self.body is not None:
             self.body.close()
 
+    def say(self, said: str | Heard, answer: Answerer, pause_s: float = 0.0,
+            replies: tuple[str, ...] = ()) -> list[TrialResult]:
+        """What the partner says next: each task it asks for (runtime.requests) a command in
+        turn, the first `pause_s` model seconds after the last one ended."""
+        heard = said if isinstance(said, Heard) else Heard(said)
+        if heard.unclear:
+            return [self.command(heard, answer, pause_s, replies)]
+        asked = tasks(self.mind.middleware, heard.text, self.referents)
+        return [self.command(task, answer, pause_s if i == 0 else 0.0, replies) for i, task in enumerate(asked)]
+
     def command(self, say: str | Heard, answer: Answerer, pause_s: float = 0.0, replies: tuple[str, ...] = ()) -> TrialResult:
-        """The partner's next command, `pause_s` model seconds after the last one ended."""
+        """One command of the verb-object-place shape, `pause_s` model seconds after the last one ended."""
         heard = say if isinstance(say, Heard) else Heard(say)
         model = self.mind.model
         start = model.time + (TURN_GAP_S + pause_s if self.results else 0.0)
@@ -142,7 +154,7 @@ def run_session(runner: TrialRunner, session: dict[str, Any], inner_speech: bool
     live = Session(runner, session["context"], inner_speech, (session["partner"] or PARTNER).lower())
     try:
         for command in session["commands"]:
-            live.command(command["say"], protocol_answers(command["replies"]), command["after"], command["replies"])
+            live.say(command["say"], protocol_answers(command["replies"]), command["after"], command["replies"])
         return live.results
     finally:
         live.close()

@@ -87,7 +87,8 @@ def talk(args: argparse.Namespace) -> int:
             return hear(PROMPT)
 
         while command is not None and session is not None:
-            _verdict(session.command(command, answer))
+            for result in session.say(command, answer):
+                _verdict(result)
             command = hear(PROMPT)
     except KeyboardInterrupt:
         print()

@@ -32,7 +32,7 @@
               partner recalled kept resume taught)
   ;; What a partner answered to a conflict (a session's partner, named in its goals).
   (chunk-type partner-wish wish-of obj rel anchor answer)
-  ;; A placement rule a partner taught (a verb whose act is teach: "The spoon goes ...").
+  ;; A placement rule a partner taught (a verb whose act is teach: "The X goes at the left of the Y").
   (chunk-type taught-rule obj1 pos obj2 symb absent taught-by)
   (add-dm (begin isa task state listen mode command))
   (goal-focus begin)

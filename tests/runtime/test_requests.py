@@ -1,0 +1,70 @@
+"""Requests richer than verb-object-place, in a session: two tasks in one sentence, "it" and
+"there" for what the dialogue named last, and a request that names no place."""
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from runtime.middleware import Middleware
+from runtime.partner import protocol_answers
+from runtime.requests import Referents, tasks
+from runtime.session import Session
+
+
+@pytest.fixture(scope="module")
+def middleware(tables):
+    return Middleware.for_domain(tables["DOMAIN"], lambda word: 0.1)
+
+
+def test_two_tasks_in_one_sentence(middleware):
+    known = Referents()
+    assert tasks(middleware, "Put the fork at the left of the plate and the knife at the right of it", known) == [
+        "Put the fork at the left of the plate", "Put the knife at the right of the plate"]
+    assert (known.obj, known.noun, " ".join(known.place)) == ("knife", "plate", "at the right of the plate")
+
+
+def test_the_papers_second_clause_stays_one_task(middleware):
+    said = "Pick the knife and place it on the plate"
+    assert tasks(middleware, said, Referents()) == [said]
+
+
+def test_it_and_there_stand_for_what_was_named_last(middleware):
+    known = Referents()
+    tasks(middleware, "Place the knife at the right of the plate", known)
+    assert tasks(middleware, "Move it on the plate", known) == ["Move the knife on the plate"]
+    assert tasks(middleware, "Put the spoon there", known) == ["Put the spoon on the plate"]
+    assert tasks(middleware, "Place the glass over it", known) == ["Place the glass over the plate"]
+
+
+def test_a_pronoun_with_nothing_named_before_is_left_as_said(middleware):
+    assert tasks(middleware, "Pick it", Referents()) == ["Pick it"]
+
+
+def test_a_sentence_of_two_tasks_is_done_as_two(runner):
+    s = Session(runner, "I6")
+    try:
+        results = s.say("Put the fork at the left of the plate and the knife at the right of it", protocol_answers(()))
+        assert [r.verdict.task for r in results] == ["place fork left plate", "place knife right plate"]
+        assert all(r.success for r in results), [r.verdict for r in results]
+        plate = s.body.object_pose("plate")[0]
+        fork, knife = (s.body.object_pose(o)[0] for o in ("fork", "knife"))
+        assert fork[1] < plate[1] < knife[1]  # the diner's left and right of the plate
+        # "it": the knife, the last object named; moved onto the plate, as asked (yes)
+        [moved] = s.say("Place it on the plate", protocol_answers(("Yes",)))
+        assert moved.verdict.task == "place knife on plate" and moved.success, moved.verdict
+        assert math.dist(s.body.object_pose("knife")[0][:2], plate[:2]) < 0.03
+    finally:
+        s.close()
+
+
+def test_a_request_without_a_place_gets_the_etiquettes(runner):
+    s = Session(runner, "I6")
+    try:
+        [placed] = s.say("Place the napkin", protocol_answers(()))
+        assert placed.success, placed.verdict
+        assert "The napkin has to stay on the plate" in [line.text for line in placed.lines]
+        napkin, plate = s.body.object_pose("napkin")[0], s.body.object_pose("plate")[0]
+        assert math.dist(napkin[:2], plate[:2]) < 0.03 and napkin[2] > plate[2]
+    finally:
+        s.close()
