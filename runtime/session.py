@@ -21,7 +21,7 @@ from typing import Any
 from runtime.body.interface import Body
 from runtime.body.robot import RobotState
 from runtime.engine.trace import TraceSink
-from runtime.judge import consent, taught_rule
+from runtime.judge import Command, consent, taught_rule
 from runtime.requests import Referents, tasks
 from runtime.partner import Answerer, Heard, is_question, protocol_answers
 from runtime.scene_from_domain import name
@@ -63,7 +63,7 @@ class Session:
     body: Body | None = None
     # the partner's answers to conflicts and the rules they taught so far, as the
     # experimenter records them (judge)
-    consents: dict[str, bool] = field(default_factory=dict)
+    consents: dict[Command, bool] = field(default_factory=dict)
     taught: dict[str, tuple[str, str]] = field(default_factory=dict)
     results: list[TrialResult] = field(default_factory=list)
     referents: Referents = field(default_factory=Referents)  # what "it" and "there" stand for

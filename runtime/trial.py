@@ -23,7 +23,7 @@ from runtime.engine.model import Model
 from runtime.engine.motor import Motor
 from runtime.engine.speech import Speech, Utterance, Voice
 from runtime.engine.trace import TraceSink
-from runtime.judge import Verdict, judge
+from runtime.judge import Command, Verdict, judge
 from runtime.middleware import Middleware
 from runtime.partner import Answerer, Heard, Partner, protocol_answers
 from runtime.robot_port import RobotPort
@@ -275,7 +275,7 @@ class TrialRunner:
         return mind
 
     def command(self, mind: "Mind", spec: TrialSpec, answer: Answerer | None, table: set[str],
-                start_s: float = 0.0, earlier: Mapping[str, bool] | None = None,
+                start_s: float = 0.0, earlier: Mapping[Command, bool] | None = None,
                 taught: Mapping[str, tuple[str, str]] | None = None) -> TrialResult:
         """The partner says `spec`'s command at `start_s` (model time), the model runs until it
         has nothing left to do, and the outcome is judged and measured from `start_s` on.

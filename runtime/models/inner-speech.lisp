@@ -29,9 +29,10 @@
 
   (chunk-type task state step mode verb act vtext obj otext rel rtext anchor atext
               erel eanchor absent arm question answer turn why risk benefit negotiable unclear
-              partner recalled kept resume taught)
-  ;; What a partner answered to a conflict (a session's partner, named in its goals).
-  (chunk-type partner-wish wish-of obj rel anchor answer)
+              partner recalled kept resume taught consent)
+  ;; What a partner answered to a conflict (a session's partner, named in its goals): to an
+  ;; etiquette question (obj rel anchor), or to a negotiable evaluation (act obj [anchor]).
+  (chunk-type partner-wish wish-of act obj rel anchor answer)
   ;; A placement rule a partner taught (a verb whose act is teach: "The X goes at the left of the Y").
   (chunk-type taught-rule obj1 pos obj2 symb absent taught-by)
   (add-dm (begin isa task state listen mode command))
@@ -65,7 +66,7 @@
    ==>
      =goal> state listen mode command verb =a act =a vtext =s obj nil otext nil rel nil rtext nil
             anchor nil atext nil erel nil eanchor nil absent nil arm nil question nil answer nil
-            recalled nil kept nil)
+            recalled nil kept nil consent nil)
 
   (p encode-object
      =goal> isa task state recall obj nil
@@ -295,6 +296,76 @@
    ==>
      =goal> state done step refused)
 
+  ;; In a session, a negotiable evaluation this partner settled before is recalled before the
+  ;; question; the answer, heard or recalled, is kept as the decision is made.
+  (p recall-partner-consent
+     =goal> isa task state evaluating - partner nil partner =p act =a obj =o anchor nil consent nil
+     =retrieval> isa inner-eval risk =r benefit =b negotiable t
+     !eval! (> =r =b)
+   ==>
+     +retrieval> isa partner-wish wish-of =p act =a obj =o anchor nil
+     =goal> state recall-consent consent recalled)
+
+  (p recall-partner-consent-with
+     =goal> isa task state evaluating - partner nil partner =p act =a obj =o - anchor nil anchor =y consent nil
+     =retrieval> isa inner-eval risk =r benefit =b negotiable t
+     !eval! (> =r =b)
+   ==>
+     +retrieval> isa partner-wish wish-of =p act =a obj =o anchor =y
+     =goal> state recall-consent consent recalled)
+
+  (p partner-consented
+     =goal> isa task state recall-consent vtext =v otext =o
+     =retrieval> isa partner-wish answer yes
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "Last time you wanted me to " =v " the " =o)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step consented answer yes negotiable t)
+
+  (p partner-refused
+     =goal> isa task state recall-consent vtext =v otext =o
+     =retrieval> isa partner-wish answer no
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "Last time you did not want me to " =v " the " =o)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step consented answer no negotiable t)
+
+  (p partner-consent-forgotten
+     =goal> isa task state recall-consent
+     ?retrieval> buffer failure
+   ==>
+     =goal> state ready step evaluate)
+
+  (p follow-remembered-consent
+     =goal> isa task state ready step consented answer yes
+   ==>
+     +retrieval> isa turns-link chain remembered-consent inner-turn-1 nil
+     =goal> state next step refuse)
+
+  (p follow-remembered-refusal
+     =goal> isa task state ready step consented - answer yes
+   ==>
+     +retrieval> isa turns-link chain remembered-refusal inner-turn-1 nil
+     =goal> state next step refuse)
+
+  (p keep-partner-consent
+     =goal> isa task state ready step refuse - negotiable nil - partner nil partner =p act =a obj =o anchor nil
+            answer =ans - consent kept
+     ?imaginal> state free
+   ==>
+     +imaginal> isa partner-wish wish-of =p act =a obj =o answer =ans
+     =goal> state keeping resume ready consent kept)
+
+  (p keep-partner-consent-with
+     =goal> isa task state ready step refuse - negotiable nil - partner nil partner =p act =a obj =o - anchor nil
+            anchor =y answer =ans - consent kept
+     ?imaginal> state free
+   ==>
+     +imaginal> isa partner-wish wish-of =p act =a obj =o anchor =y answer =ans
+     =goal> state keeping resume ready consent kept)
+
   ;; Asked by the evaluation's chain, the partner said yes: consent outweighs the risk.
   (p persuaded
      =goal> isa task state ready step refuse - negotiable nil answer yes
@@ -478,7 +549,7 @@
   (p recall-partner-wish
      =goal> isa task state ready step contravene - partner nil partner =p obj =o rel =r anchor =y recalled nil
    ==>
-     +retrieval> isa partner-wish wish-of =p obj =o rel =r anchor =y
+     +retrieval> isa partner-wish wish-of =p act nil obj =o rel =r anchor =y
      =goal> state recall-wish recalled t)
 
   (p partner-wanted-it
@@ -952,7 +1023,8 @@
   ;; Inner speech outranks the routines wherever both could fire.
   (spp (say-task-with-place say-task) :u 10)
   ;; Memory of the partner before the question and before the decision.
-  (spp (recall-partner-wish keep-partner-wish rehearse-partner-wish recall-taught-rule no-taught-rule) :u 10)
+  (spp (recall-partner-wish keep-partner-wish rehearse-partner-wish recall-taught-rule no-taught-rule
+        recall-partner-consent recall-partner-consent-with keep-partner-consent keep-partner-consent-with) :u 10)
   (spp say-taught-rule :u 20)
 )
 
@@ -984,6 +1056,10 @@
   "So I will follow the etiquette")
 (chain taught
   (say "Ok, I will remember it"))
+(chain remembered-consent
+  "So I will do it, as you wanted")
+(chain remembered-refusal
+  "So I will not do it")
 (chain battery
   "My battery is low!"
   "I cannot move my arms"
@@ -1038,7 +1114,9 @@
   follow-etiquette-as-before keep-partner-wish rehearse-partner-wish memory-kept
   recall-taught-rule no-taught-rule say-taught-rule weigh-taught-rule taught-rule-agrees taught-rule-is-new
   taught-rule-differs taught-rule-differs-in-anchor contravene-rule taught-rule-accepted taught-rule-declined
-  keep-taught-rule remember-taught-rule taught recall-rule-anchor rule-anchor-on-table rule-anchor-absent
+  keep-taught-rule remember-taught-rule taught
+  recall-partner-consent recall-partner-consent-with partner-consented partner-refused partner-consent-forgotten
+  follow-remembered-consent follow-remembered-refusal keep-partner-consent keep-partner-consent-with recall-rule-anchor rule-anchor-on-table rule-anchor-absent
   check-right-arm check-right-arm-to-hand right-arm-ok right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy explain-limit
   check-left-arm check-left-arm-to-hand left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails

@@ -129,3 +129,22 @@ def test_run_with_several_commands_is_one_session(tmp_path):
     session = json.loads(out.read_text())["session"]
     assert [r["say"] for r in session] == [PLACE_ON, PLACE_RIGHT, PLACE_ON]
     assert [sum(u["text"].endswith("?") and u["kind"] == "overt" for u in r["utterances"]) for r in session] == [1, 0, 0]
+
+
+def test_a_persuasion_is_remembered_too():
+    """Medication: the sedative on the dish is a risk the robot weighs (negotiable) and a place
+    the rules do not give; both answers are kept, so the third command asks nothing."""
+    from compiler.build import load_model
+    from runtime.scene_from_domain import scene_spec
+    from runtime.session import questions, run_session
+    from runtime.trial import TrialRunner
+    from pathlib import Path
+
+    tables = load_model(Path(__file__).resolve().parents[2] / "domains" / "medication")
+    [session] = tables["DOMAIN"]["sessions"]
+    results = run_session(TrialRunner(tables, scene_spec(tables["DOMAIN"])), session)
+    assert [questions(r) for r in results] == [2, 0, 0, 0]
+    assert all(r.success for r in results), [r.verdict for r in results if not r.success]
+    third = _texts(results[2], LineKind.INNER)
+    assert "Last time you wanted me to place the sedative" in third
+    assert "Last time you wanted the sedative on the dish" in third

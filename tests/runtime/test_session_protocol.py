@@ -88,6 +88,6 @@ def test_the_sessions_command_reports(tmp_path):
 
 
 def test_a_domain_without_sessions_says_so():
-    done = subprocess.run([sys.executable, "-m", "runtime.cli", "sessions", "domains/medication"],
+    done = subprocess.run([sys.executable, "-m", "runtime.cli", "sessions", "tests/data/domains/bar_counter"],
                           cwd=ROOT, capture_output=True, text=True, timeout=60)
     assert done.returncode == 1 and "no sessions" in done.stderr and "Traceback" not in done.stderr
