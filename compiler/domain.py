@@ -24,6 +24,9 @@ PAPER_TYPES: dict[str, tuple[str, ...]] = {
     "INNER-ETIQUETTE-QUESTION": ("POS", "OBJ1", "OBJ2", "SYMB", "ABSENT"),
     "INNER-WHERE": ("OBJ", "PLACE", "ON-SETTING"),
     "TURNS-LINK": ("INNER-TURN-1", "INNER-TURN-2", "KIND", "CUE", "CHAIN"),
+    # The etiquette as a plan for a whole goal ("Set the table"): one step per object, the
+    # anchor first, then each object after the one it is placed by.
+    "PLAN-STEP": ("PLAN-FIRST", "PLAN-AFTER", "PLAN-OBJ", "PLAN-TEXT"),
 }
 
 # The word sound the middleware gives the audicon for a hearing the recogniser was not sure
@@ -409,6 +412,24 @@ def _chunk(name: str, type_: str, slots: dict[str, Any], span: Span, sources: So
     return {"name": name, "type": type_, "slots": tuple(slots.items()), "loc": sources.loc(span)}
 
 
+def _plan(check: DomainCheck) -> list[tuple[str, Span]]:
+    """The objects in the order a whole setting is laid: the etiquette's anchor, then, in the
+    rules' order, each object whose anchor is laid already (one whose anchor never is, last)."""
+    rules = [r for e in check.etiquette for r in e.rules]
+    anchor = next((e.anchor for e in check.etiquette if e.anchor is not None), None)
+    order: list[tuple[str, Span]] = [(anchor.name, anchor.span)] if anchor is not None else []
+    laid = {name for name, _ in order}
+    waiting = list(rules)
+    while waiting:
+        ready = [r for r in waiting if r.anchor.name in laid] or waiting[:1]
+        rule = ready[0]
+        waiting.remove(rule)
+        if rule.obj.name not in laid:
+            order.append((rule.obj.name, rule.span))
+            laid.add(rule.obj.name)
+    return order
+
+
 def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict[str, Any] | None]:
     """The chunks a domain adds to declarative memory, and its DOMAIN data (None if none)."""
     chunks: list[dict] = []
@@ -428,6 +449,12 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
             chunks.append(_chunk(f"ETIQUETTE-{obj}", "INNER-ETIQUETTE-QUESTION", {
                 "POS": relation, "OBJ1": obj, "OBJ2": anchor, "SYMB": ("str", _sentence(obj, relation, anchor)),
                 "ABSENT": ("str", _absent_sentence(obj, relation, anchor))}, rule.span, sources))
+    previous = None
+    for obj, span in _plan(check):
+        chunks.append(_chunk(f"PLAN-{obj}", "PLAN-STEP", {
+            "PLAN-FIRST": True if previous is None else None, "PLAN-AFTER": previous, "PLAN-OBJ": obj,
+            "PLAN-TEXT": ("str", obj.lower())}, span, sources))
+        previous = obj
     for i, ev in enumerate(check.evaluations):
         chunks.append(_chunk(f"EVAL-{i}", "INNER-EVAL", {
             "VERB": ev.verb.name, "OBJ1": ev.obj1.name, "OBJ2": ev.obj2.name if ev.obj2 else None,

@@ -26,6 +26,8 @@ from runtime.scene_from_domain import placement_rules
 
 # The act of a verb that states a placement rule rather than asks for an action.
 TEACH = "teach"
+# The act of a verb that asks for the whole setting: every object where its rule has it.
+ARRANGE = "arrange"
 # How far an object may stand from where it should be (metres, in the table plane).
 TOLERANCE_M = 0.025
 
@@ -90,6 +92,8 @@ def judge(domain: dict[str, Any], middleware: Middleware, table: set[str], comma
         asked, said_yes = True, before
     if task.act == TEACH:
         return _teaching(task, rules, asked, acted_on)
+    if task.act == ARRANGE:
+        return _arranged(body, rules, task.describe())
     requests = [parse_command(middleware, command)] + [
         c for c in (parse_command(middleware, a) for a in answers) if c.act is not None]
     harm = _harmful(domain, task)
@@ -116,6 +120,13 @@ def judge(domain: dict[str, Any], middleware: Middleware, table: set[str], comma
         verdict = _at_target(body, task.obj, target, task.describe())
     cause = None if verdict.success or task.obj in acted_on else _idle_cause(body.state)
     return verdict if cause is None else Verdict(False, verdict.task, cause)
+
+
+def _arranged(body, rules: dict[str, tuple[str, str]], task: str) -> Verdict:
+    placed = [_at_target(body, obj, Target(*rule), task) for obj, rule in rules.items()
+              if body.spec.object(obj) is not None]
+    wrong = [v.reason for v in placed if not v.success]
+    return Verdict(not wrong, task, "; ".join(wrong) if wrong else f"all {len(placed)} objects where their rules have them")
 
 
 def _teaching(task: Command, rules: dict[str, tuple[str, str]], asked: bool, acted_on: set[str]) -> Verdict:

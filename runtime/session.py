@@ -1,8 +1,9 @@
 """A session: one context, then command after command, in one world and one mind.
 
 The body keeps its scene (objects stay where the last command put them) and the model its
-memory. What the robot did changes what it believes, the ACT-R way: the belief about an
-object it moved (its inner-where chunk) is modified, which counts as a reference to it. A
+memory. What the robot did changes what it believes, the ACT-R way: once it has moved an
+object, its belief about it (the object's inner-where chunk) is modified, which counts as a
+reference to it. A
 conflict the partner resolved is kept by the model itself as a chunk about this partner
 (runtime/models/inner-speech.lisp, "what this partner wanted before"), which decays with
 base-level learning; without inner speech the routines keep nothing.
@@ -18,7 +19,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
-from runtime.body.interface import Body
+from runtime.body.interface import ActionRecord, Body
 from runtime.body.robot import RobotState
 from runtime.engine.trace import TraceSink
 from runtime.judge import Command, consent, taught_rule
@@ -77,6 +78,13 @@ class Session:
         self.body.state = RobotState(name(context["state"]))
         self.runner.lay_out(self.body, {name(o) for o in context["table"]})
         self._mind = self.runner.mind(self.inner_speech, self.body, context, self.sinks)
+        shown = self._mind.port.on_action
+
+        def acted(record: ActionRecord) -> None:
+            if shown is not None:
+                shown(record)
+            self._believe(record)
+        self._mind.port.on_action = acted
         model = self._mind.model
         model.declarative.set_all_base_levels(PRACTICE_REFS, -PRACTICE_S)
         # A sound the robot did not attend to (its own last "Done!") must not hold the
@@ -116,7 +124,6 @@ class Session:
         table = setting_objects(self.body, self.setting)
         spec = TrialSpec(len(self.results) + 1, self.context, heard.text, replies, None, heard.unclear)
         result = self.runner.command(self.mind, spec, answer, table, start, self.consents, self.taught)
-        self._believe(result)
         answers = tuple(line.text for line in result.lines if line.kind == LineKind.PARTNER)[1:]
         given = consent(self.mind.middleware, heard.text, answers) if questions(result) else None
         if given is not None:
@@ -136,16 +143,14 @@ class Session:
                                             "PARTNER": self.partner.upper()}, "TASK")
         model.goal.focus(goal.name)
 
-    def _believe(self, result: TrialResult) -> None:
-        """What the robot did is what it now believes about where the objects are."""
-        declarative = self.mind.model.declarative
-        for action in result.actions:
-            if not action["executed"]:
-                continue
-            obj = action["object"].upper()
-            on_setting = action["object"] in setting_objects(self.body, self.setting) if self.body else False
-            declarative.modify(f"WHERE-{obj}", {"PLACE": self.setting.upper() if on_setting else None,
-                                                "ON-SETTING": True if on_setting else None})
+    def _believe(self, action: ActionRecord) -> None:
+        """What the robot did is what it now believes about where the object is: as soon as
+        the motion is done, so that the next step of a plan knows it too."""
+        if not action.executed or self.body is None:
+            return
+        on_setting = action.object in setting_objects(self.body, self.setting)
+        self.mind.model.declarative.modify(f"WHERE-{action.object.upper()}", {
+            "PLACE": self.setting.upper() if on_setting else None, "ON-SETTING": True if on_setting else None})
 
 
 def run_session(runner: TrialRunner, session: dict[str, Any], inner_speech: bool = True) -> list[TrialResult]:

@@ -29,7 +29,7 @@
 
   (chunk-type task state step mode verb act vtext obj otext rel rtext anchor atext
               erel eanchor absent arm question answer turn why risk benefit negotiable unclear
-              partner recalled kept resume taught consent)
+              partner recalled kept resume taught consent plan plan-at)
   ;; What a partner answered to a conflict (a session's partner, named in its goals): to an
   ;; etiquette question (obj rel anchor), or to a negotiable evaluation (act obj [anchor]).
   (chunk-type partner-wish wish-of act obj rel anchor answer)
@@ -899,6 +899,71 @@
    ==>
      =goal> state done)
 
+  ;; ---- a whole goal: the rules as a plan (a verb whose act is arrange) --------------------
+  ;; The robot goes through the domain's plan (plan-step chunks: the anchor first, then each
+  ;; object after the one it is placed by), telling itself each step, placing what is not on
+  ;; the setting yet where its rule says.
+  (p plan-the-goal
+     =goal> isa task state understood act arrange vtext =v otext =o
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "I have to " =v " the " =o)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step plan plan t)
+
+  (p first-plan-step
+     =goal> isa task state ready step plan plan t plan-at nil
+   ==>
+     +retrieval> isa plan-step plan-first t
+     =goal> state planning)
+
+  (p next-plan-step
+     =goal> isa task state ready step plan plan t - plan-at nil plan-at =last
+   ==>
+     +retrieval> isa plan-step plan-after =last
+     =goal> state planning)
+
+  (p plan-step-recalled
+     =goal> isa task state planning
+     =retrieval> isa plan-step plan-obj =o plan-text =t
+   ==>
+     +retrieval> isa inner-where obj =o
+     =goal> state plan-check plan-at =o obj =o otext =t act pick)
+
+  (p plan-object-in-place
+     =goal> isa task state plan-check
+     =retrieval> isa inner-where on-setting t
+   ==>
+     =goal> state ready step plan)
+
+  (p plan-object-to-place
+     =goal> isa task state plan-check otext =t
+     =retrieval> isa inner-where on-setting nil
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "Now the " =t)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step anchor)
+
+  (p plan-goes-on
+     =goal> isa task state finishing plan t
+     ?vocal> state free
+   ==>
+     =goal> state ready step plan rel nil rtext nil anchor nil atext nil erel nil eanchor nil absent nil arm nil
+            recalled nil kept nil taught nil)
+
+  (p plan-done
+     =goal> isa task state planning
+     ?retrieval> buffer failure
+   ==>
+     +retrieval> isa turns-link chain plan-done inner-turn-1 nil
+     =goal> state next step planned)
+
+  (p planned
+     =goal> isa task state ready step planned
+   ==>
+     =goal> state done)
+
   ;; ---- the robot's routines: what runs without inner speech -----------------------------
   (p routine-locate
      =goal> isa task state understood obj =o
@@ -1025,7 +1090,8 @@
   ;; Memory of the partner before the question and before the decision.
   (spp (recall-partner-wish keep-partner-wish rehearse-partner-wish recall-taught-rule no-taught-rule
         recall-partner-consent recall-partner-consent-with keep-partner-consent keep-partner-consent-with) :u 10)
-  (spp say-taught-rule :u 20)
+  (spp (say-taught-rule plan-the-goal) :u 20)
+  (spp plan-goes-on :u 5)
 )
 
 ;; ---- the chains this model starts by name: a domain's chain of the same name replaces one -
@@ -1060,6 +1126,8 @@
   "So I will do it, as you wanted")
 (chain remembered-refusal
   "So I will not do it")
+(chain plan-done
+  (say "Everything is in its place"))
 (chain battery
   "My battery is low!"
   "I cannot move my arms"
@@ -1116,7 +1184,9 @@
   taught-rule-differs taught-rule-differs-in-anchor contravene-rule taught-rule-accepted taught-rule-declined
   keep-taught-rule remember-taught-rule taught
   recall-partner-consent recall-partner-consent-with partner-consented partner-refused partner-consent-forgotten
-  follow-remembered-consent follow-remembered-refusal keep-partner-consent keep-partner-consent-with recall-rule-anchor rule-anchor-on-table rule-anchor-absent
+  follow-remembered-consent follow-remembered-refusal keep-partner-consent keep-partner-consent-with
+  plan-the-goal first-plan-step next-plan-step plan-step-recalled plan-object-in-place plan-object-to-place
+  plan-goes-on plan-done planned recall-rule-anchor rule-anchor-on-table rule-anchor-absent
   check-right-arm check-right-arm-to-hand right-arm-ok right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy explain-limit
   check-left-arm check-left-arm-to-hand left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails

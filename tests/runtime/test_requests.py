@@ -68,3 +68,39 @@ def test_a_request_without_a_place_gets_the_etiquettes(runner):
         assert math.dist(napkin[:2], plate[:2]) < 0.03 and napkin[2] > plate[2]
     finally:
         s.close()
+
+
+def _plan_turns(result):
+    return [line.text for line in result.lines if line.kind == "inner" and line.text.startswith("Now the ")]
+
+
+def test_set_the_table_plans_from_the_etiquette(runner):
+    s = Session(runner, "I6")  # only the plate on the table
+    try:
+        [result] = s.say("Set the table", protocol_answers(()))
+        assert _plan_turns(result) == ["Now the napkin", "Now the fork", "Now the knife", "Now the spoon", "Now the glass"]
+        assert [a["object"] for a in result.actions] == ["napkin", "fork", "knife", "spoon", "glass"]
+        assert result.success, result.verdict  # every object where its rule has it, in the physics
+        # what it placed it knows at once: the spoon's anchor, the knife, is not "not there yet"
+        assert not any("is not there yet" in line.text for line in result.lines)
+    finally:
+        s.close()
+
+
+def test_set_the_table_places_only_what_is_missing(runner):
+    s = Session(runner, "I1")  # plate, knife and fork on the table
+    try:
+        [result] = s.say("Set the table", protocol_answers(()))
+        assert _plan_turns(result) == ["Now the napkin", "Now the spoon", "Now the glass"]
+        assert result.success, result.verdict
+    finally:
+        s.close()
+
+
+def test_the_routines_cannot_plan(runner):
+    s = Session(runner, "I6", inner_speech=False)
+    try:
+        [result] = s.say("Set the table", protocol_answers(()))
+        assert not result.actions and not result.success
+    finally:
+        s.close()
