@@ -314,7 +314,8 @@ def sessions(args: argparse.Namespace) -> int:
             return _fail(f"cannot write {args.json}: {error.strerror or error}")
         print(f"wrote {args.json}")
     if args.report:
-        settings = f"Domain `{args.source}`, seed {args.seed or 0}, {args.mode} execution."
+        settings = (f"Domain `{args.source}`, seed {args.seed or 0}, {args.mode} execution "
+                    f"(`innerspeech sessions {args.source} --seed {args.seed or 0} --mode {args.mode} --report DIR`).")
         try:
             path = write_session_report(runs, Path(args.report), settings)
         except OSError as error:
