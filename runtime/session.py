@@ -3,10 +3,9 @@
 The body keeps its scene (objects stay where the last command put them) and the model its
 memory. What the robot did changes what it believes, the ACT-R way: once it has moved an
 object, its belief about it (the object's inner-where chunk) is modified, which counts as a
-reference to it. A
-conflict the partner resolved is kept by the model itself as a chunk about this partner
-(runtime/models/inner-speech.lisp, "what this partner wanted before"), which decays with
-base-level learning; without inner speech the routines keep nothing.
+reference to it. A conflict the partner resolved, and a rule the partner taught, the model
+keeps itself as chunks about this partner (runtime/models/inner-speech.lisp), which decay
+with base-level learning; without inner speech the routines keep nothing.
 
 The knowledge the designer gave the robot (its words, chains, rules, what stands where at
 the start) is long practised: a session gives it, once, the base level of `PRACTICE_REFS`
@@ -23,11 +22,12 @@ from runtime.body.interface import ActionRecord, Body
 from runtime.body.robot import RobotState
 from runtime.engine.trace import TraceSink
 from runtime.judge import Command, consent, taught_rule
-from runtime.requests import Referents, tasks
 from runtime.partner import Answerer, Heard, is_question, protocol_answers
+from runtime.requests import Referents, tasks
 from runtime.scene_from_domain import name
 from runtime.trial import LineKind, Mind, TrialResult, TrialRunner, TrialSpec
 
+# How long practised the designer's knowledge is at the start of a session (see above).
 PRACTICE_REFS = 100
 PRACTICE_S = 10000.0
 # Model seconds between the end of one command and the partner's next one, when no pause is given.
@@ -114,8 +114,10 @@ class Session:
         asked = tasks(self.mind.middleware, heard.text, self.referents)
         return [self.command(task, answer, pause_s if i == 0 else 0.0, replies) for i, task in enumerate(asked)]
 
-    def command(self, say: str | Heard, answer: Answerer, pause_s: float = 0.0, replies: tuple[str, ...] = ()) -> TrialResult:
-        """One command of the verb-object-place shape, `pause_s` model seconds after the last one ended."""
+    def command(self, say: str | Heard, answer: Answerer, pause_s: float = 0.0,
+                replies: tuple[str, ...] = ()) -> TrialResult:
+        """One command of the verb-object-place shape, `pause_s` model seconds after the last
+        one ended; `replies` are recorded with it (the protocol's answers)."""
         heard = say if isinstance(say, Heard) else Heard(say)
         model = self.mind.model
         start = model.time + (TURN_GAP_S + pause_s if self.results else 0.0)
@@ -133,7 +135,6 @@ class Session:
             self.taught[rule[0]] = rule[1]
         self.results.append(result)
         return result
-
 
     def _focus_new_task(self) -> None:
         """A new goal for the next command, as an experimenter's goal-focus between runs; the

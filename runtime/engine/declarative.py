@@ -120,8 +120,9 @@ class Declarative(Module):
 
     def _store(self, chunks: Iterable[Chunk]) -> None:
         # written for add-dm's thousands of chunks at once: everything it needs looked up once
-        keys, now, pas, rng, stored = self.model.chunks.merge_key, self.now_ms, self.param(":PAS"), self.rng, self.chunks
-        for chunk in chunks:
+        now, pas, rng, stored = self.now_ms, self.param(":PAS"), self.rng, self.chunks
+        new = list(chunks)
+        for chunk in new:
             chunk.in_dm = True
             chunk.origin = None
             chunk.creation_ms = now
@@ -129,26 +130,29 @@ class Declarative(Module):
             chunk.ref_times_ms = [now]
             if pas:
                 chunk.permanent_noise = logistic_noise(rng, pas)
-            stored.append(chunk)
-            self._index(chunk, keys(chunk))
+        stored.extend(new)
+        self._index(new)
 
-    def _index(self, chunk: Chunk, key: MergeKey) -> None:
-        by_slot, fan = self._by_slot, self._fan
-        self._by_key.setdefault(key, chunk)
-        for pair in key:
-            value = pair[1]
-            equal_as = slot_key(value)
-            # the key's own (slot, value) pair indexes the chunk where ACT-R's equality is Python's
-            entry = pair if equal_as is value else (pair[0], equal_as)
-            held = by_slot.get(entry)
-            if held is None:
-                by_slot[entry] = chunk
-            elif isinstance(held, list):
-                held.append(chunk)
-            else:
-                by_slot[entry] = [held, chunk]
-            if type(value) is str and value[:1] != ":":  # is_chunk_value, inline on this hot path
-                fan[value] += 1
+    def _index(self, chunks: Iterable[Chunk]) -> None:
+        """Memory's indexes of the chunks' contents: by merge key, by (slot, value), the fan."""
+        keys, by_key, by_slot, fan = self.model.chunks.merge_key, self._by_key, self._by_slot, self._fan
+        for chunk in chunks:
+            key = keys(chunk)
+            by_key.setdefault(key, chunk)
+            for pair in key:
+                value = pair[1]
+                equal_as = slot_key(value)
+                # the key's own (slot, value) pair indexes the chunk where ACT-R's equality is Python's
+                entry = pair if equal_as is value else (pair[0], equal_as)
+                held = by_slot.get(entry)
+                if held is None:
+                    by_slot[entry] = chunk
+                elif isinstance(held, list):
+                    held.append(chunk)
+                else:
+                    by_slot[entry] = [held, chunk]
+                if type(value) is str and value[:1] != ":":  # is_chunk_value, inline on this hot path
+                    fan[value] += 1
 
     def _unindex(self, chunk: Chunk, key: MergeKey) -> None:
         if self._by_key.get(key) is chunk:
@@ -172,7 +176,7 @@ class Declarative(Module):
         self._unindex(chunk, store.merge_key(chunk))
         chunk.slots.update(slots)
         chunk.modified()
-        self._index(chunk, store.merge_key(chunk))
+        self._index((chunk,))
         chunk.n_refs += 1
         chunk.ref_times_ms.append(self.now_ms)
         return chunk
