@@ -148,3 +148,15 @@ def test_a_persuasion_is_remembered_too():
     third = _texts(results[2], LineKind.INNER)
     assert "Last time you wanted me to place the sedative" in third
     assert "Last time you wanted the sedative on the dish" in third
+
+
+def test_a_later_answer_replaces_a_forgotten_one(session):
+    """Asked again once the old wish has decayed, the partner says no: from then on the robot
+    remembers that, not the yes it had forgotten."""
+    session.command(PLACE_ON, protocol_answers(("yes",)))
+    again = session.command(PLACE_ON, protocol_answers(("No",)), pause_s=900.0)
+    assert _questions(again) == ["Sorry, do you desire that?"] and again.success
+    then = session.command(PLACE_ON, protocol_answers(()))
+    assert not _questions(then)
+    assert "Last time you did not want the knife on the plate" in _texts(then, LineKind.INNER)
+    assert then.success, then.verdict
