@@ -7,13 +7,15 @@ Stop-words stand only where English commands of these shapes put them:
     utterance  = command | answer                       (an answer may be a whole command)
     command    = [opening] action [closing]
     opening    = (could | can | would) you [please] | please | now
-    action     = giving | placing | acting
+    action     = giving | placing | acting | teaching
     giving     = GIVE-VERB [me] object [recipient]      (a verb whose act is GIVE)
-    placing    = PLACE-VERB object [relation]           (a verb whose act is PLACE)
+    placing    = PLACE-VERB object [relation] [also]    (a verb whose act is PLACE)
     acting     = VERB object [relation | then]          (every other verb)
+    teaching   = object TEACH-VERB relation             ("the NOUN goes REL the NOUN")
     then       = and PLACE-VERB it relation             ("... and place it REL the NOUN")
-    relation   = POSITION-PHRASE object
-    object     = the NOUN                               (nothing between article and noun)
+    also       = and object relation                    ("... and the NOUN REL it": a second task)
+    relation   = POSITION-PHRASE object | PLACE-PRONOUN ("there")
+    object     = the NOUN | OBJECT-PRONOUN              (nothing between article and noun; "it")
     recipient  = (to | for) (me | [the | my] PERSON)
     closing    = please | now
     answer     = ANSWER [i do | please]
@@ -86,13 +88,15 @@ SHAPES: dict[str, Expr] = {
     PUBLIC: Alt((Ref("command"), Ref("answer"))),
     "command": Seq((Opt(Ref("opening")), Ref("action"), Opt(Ref("closing")))),
     "opening": Alt((Seq((Alt(("could", "can", "would")), "you", Opt("please"))), "please", "now")),
-    "action": Alt((Ref("giving"), Ref("placing"), Ref("acting"))),
+    "action": Alt((Ref("giving"), Ref("placing"), Ref("acting"), Ref("teaching"))),
     "giving": Seq((Ref("give-verb"), Opt("me"), Ref("object"), Opt(Ref("recipient")))),
-    "placing": Seq((Ref("place-verb"), Ref("object"), Opt(Ref("relation")))),
+    "placing": Seq((Ref("place-verb"), Ref("object"), Opt(Ref("relation")), Opt(Ref("also")))),
     "acting": Seq((Ref("verb"), Ref("object"), Opt(Alt((Ref("relation"), Ref("then")))))),
+    "teaching": Seq((Ref("object"), Ref("teach-verb"), Ref("relation"))),
     "then": Seq(("and", Ref("place-verb"), "it", Ref("relation"))),
-    "relation": Seq((Ref("position"), Ref("object"))),
-    "object": Seq((IfListed("the"), Ref("noun"))),
+    "also": Seq(("and", Ref("object"), Ref("relation"))),
+    "relation": Alt((Seq((Ref("position"), Ref("object"))), Ref("place-pronoun"))),
+    "object": Alt((Seq((IfListed("the"), Ref("noun"))), Ref("object-pronoun"))),
     "recipient": Seq((Alt(("to", "for")), Alt(("me", Seq((Opt(Ref("determiner")), Ref("person"))))))),
     "determiner": Alt(("the", "my")),
     "closing": Alt(("please", "now")),
@@ -102,8 +106,10 @@ SHAPES: dict[str, Expr] = {
 # Word-list rules: the part of speech (DOMAIN vocabulary "pos") that fills them and, for verbs,
 # which acts (None: every act no other verb rule takes).
 WORD_RULES: dict[str, tuple[str, tuple[str, ...] | None]] = {
-    "give-verb": ("VERB", ("GIVE",)), "place-verb": ("VERB", ("PLACE",)), "verb": ("VERB", None),
-    "noun": ("NOUN", None), "reply": ("ANSWER", None)}
+    "give-verb": ("VERB", ("GIVE",)), "place-verb": ("VERB", ("PLACE",)), "teach-verb": ("VERB", ("TEACH",)),
+    "verb": ("VERB", None), "noun": ("NOUN", None), "reply": ("ANSWER", None)}
+# Pronouns by what they stand for (runtime.requests resolves them).
+PRONOUN_RULES = {"object-pronoun": "OBJECT", "place-pronoun": "PLACE"}
 POSITION_RULE, PERSON_RULE = "position", "person"
 # Articles a partner may say that the shapes leave to "the": objects in the scene are definite,
 # the robot drops every article, and a choice of article the recogniser can confuse costs
@@ -163,6 +169,9 @@ def _word_lists(domain: dict[str, Any]) -> dict[str, Expr]:
         lists[rule] = Alt(tuple(sorted(
             w for w, entry in vocabulary.items() if entry["pos"] == pos
             and (entry.get("act") in acts if acts else entry.get("act") not in named_acts))))
+    for rule, sense in PRONOUN_RULES.items():
+        lists[rule] = Alt(tuple(sorted(w for w, entry in vocabulary.items()
+                                       if entry["pos"] == "PRONOUN" and entry["sense"] == sense)))
     lists[POSITION_RULE] = Alt(tuple(_position_phrase(w, entry["sense"])
                                      for w, entry in sorted(vocabulary.items()) if entry["pos"] == "POSITION"))
     named = set(vocabulary) | set(OTHER_ARTICLES) | {w for expr in [*SHAPES.values(), lists[POSITION_RULE]]

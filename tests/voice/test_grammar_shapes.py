@@ -103,6 +103,12 @@ def table() -> dict:
     "no",
     "yes please",
     "give me the glass",      # an answer may be a command
+    # a session's richer requests: a pronoun, two tasks, a taught rule, a whole goal
+    "place it on the plate",
+    "put the spoon there",
+    "put the fork at the left of the plate and the knife at the right of it",
+    "the spoon goes at the right of the knife",
+    "set the table",
 ])
 def test_commands_and_answers_of_the_shapes_are_heard(table, text):
     assert accepts(speech_grammar(table).rules, text.split())
@@ -115,7 +121,10 @@ def test_commands_and_answers_of_the_shapes_are_heard(table, text):
     "pick me the knife",             # "me" only after a verb whose act is GIVE
     "give me the napkin on the plate",
     "pick the knife and place it",   # the second clause needs its place
-    "place it on the plate",
+    "place the fork at the left of the plate and the knife",   # and so does a second task
+    "the spoon goes",                # a taught rule needs its place
+    "goes the spoon at the right of the knife",
+    "put there the spoon",
     "pick the knife and",
     "place the napkin at the of the fork",
     "place the napkin at left the fork",
