@@ -1193,7 +1193,7 @@
   announce-action act hand-over action-done action-failed finished give-up)
 
 (tag conflict
-  taught-rule-differs taught-rule-differs-in-anchor heard-unclearly answer-unclear action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
+  taught-rule-differs taught-rule-differs-in-anchor recall-partner-consent recall-partner-consent-with heard-unclearly answer-unclear action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
   etiquette-differs-in-anchor etiquette-near-elsewhere right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy
   routine-already-on-table routine-unknown-object routine-wrong-relation
