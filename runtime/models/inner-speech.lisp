@@ -29,7 +29,7 @@
 
   (chunk-type task state step mode verb act vtext obj otext rel rtext anchor atext
               erel eanchor absent arm question answer turn why risk benefit negotiable unclear
-              partner recalled kept resume taught consent plan plan-at)
+              partner recalled kept resume taught consent plan plan-at missed)
   ;; What a partner answered to a conflict (a session's partner, named in its goals): to an
   ;; etiquette question (obj rel anchor), or to a negotiable evaluation (act obj [anchor]).
   (chunk-type partner-wish wish-of act obj rel anchor answer)
@@ -952,17 +952,32 @@
      =goal> state ready step plan rel nil rtext nil anchor nil atext nil erel nil eanchor nil absent nil arm nil
             recalled nil kept nil taught nil)
 
+  ;; A step the robot could not do (no arm, a refusal) does not end the plan.
+  (p plan-goes-on-without-it
+     =goal> isa task state done plan t
+     ?vocal> state free
+   ==>
+     =goal> state ready step plan rel nil rtext nil anchor nil atext nil erel nil eanchor nil absent nil arm nil
+            recalled nil kept nil taught nil missed t)
+
   (p plan-done
-     =goal> isa task state planning
+     =goal> isa task state planning missed nil
      ?retrieval> buffer failure
    ==>
      +retrieval> isa turns-link chain plan-done inner-turn-1 nil
      =goal> state next step planned)
 
+  (p plan-done-but-some
+     =goal> isa task state planning missed t
+     ?retrieval> buffer failure
+   ==>
+     +retrieval> isa turns-link chain plan-incomplete inner-turn-1 nil
+     =goal> state next step planned)
+
   (p planned
      =goal> isa task state ready step planned
    ==>
-     =goal> state done)
+     =goal> state done plan nil)
 
   ;; ---- the robot's routines: what runs without inner speech -----------------------------
   (p routine-locate
@@ -1128,6 +1143,8 @@
   "So I will not do it")
 (chain plan-done
   (say "Everything is in its place"))
+(chain plan-incomplete
+  (say "I could not put everything in its place"))
 (chain battery
   "My battery is low!"
   "I cannot move my arms"
@@ -1186,7 +1203,7 @@
   recall-partner-consent recall-partner-consent-with partner-consented partner-refused partner-consent-forgotten
   follow-remembered-consent follow-remembered-refusal keep-partner-consent keep-partner-consent-with
   plan-the-goal first-plan-step next-plan-step plan-step-recalled plan-object-in-place plan-object-to-place
-  plan-goes-on plan-done planned recall-rule-anchor rule-anchor-on-table rule-anchor-absent
+  plan-goes-on plan-goes-on-without-it plan-done plan-done-but-some planned recall-rule-anchor rule-anchor-on-table rule-anchor-absent
   check-right-arm check-right-arm-to-hand right-arm-ok right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy explain-limit
   check-left-arm check-left-arm-to-hand left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails

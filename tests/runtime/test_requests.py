@@ -104,3 +104,19 @@ def test_the_routines_cannot_plan(runner):
         assert not result.actions and not result.success
     finally:
         s.close()
+
+
+def test_a_step_the_robot_cannot_do_is_said_and_skipped(runner):
+    """The knife on the plate (as the partner wanted) leaves the napkin no place: the robot
+    says so, goes on with the plan, and ends saying that not everything is in its place."""
+    s = Session(runner, "I1")
+    try:
+        s.say("Place the knife on the plate", protocol_answers(("Yes",)))
+        [result] = s.say("Set the table", protocol_answers(()))
+        assert _plan_turns(result) == ["Now the napkin", "Now the spoon", "Now the glass"]
+        overt = [line.text for line in result.lines if line.kind == "overt"]
+        assert overt[-1] == "I could not put everything in its place"
+        assert "Everything is in its place" not in overt
+        assert not result.success and "napkin" in result.verdict.reason
+    finally:
+        s.close()
