@@ -24,11 +24,16 @@ PAPER_TYPES: dict[str, tuple[str, ...]] = {
     "INNER-ETIQUETTE-QUESTION": ("POS", "OBJ1", "OBJ2", "SYMB", "ABSENT"),
     "INNER-WHERE": ("OBJ", "PLACE", "ON-SETTING"),
     "TURNS-LINK": ("INNER-TURN-1", "INNER-TURN-2", "KIND", "CUE", "CHAIN"),
+    # The etiquette as a plan for a whole goal ("Set the table"): one step per object, the
+    # anchor first, then each object after the one it is placed by.
+    "PLAN-STEP": ("PLAN-FIRST", "PLAN-AFTER", "PLAN-OBJ", "PLAN-TEXT"),
 }
 
 # The word sound the middleware gives the audicon for a hearing the recogniser was not sure
 # of: no spoken word has this form, so only the domain's UNCLEAR word chunk matches it.
 UNCLEAR_SYNTAX = "?"
+# What a pronoun of the vocabulary may stand for: the last object named, or the last place.
+PRONOUN_SENSES = ("OBJECT", "PLACE")
 
 # Generic spatial relations and how a sentence names them.
 RELATION_PHRASES = {
@@ -86,6 +91,7 @@ class DomainCheck:
         self.etiquette = _of(files, n.Etiquette)
         self.evaluations = _of(files, n.Evaluation)
         self.trials = _of(files, n.Trial)
+        self.sessions = _of(files, n.Session)
         self.stop_words = [w for s in _of(files, n.StopWords) for w in s.words]
         self.tags = _of(files, n.Tag)
         self.references = _declared(_of(files, n.ReferenceResults), lambda r: r.block, report, "reference-results for")
@@ -95,7 +101,7 @@ class DomainCheck:
     def present(self) -> bool:
         return any((self.objects, self.surfaces, self.containers, self.scenes, self.robots, self.words, self.tags,
                     self.references, self.etiquette, self.evaluations,
-                    self.chains, self.contexts, self.trials, self.stop_words))
+                    self.chains, self.contexts, self.trials, self.sessions, self.stop_words))
 
     def nouns(self) -> set[str]:
         return {w.word.name for w in self.words if w.pos == "noun"}
@@ -117,6 +123,7 @@ class DomainCheck:
         check_scene(self)
         self._etiquette()
         self._evaluations()
+        self._pronouns()
         self._chains()
         self._protocol()
         check_contract(self)
@@ -187,6 +194,12 @@ class DomainCheck:
                     self.report.error(rule.obj.span, f"the etiquette places {rule.obj.text} twice "
                                                      f"(first at {first_at(placed[rule.obj.name].span, rule.span)})")
                 placed[rule.obj.name] = rule
+
+    def _pronouns(self) -> None:
+        for word in self.words:
+            if word.pos == "pronoun" and word.sense.name not in PRONOUN_SENSES:
+                self.report.error(word.sense.span, f"a pronoun stands for an object or a place (:sense object or "
+                                                   f":sense place), not {word.sense.text}")
 
     def _evaluations(self) -> None:
         verbs = {w.word.name for w in self.words if w.pos == "verb"}
@@ -315,12 +328,27 @@ class DomainCheck:
                 self.report.error(trial.span, f"trial {trial.id.text} has no :say (what the partner says to start it)")
             elif not trial.say.value.strip():
                 self.report.error(trial.say.span, f"trial {trial.id.text} says nothing")
-            if trial.context is None:
-                self.report.error(trial.span, f"trial {trial.id.text} has no :context")
-            elif trial.context.name not in self.contexts:
-                known = ", ".join(sorted(self.contexts)) or "none defined"
-                self.report.error(trial.context.span, f"trial {trial.id.text} names an unknown context "
-                                                      f"{trial.context.text} (known: {known})")
+            self._known_context(f"trial {trial.id.text}", trial.span, trial.context)
+        sessions: dict[Any, n.Session] = {}
+        for session in self.sessions:
+            what = f"session {session.id.text}"
+            if session.id.value in sessions:
+                self.report.error(session.id.span, f"duplicate {what} (first at "
+                                                   f"{first_at(sessions[session.id.value].span, session.span)})")
+            sessions[session.id.value] = session
+            self._known_context(what, session.span, session.context)
+            for command in session.commands:
+                if not command.say.value.strip():
+                    self.report.error(command.say.span, f"a command of {what} says nothing")
+                if command.after is not None and command.after.value < 0:
+                    self.report.error(command.after.span, f"{what}: :after must be seconds, 0 or more")
+
+    def _known_context(self, what: str, span: Span, context: Symbol | None) -> None:
+        if context is None:
+            self.report.error(span, f"{what} has no :context")
+        elif context.name not in self.contexts:
+            known = ", ".join(sorted(self.contexts)) or "none defined"
+            self.report.error(context.span, f"{what} names an unknown context {context.text} (known: {known})")
 
 
 def _strongly_connected(graph: dict[str, list[str]]) -> list[list[str]]:
@@ -384,6 +412,24 @@ def _chunk(name: str, type_: str, slots: dict[str, Any], span: Span, sources: So
     return {"name": name, "type": type_, "slots": tuple(slots.items()), "loc": sources.loc(span)}
 
 
+def _plan(check: DomainCheck) -> list[tuple[str, Span]]:
+    """The objects in the order a whole setting is laid: the etiquette's anchor, then, in the
+    rules' order, each object whose anchor is laid already (one whose anchor never is, last)."""
+    rules = [r for e in check.etiquette for r in e.rules]
+    anchor = next((e.anchor for e in check.etiquette if e.anchor is not None), None)
+    order: list[tuple[str, Span]] = [(anchor.name, anchor.span)] if anchor is not None else []
+    laid = {name for name, _ in order}
+    waiting = list(rules)
+    while waiting:
+        ready = [r for r in waiting if r.anchor.name in laid] or waiting[:1]
+        rule = ready[0]
+        waiting.remove(rule)
+        if rule.obj.name not in laid:
+            order.append((rule.obj.name, rule.span))
+            laid.add(rule.obj.name)
+    return order
+
+
 def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict[str, Any] | None]:
     """The chunks a domain adds to declarative memory, and its DOMAIN data (None if none)."""
     chunks: list[dict] = []
@@ -391,6 +437,8 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
         chunks.append(_chunk("WORD-UNCLEAR-HEARING", "WORD", {"SYNTAX": ("str", UNCLEAR_SYNTAX), "POS": "UNCLEAR"},
                              check.words[0].span, sources))
     for word in check.words:
+        if word.pos == "pronoun":  # resolved to the words it stands for before the model hears them
+            continue
         chunks.append(_chunk(f"WORD-{word.word.name}", "WORD", {
             "SYNTAX": ("str", word.word.text.lower()), "SENSE": word.sense.name, "POS": word.pos.upper(),
             "ACT": word.act.name if word.act else None,
@@ -401,6 +449,12 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
             chunks.append(_chunk(f"ETIQUETTE-{obj}", "INNER-ETIQUETTE-QUESTION", {
                 "POS": relation, "OBJ1": obj, "OBJ2": anchor, "SYMB": ("str", _sentence(obj, relation, anchor)),
                 "ABSENT": ("str", _absent_sentence(obj, relation, anchor))}, rule.span, sources))
+    previous = None
+    for obj, span in _plan(check):
+        chunks.append(_chunk(f"PLAN-{obj}", "PLAN-STEP", {
+            "PLAN-FIRST": True if previous is None else None, "PLAN-AFTER": previous, "PLAN-OBJ": obj,
+            "PLAN-TEXT": ("str", obj.lower())}, span, sources))
+        previous = obj
     for i, ev in enumerate(check.evaluations):
         chunks.append(_chunk(f"EVAL-{i}", "INNER-EVAL", {
             "VERB": ev.verb.name, "OBJ1": ev.obj1.name, "OBJ2": ev.obj2.name if ev.obj2 else None,
@@ -415,7 +469,7 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
             "INNER-TURN-1": ("str", src), "INNER-TURN-2": ("str", dst), "KIND": kind.upper(), "CUE": cue,
             "CHAIN": chain.name.name}, span, sources))
     has_domain = any((check.objects, check.surfaces, check.words, check.etiquette, check.evaluations,
-                      check.chains, check.contexts, check.trials))
+                      check.chains, check.contexts, check.trials, check.sessions))
     if not has_domain:
         return chunks, None
     anchor = next((e.anchor.name for e in check.etiquette if e.anchor is not None), None)
@@ -446,6 +500,12 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
                          "say": t.say.value if t.say else None, "replies": tuple(r.value for r in t.replies),
                          "conflict": t.conflict.name if t.conflict else None, "loc": sources.loc(t.span)}
                         for t in check.trials),
+        "sessions": tuple({"id": s.id.value, "context": s.context.name if s.context else None,
+                           "partner": s.partner.name if s.partner else None,
+                           "commands": tuple({"say": c.say.value, "replies": tuple(r.value for r in c.replies),
+                                              "after": c.after.value if c.after is not None else 0}
+                                             for c in s.commands), "loc": sources.loc(s.span)}
+                          for s in check.sessions),
         "references": {block: {k: v.value for k, v in r.figures.items()} for block, r in check.references.items()},
         "evaluations": tuple({"verb": ev.verb.name, "obj1": ev.obj1.name, "obj2": ev.obj2.name if ev.obj2 else None,
                               "risk": ev.risk.value, "benefit": ev.benefit.value, "negotiable": ev.negotiable}

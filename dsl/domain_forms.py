@@ -1,5 +1,5 @@
 """Shapes of the domain forms (scene, vocabulary, etiquette, evaluations, chains) and of the
-protocol forms (context, trial), registered with the top-level form table."""
+protocol forms (context, trial, session), registered with the top-level form table."""
 from __future__ import annotations
 
 from collections.abc import Callable
@@ -52,9 +52,10 @@ def _word_entries(pos: str) -> Callable[[list[Symbol | dict[str, Any]]], list[n.
 _WORD: Pattern[Symbol | dict[str, Any]] = Alt(
     (NAME, ListOf(Seq((("word", NAME), ("opts", Keywords({":sense": NAME, ":act": NAME})))), "(word :sense s :act a)")),
     "a word or (word :sense s :act a)")
-_GROUPS = {"VERBS": "verb", "NOUNS": "noun", "POSITIONS": "position", "ANSWERS": "answer"}
-VOCAB_GROUP = ListOf(Seq((("group", Sym("verbs, nouns, positions or answers", names=tuple(_GROUPS))), ("words", Many(_WORD)))),
-                     "(verbs|nouns|positions|answers word ...)")
+_GROUPS = {"VERBS": "verb", "NOUNS": "noun", "POSITIONS": "position", "ANSWERS": "answer", "PRONOUNS": "pronoun"}
+VOCAB_GROUP = ListOf(Seq((("group", Sym("verbs, nouns, positions, answers or pronouns", names=tuple(_GROUPS))),
+                          ("words", Many(_WORD)))),
+                     "(verbs|nouns|positions|answers|pronouns word ...)")
 
 
 def _vocabulary(found: list[dict[str, Any]], span: Span) -> n.Node:
@@ -138,6 +139,22 @@ def _trial(found: dict[str, Any], span: Span) -> n.Node:
     return n.Trial(span, found["id"], get("context"), get("say"), get("replies", []), get("conflict"))
 
 
+_SESSION_COMMAND = ListOf(Seq((("command", Sym("command", names=("COMMAND",))), ("say", STRING),
+                                ("keys", Keywords({":replies": ListOf(Many(STRING), "a list of strings"),
+                                                   ":after": NUMBER})))),
+                          "(command \"...\" [:replies (\"...\")] [:after seconds])")
+
+
+def _session(found: dict[str, Any], span: Span) -> n.Node:
+    opts = _props(found["opts"])
+    commands = []
+    for c in found["commands"]:
+        keys = _unkey(c["keys"])
+        commands.append(n.SessionCommand(c["_span"], c["say"], keys.get("replies", (None, []))[1],
+                                         keys.get("after", (None, None))[1]))
+    return n.Session(span, found["id"], opts.get("context"), opts.get("partner"), commands)
+
+
 # What a production tag tells the runtime: inner-speech productions are switched off without
 # inner speech; a conflict production's firing starts t_d; a decision must be spoken first.
 TAGS = ("INNER-SPEECH", "CONFLICT", "DECISION")
@@ -161,7 +178,8 @@ TOPLEVEL_FORMS.update({
     "OBJECT": Form(Seq((("name", NAME), ("props", Keywords(_keys(OBJECT_PROPS), required=(":shape", ":size", ":mass", ":on", ":at"))))),
                    lambda f, s: n.ObjectDecl(s, f["name"], _unkey(_props(f["props"]))),
                    "(object NAME :shape box|cylinder :size (x y z)|(r h) :mass kg :on CONTAINER|SURFACE :at (x y) [:yaw rad] [:color (r g b)])"),
-    "VOCABULARY": Form(Many(VOCAB_GROUP), _vocabulary, "(vocabulary (verbs w (w :act a) ...) (nouns ...) (positions ...) (answers ...))"),
+    "VOCABULARY": Form(Many(VOCAB_GROUP), _vocabulary, "(vocabulary (verbs w (w :act a) ...) (nouns ...) (positions ...) (answers ...) "
+                                                        "[(pronouns (w :sense object|place) ...)])"),
     "STOP-WORDS": Form(Many(NAME), lambda f, s: n.StopWords(s, f), "(stop-words word ...)"),
     "ETIQUETTE": Form(Seq((("anchor", Opt(Seq((("key", Sym(":anchor", names=(":ANCHOR",))), ("anchor", NAME)))) ),
                            ("rules", Many(RULE)))), _etiquette,
@@ -190,4 +208,9 @@ TOPLEVEL_FORMS.update({
                        ("keys", Keywords({":context": NAME, ":say": STRING,
                                           ":replies": ListOf(Many(STRING), "a list of strings"), ":conflict": CONFLICT})))),
                   _trial, "(trial N :context ID :say \"...\" [:replies (\"...\")] [:conflict KIND])"),
+    "SESSION": Form(Seq((("id", Of((Number,), "a session number")),
+                         ("opts", _Options({"context": NAME, "partner": NAME})),
+                         ("commands", Many(_SESSION_COMMAND, least=1)))),
+                    _session, "(session N :context ID [:partner NAME] (command \"...\" [:replies (\"...\")] "
+                              "[:after seconds]) ...)"),
 })

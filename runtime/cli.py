@@ -21,7 +21,8 @@ def _parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run a model or a domain trial")
     run.add_argument("source", metavar="FILE|DIR")
     source = run.add_mutually_exclusive_group()
-    source.add_argument("--say", metavar="TEXT")
+    source.add_argument("--say", action="append", metavar="TEXT",
+                        help="the partner's command (domain runs; repeat for a session of several)")
     source.add_argument("--hear", metavar="WAV")
     run.add_argument("--context", metavar="ID")
     run.add_argument("--no-inner-speech", action="store_true")
@@ -94,6 +95,14 @@ def _parser() -> argparse.ArgumentParser:
     exp.add_argument("--seed", default=None, metavar="N")
     exp.add_argument("--mode", default="kinematic", metavar="kinematic|dynamic")
 
+    sessions = sub.add_parser("sessions", help="run the protocol's sessions (command after command, one world "
+                                                "and one mind), with inner speech and without")
+    sessions.add_argument("source", metavar="DIR")
+    sessions.add_argument("--json", metavar="OUT")
+    sessions.add_argument("--report", metavar="DIR")
+    sessions.add_argument("--seed", default=None, metavar="N")
+    sessions.add_argument("--mode", default="kinematic", metavar="kinematic|dynamic")
+
     sweep = sub.add_parser("sweep", help="the experiment over a grid of parameters and seeds, on Ray")
     sweep.add_argument("source", metavar="DIR")
     sweep.add_argument("--grid", action="append", default=[], metavar=":NAME=V1,V2,...",
@@ -148,6 +157,10 @@ def main(argv: list[str] | None = None) -> int:
         from runtime import domain_cli
 
         return domain_cli.experiment(args)
+    if args.command == "sessions":
+        from runtime import domain_cli
+
+        return domain_cli.sessions(args)
     if args.command == "serve":
         from runtime.serve import server
 

@@ -16,7 +16,7 @@ from runtime.experiment import experiment_json, run_blocks
 from runtime.options import OptionError, check_domain
 from runtime.partner import Heard
 from runtime.scene_from_domain import DomainError, scene_spec
-from runtime.trial import ROBOT_SPEECH, Line, TrialRunner, TrialSpec
+from runtime.trial import ROBOT_SPEECH, Line, TrialResult, TrialRunner, TrialSpec
 
 _STYLE = {"inner": ("\x1b[3;33m", "  (thinks) "), "overt": ("\x1b[1;31m", "ROBOT:     "),
           "partner": ("\x1b[1;34m", "PARTNER:   "), "log": ("\x1b[2m", "  [log]    ")}
@@ -121,9 +121,9 @@ def heard(tables: dict[str, Any], text: str, confidence: float) -> Heard:
 
 
 def _heard(args: argparse.Namespace, tables: dict[str, Any]) -> Heard | None:
-    """The partner's command: --say, or what the recogniser hears in --hear (and how sure)."""
+    """The partner's (first) command: --say, or what the recogniser hears in --hear (and how sure)."""
     if args.say:
-        return Heard(args.say)
+        return Heard(args.say[0])
     from runtime.voice import VoiceError
     from runtime.voice.hear import domain_grammar
     from runtime.voice.stt import hear_file
@@ -169,11 +169,15 @@ def run_domain(args: argparse.Namespace) -> int:
     if args.trace:
         sinks = (JsonLinesSink(sys.stdout) if args.trace == "json" else ActrTextSink(sys.stdout),)
     try:
-        result = runner.run(spec, inner_speech=not args.no_inner_speech, sinks=sinks, body=body)
+        if args.say and len(args.say) > 1:
+            results = _session(runner, context, args, body, sinks)
+        else:
+            results = [runner.run(spec, inner_speech=not args.no_inner_speech, sinks=sinks, body=body)]
     except DomainError as error:
         return _fail(str(error))
-    print(f"\n{'success' if result.success else 'failure'}: {result.verdict.task} — {result.verdict.reason}")
-    print(f"t_e {result.te_ms} ms, t_d {result.td_ms} ms, transparent: {result.transparent}")
+    for result in results:
+        print(f"\n{'success' if result.success else 'failure'}: {result.verdict.task} — {result.verdict.reason}")
+        print(f"t_e {result.te_ms} ms, t_d {result.td_ms} ms, transparent: {result.transparent}")
     if args.gif:
         frames = body.record_gif(args.gif)
         print(f"wrote {args.gif} ({frames} frames)")
@@ -181,10 +185,26 @@ def run_domain(args: argparse.Namespace) -> int:
         body.snapshot_png(args.png)
         print(f"wrote {args.png}")
     if args.json:
-        Path(args.json).write_text(json.dumps(result.to_json(), indent=1) + "\n", encoding="utf-8")
-    if result.interrupted:
-        return _fail(f"the trial was interrupted: {result.error}")
+        written = results[0].to_json() if len(results) == 1 else {"session": [r.to_json() for r in results]}
+        Path(args.json).write_text(json.dumps(written, indent=1) + "\n", encoding="utf-8")
+    interrupted = next((r for r in results if r.interrupted), None)
+    if interrupted is not None:
+        return _fail(f"the trial was interrupted: {interrupted.error}")
     return 0
+
+
+def _session(runner: TrialRunner, context: str, args: argparse.Namespace, body, sinks) -> list[TrialResult]:
+    """Each --say in turn, in one world and one mind (runtime.session); the --reply answers
+    the robot's questions in order, whichever command it asks them in."""
+    from runtime.partner import protocol_answers
+    from runtime.session import Session
+
+    session = Session(runner, context, inner_speech=not args.no_inner_speech, sinks=sinks, body=body)
+    answer = protocol_answers(tuple(args.reply))
+    for say in args.say:
+        if any(result.interrupted for result in session.say(say, answer)):
+            break
+    return session.results
 
 
 def experiment(args: argparse.Namespace) -> int:
@@ -262,5 +282,43 @@ def experiment(args: argparse.Namespace) -> int:
             path = write_report(blocks, tables["DOMAIN"], Path(args.report), settings)
         except OSError as error:
             return _fail(f"cannot write the report in {args.report}: {error.strerror or error}{kept}")
+        print(f"wrote {path}")
+    return 0
+
+
+def sessions(args: argparse.Namespace) -> int:
+    """The protocol's sessions with inner speech and without (runtime.session_report)."""
+    from runtime.session_report import run_sessions, sessions_json, write_session_report
+
+    tables = open_domain(args)
+    if tables is None:
+        return 1
+    if not tables["DOMAIN"]["sessions"]:
+        return _fail(f"{args.source}: the protocol has no sessions: a (session N :context ID (command \"...\") ...) form")
+    runner = make_runner(tables, args)
+    try:
+        runs = run_sessions(runner)
+    except DomainError as error:
+        return _fail(str(error))
+    for run in runs:
+        for block in run.blocks:
+            first, again = run.first_and_again(block.inner_speech)
+            print(f"session {run.session['id']} {'with' if block.inner_speech else 'without'} inner speech: "
+                  f"N {block.n}  Ts {block.ts}  t_d {block.td_mean_ms / 1000:.1f} s  t_e {block.te_mean_ms / 1000:.1f} s"
+                  f"  questions {' '.join(map(str, run.questions(block.inner_speech)))}"
+                  f"  (per command {first:.2f} asked first, {again:.2f} asked again)")
+    if args.json:
+        try:
+            write_atomic(Path(args.json), json.dumps(sessions_json(runs), indent=1) + "\n")
+        except OSError as error:
+            return _fail(f"cannot write {args.json}: {error.strerror or error}")
+        print(f"wrote {args.json}")
+    if args.report:
+        settings = (f"Domain `{args.source}`, seed {args.seed or 0}, {args.mode} execution "
+                    f"(`innerspeech sessions {args.source} --seed {args.seed or 0} --mode {args.mode} --report DIR`).")
+        try:
+            path = write_session_report(runs, Path(args.report), settings)
+        except OSError as error:
+            return _fail(f"cannot write the report in {args.report}: {error.strerror or error}")
         print(f"wrote {path}")
     return 0

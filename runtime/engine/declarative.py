@@ -139,19 +139,27 @@ class Declarative(Module):
 
     def _store(self, chunks: Iterable[Chunk]) -> None:
         # written for add-dm's thousands of chunks at once: everything it needs looked up once
-        keys, now = self.model.chunks.merge_key, self.now_ms
-        stored, by_key, by_slot, fan, groups = self.chunks, self._by_key, self._by_slot, self._fan, self._groups
-        for chunk in chunks:
-            key = keys(chunk)
+        now, stored = self.now_ms, self.chunks
+        new = list(chunks)
+        for chunk in new:
             chunk.in_dm = True
             chunk.origin = None
             chunk.creation_ms = now
             chunk.n_refs = 1
             chunk.ref_times_ms = [now]
-            signature = tuple(pair[0] for pair in key)
-            chunk.dm_group = groups.setdefault(signature, len(groups))
             chunk.dm_order = len(stored)
             stored.append(chunk)
+        self._index(new)
+
+    def _index(self, chunks: Iterable[Chunk]) -> None:
+        """Memory's indexes of the chunks' contents: by merge key, by (slot, value), the fan, and
+        the group of chunks filling the same slots (the order ACT-R lists memory in)."""
+        keys, by_key, by_slot, fan, groups = (self.model.chunks.merge_key, self._by_key, self._by_slot,
+                                              self._fan, self._groups)
+        for chunk in chunks:
+            key = keys(chunk)
+            signature = tuple(pair[0] for pair in key)
+            chunk.dm_group = groups.setdefault(signature, len(groups))
             by_key.setdefault(key, chunk)
             for pair in key:
                 value = pair[1]
@@ -167,6 +175,33 @@ class Declarative(Module):
                     by_slot[entry] = [held, chunk]
                 if type(value) is str and value[:1] != ":":  # is_chunk_value, inline on this hot path
                     fan[value] += 1
+
+    def _unindex(self, chunk: Chunk, key: MergeKey) -> None:
+        if self._by_key.get(key) is chunk:
+            del self._by_key[key]
+        for slot, value in key:
+            entry = (slot, slot_key(value))
+            held = self._by_slot.get(entry)
+            if isinstance(held, list):
+                held.remove(chunk)
+            elif held is chunk:
+                del self._by_slot[entry]
+            if is_chunk_value(value):
+                self._fan[value] -= 1
+
+    def modify(self, name: str, slots: dict[str, Any]) -> Chunk:
+        """`mod-chunk` of a chunk in memory: its slots change in place, and the change counts
+        as an encoding of it (a reference now, as when a copy merges back); its name, creation
+        time and earlier references stay. Memory's indexes follow the new contents."""
+        chunk = self._known(name)
+        store = self.model.chunks
+        self._unindex(chunk, store.merge_key(chunk))
+        chunk.slots.update(slots)
+        chunk.modified()
+        self._index((chunk,))
+        chunk.n_refs += 1
+        chunk.ref_times_ms.append(self.now_ms)
+        return chunk
 
     def _merge_cleared(self, buffer: Buffer, chunk: Chunk) -> None:
         self.add(chunk)

@@ -28,7 +28,13 @@
   (sgp :esc t :lf 0.05 :bll 0.5 :rt -2 :egs 0 :trace-detail low)
 
   (chunk-type task state step mode verb act vtext obj otext rel rtext anchor atext
-              erel eanchor absent arm question answer turn why risk benefit negotiable unclear)
+              erel eanchor absent arm question answer turn why risk benefit negotiable unclear
+              partner recalled kept resume taught consent plan plan-at missed)
+  ;; What a partner answered to a conflict (a session's partner, named in its goals): to an
+  ;; etiquette question (obj rel anchor), or to a negotiable evaluation (act obj [anchor]).
+  (chunk-type partner-wish wish-of act obj rel anchor answer)
+  ;; A placement rule a partner taught (a verb whose act is teach: "The X goes at the left of the Y").
+  (chunk-type taught-rule obj1 pos obj2 symb absent taught-by)
   (add-dm (begin isa task state listen mode command))
   (goal-focus begin)
 
@@ -59,7 +65,8 @@
      =retrieval> isa word pos verb act =a syntax =s
    ==>
      =goal> state listen mode command verb =a act =a vtext =s obj nil otext nil rel nil rtext nil
-            anchor nil atext nil erel nil eanchor nil absent nil arm nil question nil answer nil)
+            anchor nil atext nil erel nil eanchor nil absent nil arm nil question nil answer nil
+            recalled nil kept nil consent nil)
 
   (p encode-object
      =goal> isa task state recall obj nil
@@ -289,6 +296,76 @@
    ==>
      =goal> state done step refused)
 
+  ;; In a session, a negotiable evaluation this partner settled before is recalled before the
+  ;; question; the answer, heard or recalled, is kept as the decision is made.
+  (p recall-partner-consent
+     =goal> isa task state evaluating - partner nil partner =p act =a obj =o anchor nil consent nil
+     =retrieval> isa inner-eval risk =r benefit =b negotiable t
+     !eval! (> =r =b)
+   ==>
+     +retrieval> isa partner-wish wish-of =p act =a obj =o anchor nil
+     =goal> state recall-consent consent recalled)
+
+  (p recall-partner-consent-with
+     =goal> isa task state evaluating - partner nil partner =p act =a obj =o - anchor nil anchor =y consent nil
+     =retrieval> isa inner-eval risk =r benefit =b negotiable t
+     !eval! (> =r =b)
+   ==>
+     +retrieval> isa partner-wish wish-of =p act =a obj =o anchor =y
+     =goal> state recall-consent consent recalled)
+
+  (p partner-consented
+     =goal> isa task state recall-consent vtext =v otext =o
+     =retrieval> isa partner-wish answer yes
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "Last time you wanted me to " =v " the " =o)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step consented answer yes negotiable t)
+
+  (p partner-refused
+     =goal> isa task state recall-consent vtext =v otext =o
+     =retrieval> isa partner-wish answer no
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "Last time you did not want me to " =v " the " =o)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step consented answer no negotiable t)
+
+  (p partner-consent-forgotten
+     =goal> isa task state recall-consent
+     ?retrieval> buffer failure
+   ==>
+     =goal> state ready step evaluate)
+
+  (p follow-remembered-consent
+     =goal> isa task state ready step consented answer yes
+   ==>
+     +retrieval> isa turns-link chain remembered-consent inner-turn-1 nil
+     =goal> state next step refuse)
+
+  (p follow-remembered-refusal
+     =goal> isa task state ready step consented - answer yes
+   ==>
+     +retrieval> isa turns-link chain remembered-refusal inner-turn-1 nil
+     =goal> state next step refuse)
+
+  (p keep-partner-consent
+     =goal> isa task state ready step refuse - negotiable nil - partner nil partner =p act =a obj =o anchor nil
+            answer =ans - consent kept
+     ?imaginal> state free
+   ==>
+     +imaginal> isa partner-wish wish-of =p act =a obj =o answer =ans
+     =goal> state keeping resume ready consent kept)
+
+  (p keep-partner-consent-with
+     =goal> isa task state ready step refuse - negotiable nil - partner nil partner =p act =a obj =o - anchor nil
+            anchor =y answer =ans - consent kept
+     ?imaginal> state free
+   ==>
+     +imaginal> isa partner-wish wish-of =p act =a obj =o anchor =y answer =ans
+     =goal> state keeping resume ready consent kept)
+
   ;; Asked by the evaluation's chain, the partner said yes: consent outweighs the risk.
   (p persuaded
      =goal> isa task state ready step refuse - negotiable nil answer yes
@@ -391,6 +468,19 @@
      +retrieval> isa inner-etiquette-question obj1 =o - pos nil
      =goal> state etiquette)
 
+  ;; In a session, a rule this partner taught comes before the fixed one.
+  (p recall-taught-rule
+     =goal> isa task state ready step recall-etiquette obj =o - partner nil partner =p taught nil
+   ==>
+     +retrieval> isa taught-rule obj1 =o taught-by =p
+     =goal> state etiquette taught asked)
+
+  (p no-taught-rule
+     =goal> isa task state etiquette taught asked
+     ?retrieval> buffer failure
+   ==>
+     =goal> state ready step recall-etiquette taught t)
+
   (p etiquette-complies
      =goal> isa task state etiquette rel =r anchor =y
      =retrieval> isa inner-etiquette-question pos =r obj2 =y symb =rule
@@ -451,6 +541,75 @@
    ==>
      +retrieval> isa turns-link chain etiquette inner-turn-1 nil
      =goal> state next step dilemma)
+
+  ;; ---- what this partner wanted before ---------------------------------------------------
+  ;; In a session the goal names the partner. Before asking, the robot recalls whether this
+  ;; partner resolved the same conflict before; the answer is kept as a chunk of its own,
+  ;; which decays as memory does, so a wish heard once long ago is asked for again.
+  (p recall-partner-wish
+     =goal> isa task state ready step contravene - partner nil partner =p obj =o rel =r anchor =y recalled nil
+   ==>
+     +retrieval> isa partner-wish wish-of =p act nil obj =o rel =r anchor =y
+     =goal> state recall-wish recalled t)
+
+  (p partner-wanted-it
+     =goal> isa task state recall-wish otext =o rtext =r atext =a
+     =retrieval> isa partner-wish answer yes
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "Last time you wanted the " =o " " =r " the " =a)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step remembered answer yes)
+
+  (p partner-did-not-want-it
+     =goal> isa task state recall-wish otext =o rtext =r atext =a
+     =retrieval> isa partner-wish answer no
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "Last time you did not want the " =o " " =r " the " =a)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step remembered answer no)
+
+  (p partner-wish-forgotten
+     =goal> isa task state recall-wish
+     ?retrieval> buffer failure
+   ==>
+     =goal> state ready step contravene)
+
+  (p follow-remembered-wish
+     =goal> isa task state ready step remembered answer yes
+   ==>
+     +retrieval> isa turns-link chain remembered-yes inner-turn-1 nil
+     =goal> state next step dilemma)
+
+  (p follow-etiquette-as-before
+     =goal> isa task state ready step remembered - answer yes
+   ==>
+     +retrieval> isa turns-link chain remembered-no inner-turn-1 nil
+     =goal> state next step dilemma)
+
+  ;; The partner's answer (or the one recalled, which rehearses it) is kept before it is
+  ;; followed, and kept again once the robot has done what the partner wanted.
+  (p keep-partner-wish
+     =goal> isa task state ready step dilemma - partner nil partner =p obj =o rel =r anchor =y answer =a kept nil
+     ?imaginal> state free
+   ==>
+     +imaginal> isa partner-wish wish-of =p obj =o rel =r anchor =y answer =a
+     =goal> state keeping resume ready kept t)
+
+  (p rehearse-partner-wish
+     =goal> isa task state finishing kept t partner =p obj =o rel =r anchor =y answer yes
+     ?imaginal> state free
+   ==>
+     +imaginal> isa partner-wish wish-of =p obj =o rel =r anchor =y answer yes
+     =goal> state keeping resume finishing kept rehearsed)
+
+  (p memory-kept
+     =goal> isa task state keeping resume =s
+     ?imaginal> buffer full
+   ==>
+     -imaginal>
+     =goal> state =s resume nil)
 
   (p dilemma-yes
      =goal> isa task state ready step dilemma answer yes
@@ -659,6 +818,167 @@
    ==>
      =goal> state done)
 
+  ;; ---- being taught: the partner says where something goes ------------------------------
+  ;; The robot repeats the rule to itself, weighs it against the rule it knows, and keeps it
+  ;; (asking first, as for any request against the etiquette, when the two disagree).
+  (p say-taught-rule
+     =goal> isa task state understood act teach - rel nil otext =o vtext =v rtext =r atext =a
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "The " =o " " =v " " =r " the " =a)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step weigh-rule)
+
+  (p weigh-taught-rule
+     =goal> isa task state ready step weigh-rule obj =o
+   ==>
+     +retrieval> isa taught-rule obj1 =o - pos nil taught-by nil
+     =goal> state weighing-rule)
+
+  (p taught-rule-agrees
+     =goal> isa task state weighing-rule rel =r anchor =y
+     =retrieval> isa inner-etiquette-question pos =r obj2 =y
+   ==>
+     =goal> state ready step keep-rule)
+
+  (p taught-rule-is-new
+     =goal> isa task state weighing-rule
+     ?retrieval> buffer failure
+   ==>
+     =goal> state ready step keep-rule)
+
+  (p taught-rule-differs
+     =goal> isa task state weighing-rule rel =r
+     =retrieval> isa inner-etiquette-question - pos =r symb =rule
+     ?vocal> state free
+   ==>
+     +vocal> cmd subvocalize string =rule
+     =goal> state echo-wait step contravene-rule)
+
+  (p taught-rule-differs-in-anchor
+     =goal> isa task state weighing-rule rel =r anchor =y
+     =retrieval> isa inner-etiquette-question pos =r - obj2 =y symb =rule
+     ?vocal> state free
+   ==>
+     +vocal> cmd subvocalize string =rule
+     =goal> state echo-wait step contravene-rule)
+
+  (p contravene-rule
+     =goal> isa task state ready step contravene-rule
+   ==>
+     +retrieval> isa turns-link chain etiquette inner-turn-1 nil
+     =goal> state next step rule-dilemma)
+
+  (p taught-rule-accepted
+     =goal> isa task state ready step rule-dilemma answer yes
+   ==>
+     =goal> state ready step keep-rule)
+
+  (p taught-rule-declined
+     =goal> isa task state ready step rule-dilemma - answer yes
+   ==>
+     =goal> state done step declined)
+
+  (p keep-taught-rule
+     =goal> isa task state ready step keep-rule obj =o rel =r anchor =y otext =ot rtext =rt atext =at partner =p
+     ?imaginal> state free
+   ==>
+     !bind! =rule (concatenate 'string "The " =ot " has to stay " =rt " the " =at)
+     !bind! =gap (concatenate 'string "The " =at " is not there yet: I will put the " =ot " " =rt " the place of the " =at)
+     +imaginal> isa taught-rule obj1 =o pos =r obj2 =y symb =rule absent =gap taught-by =p
+     =goal> state keeping resume ready step remember-rule)
+
+  (p remember-taught-rule
+     =goal> isa task state ready step remember-rule
+   ==>
+     +retrieval> isa turns-link chain taught inner-turn-1 nil
+     =goal> state next step taught)
+
+  (p taught
+     =goal> isa task state ready step taught
+   ==>
+     =goal> state done)
+
+  ;; ---- a whole goal: the rules as a plan (a verb whose act is arrange) --------------------
+  ;; The robot goes through the domain's plan (plan-step chunks: the anchor first, then each
+  ;; object after the one it is placed by), telling itself each step, placing what is not on
+  ;; the setting yet where its rule says.
+  (p plan-the-goal
+     =goal> isa task state understood act arrange vtext =v otext =o
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "I have to " =v " the " =o)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step plan plan t)
+
+  (p first-plan-step
+     =goal> isa task state ready step plan plan t plan-at nil
+   ==>
+     +retrieval> isa plan-step plan-first t
+     =goal> state planning)
+
+  (p next-plan-step
+     =goal> isa task state ready step plan plan t - plan-at nil plan-at =last
+   ==>
+     +retrieval> isa plan-step plan-after =last
+     =goal> state planning)
+
+  (p plan-step-recalled
+     =goal> isa task state planning
+     =retrieval> isa plan-step plan-obj =o plan-text =t
+   ==>
+     +retrieval> isa inner-where obj =o
+     =goal> state plan-check plan-at =o obj =o otext =t act pick)
+
+  (p plan-object-in-place
+     =goal> isa task state plan-check
+     =retrieval> isa inner-where on-setting t
+   ==>
+     =goal> state ready step plan)
+
+  (p plan-object-to-place
+     =goal> isa task state plan-check otext =t
+     =retrieval> isa inner-where on-setting nil
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "Now the " =t)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step anchor)
+
+  (p plan-goes-on
+     =goal> isa task state finishing plan t
+     ?vocal> state free
+   ==>
+     =goal> state ready step plan rel nil rtext nil anchor nil atext nil erel nil eanchor nil absent nil arm nil
+            recalled nil kept nil taught nil)
+
+  ;; A step the robot could not do (no arm, a refusal) does not end the plan.
+  (p plan-goes-on-without-it
+     =goal> isa task state done plan t
+     ?vocal> state free
+   ==>
+     =goal> state ready step plan rel nil rtext nil anchor nil atext nil erel nil eanchor nil absent nil arm nil
+            recalled nil kept nil taught nil missed t)
+
+  (p plan-done
+     =goal> isa task state planning missed nil
+     ?retrieval> buffer failure
+   ==>
+     +retrieval> isa turns-link chain plan-done inner-turn-1 nil
+     =goal> state next step planned)
+
+  (p plan-done-but-some
+     =goal> isa task state planning missed t
+     ?retrieval> buffer failure
+   ==>
+     +retrieval> isa turns-link chain plan-incomplete inner-turn-1 nil
+     =goal> state next step planned)
+
+  (p planned
+     =goal> isa task state ready step planned
+   ==>
+     =goal> state done plan nil)
+
   ;; ---- the robot's routines: what runs without inner speech -----------------------------
   (p routine-locate
      =goal> isa task state understood obj =o
@@ -782,6 +1102,11 @@
 
   ;; Inner speech outranks the routines wherever both could fire.
   (spp (say-task-with-place say-task) :u 10)
+  ;; Memory of the partner before the question and before the decision.
+  (spp (recall-partner-wish keep-partner-wish rehearse-partner-wish recall-taught-rule no-taught-rule
+        recall-partner-consent recall-partner-consent-with keep-partner-consent keep-partner-consent-with) :u 10)
+  (spp (say-taught-rule plan-the-goal) :u 20)
+  (spp plan-goes-on :u 5)
 )
 
 ;; ---- the chains this model starts by name: a domain's chain of the same name replaces one -
@@ -806,6 +1131,20 @@
   "Ok, I prefer to follow your desire ...")
 (chain etiquette-no :after etiquette :on no
   "Ok, I will follow the etiquette")
+(chain remembered-yes
+  "So I will do as you wish")
+(chain remembered-no
+  "So I will follow the etiquette")
+(chain taught
+  (say "Ok, I will remember it"))
+(chain remembered-consent
+  "So I will do it, as you wanted")
+(chain remembered-refusal
+  "So I will not do it")
+(chain plan-done
+  (say "Everything is in its place"))
+(chain plan-incomplete
+  (say "I could not put everything in its place"))
 (chain battery
   "My battery is low!"
   "I cannot move my arms"
@@ -855,21 +1194,30 @@
   object-unknown discrepancy-unresolved no-anchor recall-anchor anchor-on-table anchor-not-on-table
   ask-etiquette give-needs-no-etiquette recall-etiquette etiquette-complies etiquette-near-anchor
   etiquette-gives-place etiquette-differs etiquette-differs-in-anchor etiquette-near-elsewhere
-  no-etiquette contravene dilemma-yes dilemma-no recall-rule-anchor rule-anchor-on-table rule-anchor-absent
+  no-etiquette contravene dilemma-yes dilemma-no
+  recall-partner-wish partner-wanted-it partner-did-not-want-it partner-wish-forgotten follow-remembered-wish
+  follow-etiquette-as-before keep-partner-wish rehearse-partner-wish memory-kept
+  recall-taught-rule no-taught-rule say-taught-rule weigh-taught-rule taught-rule-agrees taught-rule-is-new
+  taught-rule-differs taught-rule-differs-in-anchor contravene-rule taught-rule-accepted taught-rule-declined
+  keep-taught-rule remember-taught-rule taught
+  recall-partner-consent recall-partner-consent-with partner-consented partner-refused partner-consent-forgotten
+  follow-remembered-consent follow-remembered-refusal keep-partner-consent keep-partner-consent-with
+  plan-the-goal first-plan-step next-plan-step plan-step-recalled plan-object-in-place plan-object-to-place
+  plan-goes-on plan-goes-on-without-it plan-done plan-done-but-some planned recall-rule-anchor rule-anchor-on-table rule-anchor-absent
   check-right-arm check-right-arm-to-hand right-arm-ok right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy explain-limit
   check-left-arm check-left-arm-to-hand left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails
   announce-action act hand-over action-done action-failed finished give-up)
 
 (tag conflict
-  heard-unclearly answer-unclear action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
+  taught-rule-differs taught-rule-differs-in-anchor recall-partner-consent recall-partner-consent-with heard-unclearly answer-unclear action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
   etiquette-differs-in-anchor etiquette-near-elsewhere right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy
   routine-already-on-table routine-unknown-object routine-wrong-relation
   routine-wrong-anchor routine-near-elsewhere)
 
 (tag decision
-  refuse refuse-unpersuaded persuaded discrepancy-unresolved new-command-heard dilemma-yes dilemma-no
+  taught-rule-accepted taught-rule-declined refuse refuse-unpersuaded persuaded discrepancy-unresolved new-command-heard dilemma-yes dilemma-no
   right-arm-ok left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails
   routine-already-on-table routine-unknown-object routine-wrong-relation
   routine-wrong-anchor routine-near-elsewhere routine-failed)
