@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as p
 
+from .base import stance_at
 from .collision import Carried, CollisionChecker
 from .kinematics import Pepper
 from .scene import World
@@ -134,6 +135,38 @@ class Executor:
                             hit = checker.name(body)
                 if self.non_finite_state() is not None:
                     break  # nothing tracks a trajectory in a world of NaN; the caller reports it
+        return hit
+
+    def move_base(self, arm: str, segment: Segment, checker: CollisionChecker,
+                  q_arm: np.ndarray) -> str | None:
+        """Drive the base along a timed move (x, y, yaw) with the arm held at `q_arm`; what
+        the robot or what it carries collided with, if anything. The wheels are not
+        simulated: the base follows its trajectory exactly, and in dynamic mode the joints,
+        the grasp and the objects keep their physics meanwhile."""
+        robot = self.robot
+        if self.mode == "kinematic":
+            indices = list(range(0, len(segment.times), KINEMATIC_STRIDE))
+            if indices[-1] != len(segment.times) - 1:
+                indices.append(len(segment.times) - 1)
+            hit = None
+            for k in indices:
+                robot.set_stance(stance_at(segment.q[k]))
+                hit = hit or checker.collides(arm, q_arm)
+                if self.frame_hook is not None:
+                    self.frame_hook(self.sim_time + segment.times[k])
+            self.sim_time += segment.duration
+            return hit
+        self._hold_targets()
+        world = checker.world
+        handled = {checker.carried.body} if checker.carried else set()
+        watched = [b for b in world.fixtures + list(world.objects.values()) if b not in checker.ignored | handled]
+        hit = None
+        for k in range(1, len(segment.times)):
+            robot.set_stance(stance_at(segment.q[k]))
+            self._step()
+            if k % 8 == 0 and hit is None:
+                hit = next((checker.name(b) for b in watched
+                            if p.getContactPoints(robot.body, b, physicsClientId=self.client)), None)
         return hit
 
     # -- grasp -----------------------------------------------------------------------------

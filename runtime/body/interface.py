@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import json
 import time
-from collections.abc import Callable, Iterable, Mapping
-from dataclasses import asdict, dataclass, replace
+from collections.abc import Callable, Iterable, Iterator, Mapping
+from dataclasses import asdict, dataclass, field, replace
 from typing import TypedDict, Unpack
 
 import numpy as np
@@ -17,7 +17,9 @@ from . import render
 from .client import connect
 from .collision import CollisionChecker
 from .execute import KINEMATIC_STRIDE, PHYSICS_DT, SETTLE_S, Executor, Grasp
-from .kinematics import ACCELERATION_LIMIT, ARMS, Pepper
+from . import base
+from .base import Stance
+from .kinematics import ACCELERATION_LIMIT, ARMS, IKGoal, Pepper
 from .motion import GIVE, GRASP, RELEASE, Failure, MotionPlanner, Plan, during
 from .relations import resolve
 from .robot import RobotState
@@ -26,9 +28,16 @@ from .spec import SceneSpec, Target
 from .trajectory import Segment
 
 VERBS = ("pick-place", "hand-over")
+# A stance other than where the base stands is tried only where a workspace sample comes this
+# close to the goal (metres, plus 0.05 m per radian of the hand's tilt from palm down), and
+# STANCE_TRAVEL per second of the move counts against it. At most STANCES_TRIED such
+# stances are tried for each pick and each place, the best first.
+STANCE_REACH = 0.08
+STANCE_TRAVEL = 0.005
+STANCES_TRIED = 3
 RECORD_KEYS = ("t", "verb", "object", "arm", "target", "planned", "executed", "duration_s",
                "planning_ms", "max_vel_ratio", "max_acc_ratio", "placement_error_m",
-               "handed_over", "reason")
+               "handed_over", "reason", "base")
 
 
 class LayoutError(ValueError):
@@ -58,7 +67,10 @@ class ActionRecord:
     |q̈|/limit over the executed trajectory against the URDF velocity limits and the stated
     acceleration limits; placement_error_m is the distance from the object's measured final
     centre to its target (for a hand-over, to the hand-over point); `reason` says why an
-    action was refused or failed, or, for an executed one, the risk it ran."""
+    action was refused or failed, or, for an executed one, the risk it ran. `base` lists
+    the moves of the base the action made, in order: the stance each went to (x, y in
+    metres, yaw in radians) and its duration; the ratios cover them too, against the base's
+    speed and acceleration limits over the floor and in yaw."""
     t: float
     verb: str
     object: str
@@ -73,6 +85,7 @@ class ActionRecord:
     placement_error_m: float | None
     handed_over: bool
     reason: str | None
+    base: list[dict] = field(default_factory=list)
 
     def to_json(self) -> dict:
         return {k: v for k, v in asdict(self).items() if k in RECORD_KEYS}
@@ -92,6 +105,7 @@ class _Outcome(TypedDict, total=False):
     placement_error_m: float | None
     handed_over: bool
     reason: str | None
+    base: list[dict]
 
 
 def _holding(grasp: Grasp | None) -> Grasp:
@@ -125,13 +139,14 @@ Follower = Callable[[Motion], "str | None"]
 @dataclass
 class ExecutionStats:
     """Details of the last executed action: its segments, which of them RRT-connect
-    re-planned, toppra's time per segment, the wall-clock and
+    re-planned, toppra's time per segment of the arm and per move of the base, the wall-clock and
     simulated seconds of its execution (and its process CPU seconds, which other load on
     the machine does not inflate), and each moved joint's largest |q̇|/limit against
     its URDF limit (knee, hip, then the five arm joints)."""
     segments: list[str]
     replanned: list[str]
     toppra_ms: list[float]
+    base_toppra_ms: list[float]
     execution_wall_s: float
     execution_cpu_s: float
     simulated_s: float
@@ -262,39 +277,87 @@ class Body:
         return None
 
     def _plan(self, arm: str, request: ActionRequest, target) -> tuple[Plan, None] | tuple[None, str]:
-        """Plan with one arm, leaving the world exactly as it was."""
+        """Plan with one arm, leaving the world exactly as it was. The base stays where it
+        stands if the arm can do the action from there; otherwise it moves, for the pick,
+        for the place, or for both, to the nearest stances from which the arm reaches."""
         saved = {n: self.world.object_pose(n) for n in self.world.objects}
         q0 = {a: self.robot.config(a) for a in ARMS}
+        stance0 = self.robot.stance
         planner = MotionPlanner(self.robot, self.world, self.seed)
+        obj = request.object
+        placing = request.verb != "hand-over"
+        pick_goal = planner.reach_goal(arm, planner.grasp_point(obj))
+        end_goal = planner.reach_goal(arm, planner.place_point(obj, target) if placing else target)
         reason = None
         try:
-            placing = request.verb != "hand-over"
-            grasps = planner.grasps(arm, request.object, target if placing else None)
-            for q_grasp, place_seed in grasps:
-                plan = Plan(arm)
-                try:
-                    q = planner.pick(arm, request.object, q0[arm], q_grasp, plan)
-                    if not placing:
-                        q = planner.hand_over(arm, request.object, target, q, plan)
-                        # The partner has taken the object by then.
-                        planner.go_home(arm, q, plan, ignored=[self.world.objects[request.object]])
-                    else:
-                        q = planner.place(arm, request.object, target, q, plan, place_seed)
-                        planner.retreat(arm, request.object, q, plan)
-                    planner.time_plan(plan, *self._limits(arm), PHYSICS_DT, KINEMATIC_STRIDE)
-                    return plan, None
-                except Failure as failure:
-                    reason = str(failure)
-                finally:
-                    self._restore(saved, q0)
+            for pick_stance in self._stances(arm, pick_goal, stance0):
+                self.robot.set_stance(pick_stance)
+                ends = list(self._stances(arm, end_goal, pick_stance))
+                for q_grasp, place_seed, end_stance in planner.grasps(arm, obj, target if placing else None,
+                                                                      ends):
+                    try:
+                        return self._plan_from(planner, arm, request, target, q0[arm], stance0,
+                                               (pick_stance, end_stance), (q_grasp, place_seed)), None
+                    except Failure as failure:
+                        reason = str(failure)
+                    finally:
+                        self._restore(saved, q0, pick_stance)
             return None, reason or planner.grasp_problem
         finally:
-            self._restore(saved, q0)
+            self._restore(saved, q0, stance0)
 
-    def _restore(self, poses, configs) -> None:
+    def _plan_from(self, planner: MotionPlanner, arm: str, request: ActionRequest, target, q_start,
+                   start: Stance, stances: tuple[Stance, Stance], configs) -> Plan:
+        """One plan: the base to the pick stance, the pick, the base to the place (or
+        hand-over) stance with the arm folded, and the place; raises Failure."""
+        pick_stance, end_stance = stances
+        q_grasp, place_seed = configs
+        plan = Plan(arm)
+        self.robot.set_stance(start)
+        planner.move_base(arm, pick_stance, q_start, plan)
+        q = planner.pick(arm, request.object, q_start, q_grasp, plan)
+        if end_stance != pick_stance:
+            q = planner.stow(arm, q, plan)
+            planner.move_base(arm, end_stance, q, plan, plan.holding())
+        if request.verb == "hand-over":
+            q = planner.hand_over(arm, request.object, target, q, plan)
+            # The partner has taken the object by then.
+            planner.go_home(arm, q, plan, ignored=[self.world.objects[request.object]])
+        else:
+            q = planner.place(arm, request.object, target, q, plan, place_seed)
+            planner.retreat(arm, request.object, q, plan)
+        planner.time_plan(plan, *self._limits(arm), PHYSICS_DT, KINEMATIC_STRIDE)
+        return plan
+
+    def _stances(self, arm: str, goal: IKGoal, current: Stance) -> Iterator[Stance]:
+        """Where the base may stand for the arm to reach `goal`: where it stands, then a few
+        stances around the trial's, clear of the furniture, from which the arm reaches the
+        goal best (a short move breaking a near tie)."""
+        yield current
+        scored = sorted((self.robot.reach(arm, goal, s) + STANCE_TRAVEL * base.travel_estimate(current, s), k)
+                        for k, s in enumerate(base.candidates(base.HOME, current)[1:]))
+        stances = base.candidates(base.HOME, current)[1:]
+        found = 0
+        for score, k in scored:
+            if found == STANCES_TRIED or score > STANCE_REACH:
+                return
+            if self._stands_clear(arm, stances[k]):
+                found += 1
+                yield stances[k]
+
+    def _stands_clear(self, arm: str, stance: Stance) -> bool:
+        before = self.robot.stance
+        self.robot.set_stance(stance)
+        try:
+            return CollisionChecker(self.robot, self.world).collides(arm, self.robot.config(arm)) is None
+        finally:
+            self.robot.set_stance(before)
+
+    def _restore(self, poses, configs, stance: Stance) -> None:
         for name, (pos, orn) in poses.items():
             p.resetBasePositionAndOrientation(self.world.objects[name], pos, orn,
                                               physicsClientId=self.client)
+        self.robot.set_stance(stance)
         for arm in ARMS:
             self.robot.set_config(arm, configs[arm])
 
@@ -363,12 +426,14 @@ class Body:
         executor, world = self.executor, self.world
         body = world.objects[request.object]
         nominal_vel = self.robot.velocity_limit[arm]
-        acc = ACCELERATION_LIMIT
         timed = [planned.trajectory() for planned in plan.segments]
-        ratios = [s.ratios(nominal_vel, acc) for s in timed]
+        ratios = [base.ratios(s) if planned.moves_base else s.ratios(nominal_vel, ACCELERATION_LIMIT)
+                  for planned, s in zip(plan.segments, timed)]
+        moves = [{"to": base.stance_at(s.q[-1]).rounded(), "duration_s": round(s.duration, 4)}
+                 for planned, s in zip(plan.segments, timed) if planned.moves_base]
         fields = _Outcome(arm=arm, planned=True, executed=True, planning_ms=planning_ms,
                           max_vel_ratio=max(r[0] for r in ratios),
-                          max_acc_ratio=max(r[1] for r in ratios), reason=self.state.risk(arm))
+                          max_acc_ratio=max(r[1] for r in ratios), reason=self.state.risk(arm), base=moves)
         t0 = executor.sim_time
         wall0, cpu0 = time.perf_counter(), time.process_time()
         executor.set_collisions(body, False)
@@ -380,12 +445,14 @@ class Body:
                 # Execution checks the world as it is, not as planning imagined it.
                 checker = CollisionChecker(self.robot, world, planned.checker.ignored,
                                            grasp.carried if planned.carrying and grasp else None)
-                if self.follower is not None:
+                # A follower takes joint trajectories; where the base stands it reads from frames().
+                if self.follower is not None and not planned.moves_base:
                     why = self.follower(Motion(arm, planned.label, self.robot.joint_names(arm),
                                                request.t + executor.sim_time - t0, segment))
                     if why is not None:
                         return self._failed(request, fields, t0, f"{why} during {during(planned.label)}")
-                hit = executor.move(arm, segment, checker)
+                hit = (executor.move_base(arm, segment, checker, planned.arm_config()) if planned.moves_base
+                       else executor.move(arm, segment, checker))
                 done += segment.duration
                 if progress is not None:
                     progress(planned.label, done / total if total else 1.0)
@@ -415,10 +482,13 @@ class Body:
                 executor.release(grasp)
             if request.object in world.objects:
                 executor.set_collisions(body, True)
-            joint_ratios = np.max([np.max(np.abs(s.qd), axis=0) for s in timed], axis=0) / nominal_vel
+            arm_timed = [s for planned, s in zip(plan.segments, timed) if not planned.moves_base]
+            joint_ratios = np.max([np.max(np.abs(s.qd), axis=0) for s in arm_timed], axis=0) / nominal_vel
             self.last_stats = ExecutionStats([s.label for s in plan.segments],
                                              [s.label for s in plan.segments if s.replanned],
-                                             [s.planning_ms for s in timed],
+                                             [s.planning_ms for s in arm_timed],
+                                             [s.planning_ms for planned, s in zip(plan.segments, timed)
+                                              if planned.moves_base],
                                              time.perf_counter() - wall0,
                                              time.process_time() - cpu0, executor.sim_time - t0,
                                              joint_ratios.tolist())

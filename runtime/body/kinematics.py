@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as p
 
+from .base import HOME, Stance
 from .client import connect
 from .merge import attribute, sub_element
 from .urdf import installed_mesh_dir, pepper_models, source_urdf
@@ -124,6 +125,8 @@ class Pepper:
         if sample and key not in _WORKSPACE_CACHE:
             _WORKSPACE_CACHE[key] = _sample_workspace_elsewhere(reduced)
         self._seeds = _WORKSPACE_CACHE.get(key)
+        self._base_z = p.getBasePositionAndOrientation(self.body, physicsClientId=client)[0][2]
+        self.stance = HOME
         self.go_home()
 
     # -- configuration -------------------------------------------------------------------
@@ -131,6 +134,7 @@ class Pepper:
         return np.array((0.0, 0.0) + HOME_ARM[arm])
 
     def go_home(self) -> None:
+        self.set_stance(HOME)
         # Zero is outside some hand joints' ranges; holding a joint there fights its limit.
         for j in self.movable:
             rest = float(np.clip(0.0, *self.limits[j]))
@@ -159,6 +163,18 @@ class Pepper:
         states = p.getJointStates(self.body, self.movable, physicsClientId=self.client)
         return [s[0] for s in states]
 
+    # -- base ----------------------------------------------------------------------------
+    def set_stance(self, stance: Stance) -> None:
+        """Stand the base at `stance`; the joints keep their positions."""
+        p.resetBasePositionAndOrientation(self.body, (stance.x, stance.y, self._base_z),
+                                          p.getQuaternionFromEuler((0.0, 0.0, stance.yaw)),
+                                          physicsClientId=self.client)
+        self.stance = stance
+
+    def base_rotation(self) -> np.ndarray:
+        c, s = np.cos(self.stance.yaw), np.sin(self.stance.yaw)
+        return np.array(((c, -s, 0.0), (s, c, 0.0), (0.0, 0.0, 1.0)))
+
     # -- forward kinematics --------------------------------------------------------------
     def hand_pose(self, arm: str):
         """Position and quaternion of the hand link's URDF frame."""
@@ -183,7 +199,10 @@ class Pepper:
         lin, ang = p.calculateJacobian(self.body, link, (0, 0, 0), self.all_positions(), zeros,
                                        zeros, physicsClientId=self.client)
         cols = [self._dof_column[j] for j in self.joints[arm][2:]]
-        lin, ang = np.array(lin)[:, cols], np.array(ang)[:, cols]
+        # PyBullet states a fixed base's Jacobian in the base frame: turned into the world's,
+        # it serves wherever the base stands.
+        turn = self.base_rotation()
+        lin, ang = turn @ np.array(lin)[:, cols], turn @ np.array(ang)[:, cols]
         return lin - _skew(point_world - com) @ ang, ang
 
     def _sample_workspace(self, arm: str, count: int = 3000):
@@ -200,18 +219,31 @@ class Pepper:
             points[k], rots[k] = pos + rot @ np.array(self.tool[arm]), rot
         return qs, points, rots
 
-    def seeds(self, arm: str, goal: IKGoal, per_lean: int = 3) -> list[np.ndarray]:
-        """The samples nearest the goal, a few for each lean and none too like another: near
-        seeds that share a basin would all end in the same local minimum."""
+    def _scores(self, arm: str, goal: IKGoal, stance: Stance) -> tuple[np.ndarray, np.ndarray]:
+        """How far each workspace sample is from the goal with the base at `stance`: the
+        distance of its point, plus a little for the tilt of its axis."""
         if self._seeds is None:
             raise RuntimeError("a robot built with sample=False has no IK seeds")
         qs, points, rots = self._seeds[arm]
         hand_point = np.array(goal.point) - np.array(self.tool[arm])
-        reach = points + rots @ hand_point - np.array(goal.target)
+        # The samples were taken with the base at home; the goal is read in the base frame.
+        # Turning about the vertical changes no hand's view of world up.
+        reach = points + rots @ hand_point - stance.to_local(goal.target)
         score = np.linalg.norm(reach, axis=1)
         if goal.axis is not None:
             up = (rots @ np.array(goal.axis))[:, 2]
             score = score + 0.05 * np.arccos(np.clip(up, -1.0, 1.0))
+        return qs, score
+
+    def reach(self, arm: str, goal: IKGoal, stance: Stance) -> float:
+        """The score of the nearest workspace sample: small where the arm reaches the goal
+        from that stance with room to spare, large where it does not reach it at all."""
+        return float(np.min(self._scores(arm, goal, stance)[1]))
+
+    def seeds(self, arm: str, goal: IKGoal, per_lean: int = 3) -> list[np.ndarray]:
+        """The samples nearest the goal, a few for each lean and none too like another: near
+        seeds that share a basin would all end in the same local minimum."""
+        qs, score = self._scores(arm, goal, self.stance)
         chosen: list[np.ndarray] = []
         taken = dict.fromkeys(LEANS, 0)
         for k in np.argsort(score, kind="stable")[:400]:

@@ -4,12 +4,14 @@ where the straight line collides."""
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 
 import numpy as np
 import pybullet as p
 
+from . import base
+from .base import Stance
 from .collision import Carried, CollisionChecker, densify
 from .kinematics import LEANS, IKGoal, Pepper
 from .planner import plan_path
@@ -44,7 +46,7 @@ HANDOVER_MAX_TILT = math.radians(10)
 # Each segment's label as the noun a message says it with ("during the descent").
 _ACTIVITIES = {"approach": "the approach", "descend": "the descent", "lift": "the lift",
                "transit": "the transit", "place": "the placing", "retreat": "the retreat",
-               "home": "the way home"}
+               "home": "the way home", "stow": "the stowing", "base": "the move of the base"}
 
 
 def during(label: str) -> str:
@@ -58,14 +60,28 @@ GRASP, RELEASE, GIVE = "grasp", "release", "give"
 @dataclass
 class PlannedSegment:
     """A joint path, how it is checked, whether the hand holds the object along it, what
-    happens at its end, and (once timed) its trajectory."""
+    happens at its end, and (once timed) its trajectory. An arm's path runs with the base
+    at `stance`; a move of the base (label "base") has stances (x, y, yaw) for waypoints,
+    and the arm held at `held` along it."""
     label: str
     waypoints: list[np.ndarray]
     carrying: bool
     checker: CollisionChecker
+    stance: Stance = base.HOME
     replanned: bool = False
     then: str | None = None
     timed: Segment | None = None
+    held: np.ndarray | None = None
+
+    @property
+    def moves_base(self) -> bool:
+        return self.held is not None
+
+    def arm_config(self) -> np.ndarray:
+        """The arm's configuration along a move of the base."""
+        if self.held is None:
+            raise ValueError(f"{during(self.label)} moves the arm, not the base")
+        return self.held
 
     def trajectory(self) -> Segment:
         """The timed trajectory, which `time_plan` gives every segment of a plan it accepts."""
@@ -137,7 +153,7 @@ class MotionPlanner:
             start, goal, lower, upper, lambda q: checker.collides(arm, q) is not None, seed=seed)
         if waypoints is None:
             raise Failure(f"the {arm} arm finds no collision-free path for {during(label)}")
-        return PlannedSegment(label, waypoints, carrying, checker, replanned)
+        return PlannedSegment(label, waypoints, carrying, checker, self.robot.stance, replanned)
 
     def _straight(self, arm: str, label: str, start, goal, line: IKGoal, origin,
                   checker: CollisionChecker, carrying: bool, steps: int = 4) -> PlannedSegment:
@@ -158,7 +174,33 @@ class MotionPlanner:
             hit = checker.path_collides(arm, densify(a, b, 0.02))
             if hit is not None:
                 raise Failure(f"the {arm} arm would hit {hit} during {during(label)}")
-        return PlannedSegment(label, waypoints, carrying, checker)
+        return PlannedSegment(label, waypoints, carrying, checker, self.robot.stance)
+
+    def move_base(self, arm: str, goal: Stance, q_arm: np.ndarray, plan: Plan,
+                  carried: Carried | None = None) -> None:
+        """The straight move of the base from where it stands to `goal`, the arm held at
+        `q_arm`; refused where the robot (or what it carries) would hit the furniture."""
+        start = self.robot.stance
+        if goal == start:
+            return
+        checker = self._checker(carried=carried)
+        steps = max(1, int(np.ceil(max(np.hypot(goal.x - start.x, goal.y - start.y) / 0.02,
+                                       abs(goal.yaw - start.yaw) / 0.03))))
+        for q in densify(start.array(), goal.array(), np.max(np.abs(goal.array() - start.array())) / steps):
+            self.robot.set_stance(base.stance_at(q))
+            hit = checker.collides(arm, q_arm)
+            if hit is not None:
+                self.robot.set_stance(start)
+                raise Failure(f"the base would hit {hit} on its way to where the {arm} arm reaches")
+        plan.segments.append(PlannedSegment("base", [start.array(), goal.array()], carried is not None,
+                                            checker, start, held=q_arm))
+
+    def stow(self, arm: str, q_from: np.ndarray, plan: Plan) -> np.ndarray:
+        """The arm folded home with what it holds, for the base to move."""
+        home = self.robot.home(arm)
+        plan.segments.append(self._path(arm, "stow", q_from, home, self._checker(carried=plan.holding()),
+                                        True, self.seed + 3))
+        return home
 
     def time_plan(self, plan: Plan, velocity_limit: np.ndarray, acceleration_limit: np.ndarray,
                   dt: float, check_every: int) -> None:
@@ -166,6 +208,10 @@ class MotionPlanner:
         spline through a re-planned path's corners can cut them, so such a path is
         re-timed through a denser polyline before it is refused."""
         for planned in plan.segments:
+            if planned.moves_base:
+                self._time_base(plan.arm, planned, dt, check_every)
+                continue
+            self.robot.set_stance(planned.stance)
             for step in (None, 0.03):
                 waypoints = planned.waypoints
                 if step is not None:
@@ -183,6 +229,18 @@ class MotionPlanner:
                 raise Failure(f"the timed path of the {plan.arm} arm hits {hit} during "
                               f"{during(planned.label)}")
 
+    def _time_base(self, arm: str, planned: PlannedSegment, dt: float, check_every: int) -> None:
+        start, goal = (base.stance_at(q) for q in planned.waypoints)
+        timed = base.parametrize_move(start, goal, dt)
+        if timed is None:
+            raise Failure("toppra finds no feasible timing for the move of the base")
+        for q in list(timed.q[::check_every]) + [timed.q[-1]]:
+            self.robot.set_stance(base.stance_at(q))
+            hit = planned.checker.collides(arm, planned.arm_config())
+            if hit is not None:
+                raise Failure(f"the timed move of the base hits {hit}")
+        planned.timed = timed
+
     def _above(self, arm: str, point, hand_point, axis, max_tilt, checker, near, task: str):
         """The pose straight above `point` to come down from, and its configuration; lower
         approach heights are tried where the full one leaves the workspace."""
@@ -196,20 +254,33 @@ class MotionPlanner:
                 failures.append(exc)
         raise failures[-1]
 
-    def _grasp_point(self, obj: str) -> tuple[float, float, float]:
+    def grasp_point(self, obj: str) -> tuple[float, float, float]:
         pos, _ = self.world.object_pose(obj)
         top = pos[2] + self.world.spec.known_object(obj).height / 2
         return (pos[0], pos[1], top + GRASP_GAP)
 
-    def grasps(self, arm: str, obj: str, target=None) -> Iterator[tuple[np.ndarray, np.ndarray | None]]:
-        """Collision-free grasp configurations, each with a seed for the place IK.
+    def place_point(self, obj: str, target) -> tuple[float, float, float]:
+        """Where the tool point stands when the object is released at `target`."""
+        spec = self.world.spec.known_object(obj)
+        return (target[0], target[1], target[2] + PLACE_GAP + spec.height / 2 + GRASP_GAP)
+
+    def reach_goal(self, arm: str, point) -> IKGoal:
+        """The palm-down goal at `point` by which stances are judged before any IK."""
+        return IKGoal(self.robot.tool[arm], tuple(point), (0.0, 0.0, 1.0))
+
+    def grasps(self, arm: str, obj: str, target=None, place_stances: Iterable[Stance] = ()
+               ) -> Iterator[tuple[np.ndarray, np.ndarray | None, Stance]]:
+        """Collision-free grasp configurations from where the base stands, each with a seed
+        for the place IK and the stance it is solved from: the first of `place_stances`
+        from which the arm reaches the target holding the object that way.
 
         The hand keeps the object's attitude, so at the place the hand needs the grasp's
         attitude turned about the vertical: world up must read the same in the hand frame.
         Both are solved for each of a few such hand attitudes, the most upright first."""
         robot = self.robot
-        spec = self.world.spec.known_object(obj)
-        grasp = self._grasp_point(obj)
+        pick_stance = robot.stance
+        stances = list(place_stances) or [pick_stance]
+        grasp = self.grasp_point(obj)
         body = self.world.objects[obj]
         touching = self._checker(ignored=[body], placed={body: self.world.object_pose(obj)})
         self.grasp_problem = f"the {arm} arm cannot reach the {obj} without a collision"
@@ -220,15 +291,18 @@ class MotionPlanner:
             if q_grasp is None:
                 continue
             if target is None:
-                yield q_grasp, None
+                for stance in stances:
+                    yield q_grasp, None, stance
                 continue
             self.grasp_problem = (f"the {arm} arm cannot reach the target of the {obj} holding "
                                   "it the way it can grasp it")
-            top = (target[0], target[1], target[2] + PLACE_GAP + spec.height / 2 + GRASP_GAP)
-            q_place = robot.solve_any(arm, IKGoal(robot.tool[arm], top, attitude,
-                                                  ATTITUDE_TOLERANCE), near=q_grasp)
-            if q_place is not None:
-                yield q_grasp, q_place
+            for stance in stances:
+                robot.set_stance(stance)
+                q_place = robot.solve_any(arm, IKGoal(robot.tool[arm], self.place_point(obj, target),
+                                                      attitude, ATTITUDE_TOLERANCE), near=q_grasp)
+                robot.set_stance(pick_stance)
+                if q_place is not None:
+                    yield q_grasp, q_place, stance
 
     def pick(self, arm: str, obj: str, q_start: np.ndarray, q_grasp: np.ndarray,
              plan: Plan) -> np.ndarray:
@@ -237,7 +311,7 @@ class MotionPlanner:
         robot, world = self.robot, self.world
         body = world.objects[obj]
         pos, orn = world.object_pose(obj)
-        grasp = self._grasp_point(obj)
+        grasp = self.grasp_point(obj)
         start = {body: (pos, orn)}
         touching = self._checker(ignored=[body], placed=start)
         clear = self._checker(placed=start)
