@@ -276,10 +276,11 @@ class Body:
                                  f"the hand holds {hand.payload:.2f} kg")
         return None
 
-    def _plan(self, arm: str, request: ActionRequest, target) -> tuple[Plan, None] | tuple[None, str]:
+    def _plan(self, arm: str, request: ActionRequest, target,
+              move: bool = True) -> tuple[Plan, None] | tuple[None, str]:
         """Plan with one arm, leaving the world exactly as it was. The base stays where it
-        stands if the arm can do the action from there; otherwise it moves, for the pick,
-        for the place, or for both, to the nearest stances from which the arm reaches."""
+        stands if the arm can do the action from there; otherwise, if `move`, it moves, for
+        the pick, for the place, or for both, to stances from which the arm reaches."""
         saved = {n: self.world.object_pose(n) for n in self.world.objects}
         q0 = {a: self.robot.config(a) for a in ARMS}
         stance0 = self.robot.stance
@@ -290,9 +291,9 @@ class Body:
         end_goal = planner.reach_goal(arm, planner.place_point(obj, target) if placing else target)
         reason = None
         try:
-            for pick_stance in self._stances(arm, pick_goal, stance0):
+            for pick_stance in self._stances(arm, pick_goal, stance0, move):
                 self.robot.set_stance(pick_stance)
-                ends = list(self._stances(arm, end_goal, pick_stance))
+                ends = list(self._stances(arm, end_goal, pick_stance, move))
                 for q_grasp, place_seed, end_stance in planner.grasps(arm, obj, target if placing else None,
                                                                       ends):
                     try:
@@ -329,11 +330,13 @@ class Body:
         planner.time_plan(plan, *self._limits(arm), PHYSICS_DT, KINEMATIC_STRIDE)
         return plan
 
-    def _stances(self, arm: str, goal: IKGoal, current: Stance) -> Iterator[Stance]:
-        """Where the base may stand for the arm to reach `goal`: where it stands, then a few
-        stances around the trial's, clear of the furniture, from which the arm reaches the
-        goal best (a short move breaking a near tie)."""
+    def _stances(self, arm: str, goal: IKGoal, current: Stance, move: bool) -> Iterator[Stance]:
+        """Where the base may stand for the arm to reach `goal`: where it stands, then, if
+        it may `move`, a few stances around the trial's, clear of the furniture, from which
+        the arm reaches the goal best (a short move breaking a near tie)."""
         yield current
+        if not move:
+            return
         scored = sorted((self.robot.reach(arm, goal, s) + STANCE_TRAVEL * base.travel_estimate(current, s), k)
                         for k, s in enumerate(base.candidates(base.HOME, current)[1:]))
         stances = base.candidates(base.HOME, current)[1:]
@@ -405,16 +408,19 @@ class Body:
             return self._record(request, reason=reason)
         arms = [request.arm] if request.arm else [
             a for a in self.state.arm_order() if self.state.refusal(a) is None]
-        reasons = []
-        for arm in arms:
-            attempt = self._plan(arm, request, target)
+        # Left to choose, the body takes an arm that does the action from where the robot
+        # stands before one that needs the base to move.
+        tries = [(arm, False) for arm in arms] if request.arm is None else []
+        reasons: dict[str, str] = {}
+        for arm, move in tries + [(arm, True) for arm in arms]:
+            attempt = self._plan(arm, request, target, move)
             if attempt[0] is None:
-                reasons.append(attempt[1])
+                reasons[arm] = attempt[1]
                 continue
             planning_ms = (time.perf_counter() - start) * 1000.0
             return self._run(request, arm, attempt[0], target, planning_ms, progress)
         return self._record(request, arm=request.arm, planning_ms=(time.perf_counter() - start) * 1000.0,
-                            reason="; ".join(reasons))
+                            reason="; ".join(reasons.values()))
 
     def _limits(self, arm: str) -> tuple[np.ndarray, np.ndarray]:
         vel = self.robot.velocity_limit[arm].copy()

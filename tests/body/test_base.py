@@ -1,0 +1,78 @@
+"""The holonomic base: its moves keep Pepper's limits and clear the furniture, and they let
+either arm reach what it does not reach from where the robot stands."""
+import math
+
+import numpy as np
+import pybullet as p
+import pytest
+
+from body_helpers import table_body
+from runtime.body import base
+from runtime.body.base import Stance
+from runtime.body.interface import ActionRequest, Body
+from runtime.body.motion import Failure, MotionPlanner, Plan
+from runtime.body.spec import Target
+from table_scene import basket_scene
+
+
+@pytest.mark.parametrize("goal", (Stance(0.2, -0.2, 0.0), Stance(0.0, 0.0, -1.4), Stance(-0.1, 0.2, 0.7)))
+def test_a_move_keeps_the_base_limits_and_ends_at_rest_where_asked(goal):
+    move = base.parametrize_move(base.HOME, goal, 1 / 240)
+    vel, acc = base.ratios(move)
+    assert vel <= 1.0 and acc <= 1.0
+    assert np.allclose(move.q[-1], goal.array(), atol=1e-6) and np.allclose(move.q[0], 0.0, atol=1e-9)
+    assert np.allclose(move.qd[[0, -1]], 0.0, atol=1e-6)
+    # Over the floor, not per axis: the diagonal move reaches the speed limit itself.
+    speed = np.linalg.norm(move.qd[:, :2], axis=1).max()
+    assert speed <= base.LINEAR_VELOCITY + 1e-9
+    if goal.x and goal.y and math.hypot(goal.x, goal.y) > 0.5:
+        assert speed > 0.9 * base.LINEAR_VELOCITY
+
+
+def _base_pose(body: Body) -> tuple[float, float, float]:
+    pos, orn = p.getBasePositionAndOrientation(body.robot.body, physicsClientId=body.client)
+    return pos[0], pos[1], p.getEulerFromQuaternion(orn)[2]
+
+
+@pytest.mark.parametrize("mode", ("kinematic", "dynamic"))
+def test_with_the_right_arm_broken_the_left_arm_fetches_from_the_basket_at_the_right(mode):
+    """The basket stands at the robot's right, out of the left arm's reach: the base turns."""
+    body = Body(basket_scene(("plate", "fork")), state="right-ko", mode=mode)
+    try:
+        body.reset(["plate"])
+        request = ActionRequest("pick-place", "fork", None, Target("left", "plate"))
+        target = np.array(body.target_of(request))
+        record = body.execute(request)
+        assert record.executed and record.arm == "left", record.reason
+        assert record.base, "the base must have moved"
+        assert record.max_vel_ratio <= 1.0 and record.max_acc_ratio <= 1.01
+        assert np.linalg.norm(np.array(body.object_pose("fork")[0]) - target) < 0.01
+        # The robot stands where the record says the last move took it.
+        assert np.allclose(_base_pose(body), record.base[-1]["to"], atol=2e-3)
+        assert record.duration_s > sum(m["duration_s"] for m in record.base) > 0
+    finally:
+        body.close()
+
+
+def test_a_stance_the_base_would_reach_only_through_a_table_is_refused():
+    body = table_body("glass")
+    try:
+        planner = MotionPlanner(body.robot, body.world)
+        with pytest.raises(Failure, match="base would hit the main-table"):
+            planner.move_base("right", Stance(0.5, 0.0, 0.0), body.robot.home("right"), Plan("right"))
+        assert body.robot.stance == base.HOME
+    finally:
+        body.close()
+
+
+def test_every_executed_base_move_stays_clear_of_the_furniture():
+    """Kinematic execution checks every 60 Hz sample of the move: an executed action with
+    moves of the base had none of them collide."""
+    body = Body(basket_scene(("plate", "napkin")), state="right-ko")
+    try:
+        body.reset(["plate"])
+        record = body.execute(ActionRequest("hand-over", "napkin", None))
+        assert record.executed and record.handed_over and record.arm == "left", record.reason
+        assert record.base and record.placement_error_m < body.spec.handover_tolerance
+    finally:
+        body.close()
