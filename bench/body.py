@@ -1,12 +1,15 @@
 """Body benchmark: toppra planning time per segment and per pick-and-place, whole planning
-time, and the real-time factor of kinematic and dynamic execution.
+time, the real-time factor of kinematic and dynamic execution, and the moves of the base.
 
 Run from the repository root:  .venv/bin/python bench/body.py
 The scene is the table-setting test scene (tests/body/table_scene.py): its six objects are
 put in the basket one at a time, and the robot (right arm) places each at its etiquette
 place, so the later ones are planned around the earlier ones. The real-time factor is
 simulated seconds over execution seconds (planning excluded), by the wall clock and by the
-process's CPU time, which other load on the machine does not inflate.
+process's CPU time, which other load on the machine does not inflate. The table is then
+set once more with the right arm out of order: the left arm does not reach the basket at
+the robot's right, so the base turns and drives for each pick and each place; each move's
+collision check and toppra time are measured, and the planning time of those actions.
 """
 from __future__ import annotations
 
@@ -25,14 +28,14 @@ ROUNDS = 3
 CONFIGURATIONS = (("kinematic", "reduced"), ("dynamic", "reduced"), ("dynamic", "full"))
 
 
-def _set_table(mode: str, model: str) -> list:
+def _set_table(mode: str, model: str, state: str = "ok", arm: str = "right") -> list:
     """(record, stats) of each placement while setting the whole table once."""
-    body = Body(waiting_scene(), mode=mode, model=model)
+    body = Body(waiting_scene(), mode=mode, model=model, state=state)
     try:
         results = []
         for utensil in UTENSILS:
             body.put(utensil, "basket", PICK_SLOT)
-            record = body.execute(ActionRequest("pick-place", utensil, "right", ETIQUETTE[utensil]))
+            record = body.execute(ActionRequest("pick-place", utensil, arm, ETIQUETTE[utensil]))
             results.append((record, body.last_stats if record.planned else None))
         return results
     finally:
@@ -77,6 +80,31 @@ def main() -> None:
           f"{statistics.median(planning):.0f} ms; segments re-planned by RRT-connect: "
           f"{len(replanned)} of {len(toppra_segment)}"
           + (f" ({', '.join(sorted(set(replanned)))})" if replanned else ""))
+
+    _base()
+
+
+def _base() -> None:
+    checks, toppra, planning, moved = [], [], [], []
+    failures = []
+    for record, stats in _set_table("kinematic", "reduced", "right-ko", "left"):
+        if not record.executed:
+            failures.append(f"{record.object}: {record.reason}")
+            continue
+        planning.append(record.planning_ms)
+        checks.extend(stats.base_check_ms)
+        toppra.extend(stats.base_toppra_ms)
+        moved.extend(m["duration_s"] for m in record.base)
+    print(f"left arm, right arm out of order: executed {len(planning)}/{len(UTENSILS)}, "
+          f"{len(toppra)} moves of the base, {statistics.median(moved):.2f} s each (median)")
+    for failure in failures:
+        print(f"    not executed: {failure}")
+    for what, values in (("collision check", checks), ("toppra", toppra),
+                         ("check + toppra", [a + b for a, b in zip(checks, toppra)])):
+        print(f"base move {what:16s} median {statistics.median(values):6.2f} ms  "
+              f"95th percentile {statistics.quantiles(values, n=20)[-1]:6.2f} ms")
+    print(f"planning per pick-and-place with the base moving median {statistics.median(planning):.0f} ms, "
+          f"max {max(planning):.0f} ms")
 
 
 if __name__ == "__main__":

@@ -139,7 +139,8 @@ Follower = Callable[[Motion], "str | None"]
 @dataclass
 class ExecutionStats:
     """Details of the last executed action: its segments, which of them RRT-connect
-    re-planned, toppra's time per segment of the arm and per move of the base, the wall-clock and
+    re-planned, toppra's time per segment of the arm and per move of the base, the time
+    each move of the base took to check for collisions, the wall-clock and
     simulated seconds of its execution (and its process CPU seconds, which other load on
     the machine does not inflate), and each moved joint's largest |q̇|/limit against
     its URDF limit (knee, hip, then the five arm joints)."""
@@ -147,6 +148,7 @@ class ExecutionStats:
     replanned: list[str]
     toppra_ms: list[float]
     base_toppra_ms: list[float]
+    base_check_ms: list[float]
     execution_wall_s: float
     execution_cpu_s: float
     simulated_s: float
@@ -494,7 +496,7 @@ class Body:
                                              [s.label for s in plan.segments if s.replanned],
                                              [s.planning_ms for s in arm_timed],
                                              [s.planning_ms for planned, s in zip(plan.segments, timed)
-                                              if planned.moves_base],
+                                              if planned.moves_base], plan.base_check_ms,
                                              time.perf_counter() - wall0,
                                              time.process_time() - cpu0, executor.sim_time - t0,
                                              joint_ratios.tolist())

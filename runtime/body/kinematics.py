@@ -125,7 +125,7 @@ class Pepper:
         if sample and key not in _WORKSPACE_CACHE:
             _WORKSPACE_CACHE[key] = _sample_workspace_elsewhere(reduced)
         self._seeds = _WORKSPACE_CACHE.get(key)
-        self._base_z = p.getBasePositionAndOrientation(self.body, physicsClientId=client)[0][2]
+        self._base_inertial = p.getDynamicsInfo(self.body, -1, physicsClientId=client)[3:5]
         self.stance = HOME
         self.go_home()
 
@@ -166,9 +166,11 @@ class Pepper:
     # -- base ----------------------------------------------------------------------------
     def set_stance(self, stance: Stance) -> None:
         """Stand the base at `stance`; the joints keep their positions."""
-        p.resetBasePositionAndOrientation(self.body, (stance.x, stance.y, self._base_z),
-                                          p.getQuaternionFromEuler((0.0, 0.0, stance.yaw)),
-                                          physicsClientId=self.client)
+        # PyBullet places a base by its inertial frame, which sits off the URDF link frame.
+        pos, orn = p.multiplyTransforms((stance.x, stance.y, 0.0),
+                                        p.getQuaternionFromEuler((0.0, 0.0, stance.yaw)),
+                                        *self._base_inertial)
+        p.resetBasePositionAndOrientation(self.body, pos, orn, physicsClientId=self.client)
         self.stance = stance
 
     def base_rotation(self) -> np.ndarray:

@@ -4,6 +4,7 @@ where the straight line collides."""
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 
@@ -99,6 +100,8 @@ class Plan:
     # The carried object's own up axis in the hand frame: keeping it vertical keeps the
     # object upright whatever the hand's orientation.
     up_in_hand: tuple[float, float, float] = (0.0, 0.0, 1.0)
+    # Milliseconds each move of the base took to check for collisions, for the benchmark.
+    base_check_ms: list[float] = field(default_factory=list)
 
     def holding(self) -> Carried:
         """The carried object, which the plan has once its pick is planned."""
@@ -183,6 +186,7 @@ class MotionPlanner:
         start = self.robot.stance
         if goal == start:
             return
+        began = time.perf_counter()
         checker = self._checker(carried=carried)
         steps = max(1, int(np.ceil(max(np.hypot(goal.x - start.x, goal.y - start.y) / 0.02,
                                        abs(goal.yaw - start.yaw) / 0.03))))
@@ -194,6 +198,7 @@ class MotionPlanner:
                 raise Failure(f"the base would hit {hit} on its way to where the {arm} arm reaches")
         plan.segments.append(PlannedSegment("base", [start.array(), goal.array()], carried is not None,
                                             checker, start, held=q_arm))
+        plan.base_check_ms.append((time.perf_counter() - began) * 1000.0)
 
     def stow(self, arm: str, q_from: np.ndarray, plan: Plan) -> np.ndarray:
         """The arm folded home with what it holds, for the base to move."""

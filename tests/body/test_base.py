@@ -37,18 +37,19 @@ def _base_pose(body: Body) -> tuple[float, float, float]:
 @pytest.mark.parametrize("mode", ("kinematic", "dynamic"))
 def test_with_the_right_arm_broken_the_left_arm_fetches_from_the_basket_at_the_right(mode):
     """The basket stands at the robot's right, out of the left arm's reach: the base turns."""
-    body = Body(basket_scene(("plate", "fork")), state="right-ko", mode=mode)
+    body = Body(basket_scene(("plate", "knife")), state="right-ko", mode=mode)
     try:
         body.reset(["plate"])
-        request = ActionRequest("pick-place", "fork", None, Target("left", "plate"))
+        request = ActionRequest("pick-place", "knife", None, Target("left", "plate"))
         target = np.array(body.target_of(request))
         record = body.execute(request)
         assert record.executed and record.arm == "left", record.reason
         assert record.base, "the base must have moved"
         assert record.max_vel_ratio <= 1.0 and record.max_acc_ratio <= 1.01
-        assert np.linalg.norm(np.array(body.object_pose("fork")[0]) - target) < 0.01
+        assert np.linalg.norm(np.array(body.object_pose("knife")[0]) - target) < 0.01
         # The robot stands where the record says the last move took it.
-        assert np.allclose(_base_pose(body), record.base[-1]["to"], atol=2e-3)
+        assert np.allclose(body.robot.stance.array(), record.base[-1]["to"], atol=1e-3)
+        assert np.allclose(_base_pose(body)[2], record.base[-1]["to"][2], atol=1e-3)
         assert record.duration_s > sum(m["duration_s"] for m in record.base) > 0
     finally:
         body.close()

@@ -40,5 +40,6 @@ def test_a_place_reached_only_through_a_neighbour_says_so(body):
 
 def test_an_arm_too_far_from_the_basket_says_what_it_cannot_reach(body):
     body.reset({})
-    assert body.arm_refusal(ActionRequest("hand-over", "napkin"), "left") == (
+    request = ActionRequest("hand-over", "napkin")
+    assert body._plan("left", request, body.target_of(request), move=False)[1] == (
         "the left arm cannot reach the napkin without a collision")

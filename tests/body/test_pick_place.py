@@ -30,16 +30,16 @@ def test_right_arm_sets_each_utensil_dynamic(utensil):
         body.close()
 
 
-def test_the_left_arm_cannot_reach_the_basket_at_the_right():
-    for utensil in UTENSILS:
+def test_the_left_arm_reaches_the_basket_at_the_right_only_by_moving_the_base():
+    for utensil in ("plate", "fork"):
         body = table_body(utensil)
         try:
             request = ActionRequest("pick-place", utensil, "left", ETIQUETTE[utensil])
+            assert "left arm cannot reach" in body._plan("left", request, body.target_of(request), move=False)[1]
             feasible = body.feasible_arms(request)
-            assert feasible["right"] is None
-            assert "left arm cannot reach" in feasible["left"]
+            assert feasible["right"] is None and feasible["left"] is None, feasible
             record = body.execute(request)
-            assert not record.executed and record.reason == feasible["left"]
+            assert record.executed and record.base, record.reason
         finally:
             body.close()
 

@@ -25,15 +25,16 @@ def test_battery_low_allows_no_motion():
         body.close()
 
 
-def test_right_ko_refuses_the_right_arm_and_the_left_cannot_reach():
+def test_right_ko_refuses_the_right_arm_and_the_left_reaches_once_the_base_turns():
     body = table_body("plate", state="right-ko")
     try:
         feasible = body.feasible_arms(_request())
         assert "out of order" in feasible["right"]
-        assert "left arm cannot reach" in feasible["left"]
+        assert feasible["left"] is None
         assert not body.execute(_request(arm="right")).executed
         record = body.execute(_request())
-        assert not record.executed and "left arm cannot reach" in record.reason
+        assert record.executed and record.arm == "left" and record.base, record.reason
+        assert all(move["to"][2] < 0 for move in record.base[:1])  # it turns to the basket at its right
     finally:
         body.close()
 
@@ -53,8 +54,10 @@ def test_left_ko_refuses_the_left_arm():
     try:
         request = ActionRequest("pick-place", "plate", None, target)
         feasible = body.feasible_arms(request)
-        assert "out of order" in feasible["left"] and "right arm cannot reach" in feasible["right"]
-        assert not body.execute(request).executed
+        assert "out of order" in feasible["left"] and feasible["right"] is None
+        assert not body.execute(ActionRequest("pick-place", "plate", "left", target)).executed
+        record = body.execute(request)
+        assert record.executed and record.arm == "right" and record.base, record.reason
     finally:
         body.close()
 
