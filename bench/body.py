@@ -85,7 +85,10 @@ def main() -> None:
 
 
 def _base() -> None:
-    checks, toppra, planning, moved = [], [], [], []
+    checks: list[float] = []
+    toppra: list[float] = []
+    planning: list[float] = []
+    moved: list[float] = []
     failures = []
     for record, stats in _set_table("kinematic", "reduced", "right-ko", "left"):
         if not record.executed:

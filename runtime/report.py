@@ -96,41 +96,74 @@ def _transcript(result: TrialResult) -> list[str]:
                for line in result.lines]
     for action in result.actions:
         state = "done" if action["executed"] else f"refused: {action['reason']}"
+        moves = "".join(f", the base to ({move['to'][0]:.2f} m, {move['to'][1]:.2f} m, {move['to'][2]:.2f} rad)"
+                        for move in action.get("base") or [])
         entries.append((action["t"], "body", f"{action['verb']} {action['object']} {action['target'] or ''} "
-                                             f"with the {action['arm']} arm, {action['duration_s']:.2f} s: {state}"))
+                                             f"with the {action['arm']} arm{moves}, {action['duration_s']:.2f} s: "
+                                             f"{state}"))
     lines += [f"{t:8.3f}  {who:15} {text}" for t, who, text in sorted(entries, key=lambda e: e[0])]
     lines += ["```", ""]
     return lines
 
 
-def _bars(blocks: list[Block], path: Path) -> None:
-    fig, axes = plt.subplots(1, 2, figsize=(8, 3.2))
+def _bars(blocks: list[Block], references: dict[str, Any], path: Path) -> None:
+    """RI and tr per block, this run's bar beside the paper's where the domain gives it."""
+    fig, axes = plt.subplots(1, 2, figsize=(8, 3.4))
     labels = [_label(b.inner_speech) for b in blocks]
-    axes[0].bar(labels, [b.ri for b in blocks], color=["#dd8452", "#4c72b0"])
-    axes[0].set_ylim(0, 1)
-    axes[0].set_title("robustness RI")
-    axes[1].bar(labels, [b.tr_true for b in blocks], color=["#dd8452", "#4c72b0"])
-    axes[1].set_ylim(0, max(b.n for b in blocks) or 1)
-    axes[1].set_title("transparent trials tr")
-    for ax in axes:
+    refs = [references.get(_BLOCK_KEY[b.inner_speech]) for b in blocks]
+    width = 0.38 if any(refs) else 0.6
+    for ax, title, ours, theirs, top in (
+            (axes[0], "robustness RI", [b.ri for b in blocks], [r and r["ri"] for r in refs], 1.0),
+            (axes[1], "transparent trials tr", [b.tr_true for b in blocks], [r and r["tr"] for r in refs],
+             max(b.n for b in blocks) or 1)):
+        xs = range(len(blocks))
+        shift = width / 2 if any(refs) else 0.0
+        bars = ax.bar([x - shift for x in xs], ours, width, color="#dd8452", label="this run")
+        ax.bar_label(bars, fmt="%.3g", fontsize=7)
+        if any(refs):
+            known = [(x, v) for x, v in zip(xs, theirs) if v is not None]
+            paper = ax.bar([x + shift for x, _ in known], [v for _, v in known], width, color="#4c72b0",
+                           label="paper")
+            ax.bar_label(paper, fmt="%.3g", fontsize=7)
+        ax.set_xticks(list(xs), labels)
+        ax.set_ylim(0, top * 1.12)
+        ax.set_title(title)
         ax.tick_params(axis="x", labelsize=8)
+        ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)
 
 
+def _short(text: str, limit: int = 26) -> str:
+    return text if len(text) <= limit else text[:limit - 1].rstrip() + "…"
+
+
+def _action_words(action: dict[str, Any]) -> str:
+    """What the body did, as a bar's label says it."""
+    moves = len(action.get("base") or [])
+    base = f", base moved {moves}×" if moves else ""
+    return f"{action['verb']} {action['object']} ({action['arm'] or 'no'} arm{base})"
+
+
 def timeline(result: TrialResult, path: Path) -> None:
-    fig, ax = plt.subplots(figsize=(10, 2.6))
+    """One row per speaker and kind of speech and one for the body; each bar is labelled
+    with what was said or done, shortened, its rows alternating above and below so that
+    neighbours do not overlap."""
+    fig, ax = plt.subplots(figsize=(12, 3.2))
     rows = [f"{s} {k}" if s == "robot" else s for s, k in _ROWS] + ["body"]
+    bars: list[tuple[int, float, float, str, str]] = []
     for y, (speaker, kind) in enumerate(_ROWS):
-        for line in result.lines:
-            if line.speaker == speaker and line.kind == kind:
-                ax.barh(y, max(line.duration_s, 0.1), left=line.t, color=_COLOURS[kind], height=0.6,
-                        edgecolor="white", linewidth=0.5)
-    for action in result.actions:
-        ax.barh(len(_ROWS), max(action["duration_s"], 0.1), left=action["t"],
-                color=_COLOURS["action"] if action["executed"] else "#000000", height=0.6)
+        bars += [(y, line.t, max(line.duration_s, 0.1), _COLOURS[kind], line.text)
+                 for line in result.lines if line.speaker == speaker and line.kind == kind]
+    bars += [(len(_ROWS), a["t"], max(a["duration_s"], 0.1), _COLOURS["action"] if a["executed"] else "#000000",
+              _action_words(a)) for a in result.actions]
+    for k, (y, left, width, colour, text) in enumerate(sorted(bars, key=lambda b: (b[0], b[1]))):
+        ax.barh(y, width, left=left, color=colour, height=0.5, edgecolor="white", linewidth=0.5)
+        ax.text(left, y + (0.42 if k % 2 else -0.42), _short(text), fontsize=6, va="center", ha="left",
+                clip_on=True)
     ax.set_yticks(range(len(rows)), rows, fontsize=8)
+    ax.set_ylim(-0.8, len(rows) - 0.2)
     ax.set_xlabel("model time (s)")
     ax.set_title(f"trial {result.spec.id} {_label(result.inner_speech)}: \"{result.spec.say}\"", fontsize=9)
     fig.tight_layout()
@@ -142,7 +175,7 @@ def write_report(blocks: list[Block], domain: dict[str, Any], directory: Path, s
     directory.mkdir(parents=True, exist_ok=True)
     (directory / "timelines").mkdir(exist_ok=True)
     references = domain.get("references") or {}
-    _bars(blocks, directory / "ri_tr.png")
+    _bars(blocks, references, directory / "ri_tr.png")
     text = ["# Experiment report", "", settings, "",
             "Each trial starts from a fresh model: a trial's initial context (where each object is, the robot's "
             "state) is declarative knowledge, and ACT-R cannot retract a chunk, so one model carried across the "
