@@ -524,11 +524,38 @@ class Body:
         return _Outcome(placement_error_m=error, handed_over=True)
 
     # -- pictures --------------------------------------------------------------------------
+    def view(self) -> render.View:
+        """The camera on the robot and the objects as they stand now."""
+        robot = self.robot
+        # The head and the hands, wherever they are; the trunk's middle stands for the rest.
+        links = [robot.link_index[n] for n in ("Head", "torso")] + list(robot.hand_link.values())
+        points = [tuple(state[0]) for state in p.getLinkStates(robot.body, links, physicsClientId=self.client)]
+        points.append((robot.stance.x, robot.stance.y, self.world.support_top(self.spec.main_surface)))
+        points += [tuple(self.world.object_pose(name)[0]) for name in self.world.objects]
+        for c in self.spec.containers:
+            top = self.world.support_top(c.surface)
+            points += [(c.center[0] + sx * c.size[0] / 2, c.center[1] + sy * c.size[1] / 2, top)
+                       for sx in (-1, 1) for sy in (-1, 1)]
+        return render.frame(self.spec, points)
+
+    def labels(self) -> dict[str, tuple[float, float, float]]:
+        """Each object still in the scene, named just above its top."""
+        out = {}
+        for name in self.world.objects:
+            x, y, z = self.world.object_pose(name)[0]
+            out[name] = (x, y, z + self.spec.known_object(name).height / 2 + 0.015)
+        return out
+
+    def picture(self, width: int = 640, height: int = 480):
+        """The labelled picture of this moment and its segmentation mask."""
+        return render.capture(self.world.client, self.view(), self.labels(), width, height)
+
     def snapshot_png(self, path: str) -> None:
-        render.save_png(self.world.client, self.spec, path)
+        self.picture()[0].save(path, format="PNG")
 
     def start_recording(self, fps: float = 10.0) -> None:
-        self._recorder = render.Recorder(self.world.client, self.spec, fps)
+        """Frames from now on, from the view of the scene as it stands now, until record_gif."""
+        self._recorder = render.Recorder(self.world.client, self.view(), self.labels, fps)
 
     def record_gif(self, path: str) -> int:
         """Write the frames recorded since start_recording; returns their number."""
