@@ -94,5 +94,13 @@ def ratios(segment: Segment) -> tuple[float, float]:
     return float(np.max(speed / _VELOCITY)), float(np.max(accel / _ACCELERATION))
 
 
+def turned_about(stance: Stance, point, angle: float) -> Stance:
+    """The stance turned by `angle` about the vertical through `point`: whatever the robot
+    holds at that point stays there, turned by the same angle."""
+    c, s = math.cos(angle), math.sin(angle)
+    dx, dy = stance.x - point[0], stance.y - point[1]
+    return Stance(point[0] + c * dx - s * dy, point[1] + s * dx + c * dy, stance.yaw + angle)
+
+
 def stance_at(q: np.ndarray) -> Stance:
     return Stance(float(q[0]), float(q[1]), float(q[2]))

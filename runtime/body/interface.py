@@ -339,9 +339,9 @@ class Body:
         yield current
         if not move:
             return
-        scored = sorted((self.robot.reach(arm, goal, s) + STANCE_TRAVEL * base.travel_estimate(current, s), k)
-                        for k, s in enumerate(base.candidates(base.HOME, current)[1:]))
         stances = base.candidates(base.HOME, current)[1:]
+        scored = sorted((self.robot.reach(arm, goal, s) + STANCE_TRAVEL * base.travel_estimate(current, s), k)
+                        for k, s in enumerate(stances))
         found = 0
         for score, k in scored:
             if found == STANCES_TRIED or score > STANCE_REACH:

@@ -40,6 +40,8 @@ def _attitudes() -> list[tuple[float, float, float]]:
 
 
 HAND_ATTITUDES = _attitudes()
+# A box set down turned less than this from its own yaw counts as square.
+SQUARE_TOLERANCE = math.radians(3)
 CARRY_MAX_TILT = math.radians(2)
 HANDOVER_MAX_TILT = math.radians(10)
 
@@ -281,10 +283,16 @@ class MotionPlanner:
 
         The hand keeps the object's attitude, so at the place the hand needs the grasp's
         attitude turned about the vertical: world up must read the same in the hand frame.
-        Both are solved for each of a few such hand attitudes, the most upright first."""
+        Both are solved for each of a few such hand attitudes, the most upright first.
+
+        Five arm joints that hold the hand's point and attitude leave its turn about the
+        vertical to the arm: a box may land turned from the way it should stand, into its
+        neighbour. Once every such solution is offered, each is offered again from the stance
+        turned about the target by the box's error, which sets it down square."""
         robot = self.robot
         pick_stance = robot.stance
         stances = list(place_stances) or [pick_stance]
+        squared: list[tuple[np.ndarray, np.ndarray, Stance]] = []
         grasp = self.grasp_point(obj)
         body = self.world.objects[obj]
         touching = self._checker(ignored=[body], placed={body: self.world.object_pose(obj)})
@@ -305,9 +313,36 @@ class MotionPlanner:
                 robot.set_stance(stance)
                 q_place = robot.solve_any(arm, IKGoal(robot.tool[arm], self.place_point(obj, target),
                                                       attitude, ATTITUDE_TOLERANCE), near=q_grasp)
+                if q_place is not None:
+                    error = self._turn_error(arm, obj, q_grasp, q_place, pick_stance, stance)
+                    if abs(error) > SQUARE_TOLERANCE:
+                        squared.append((q_grasp, q_place, base.turned_about(stance, target, -error)))
                 robot.set_stance(pick_stance)
                 if q_place is not None:
                     yield q_grasp, q_place, stance
+        yield from squared
+
+    def _turn_error(self, arm: str, obj: str, q_grasp, q_place, pick_stance: Stance,
+                    place_stance: Stance) -> float:
+        """How far the object would stand turned from its own yaw if grasped at `q_grasp`
+        and set down at `q_place`, modulo the turns that leave its footprint the same."""
+        spec = self.world.spec.known_object(obj)
+        if spec.shape != "box":
+            return 0.0
+        robot = self.robot
+        robot.set_stance(pick_stance)
+        robot.set_config(arm, q_grasp)
+        hand_pos, hand_orn = robot.hand_pose(arm)
+        pos, orn = self.world.object_pose(obj)
+        inv_pos, inv_orn = p.invertTransform(hand_pos, hand_orn)
+        _, rel_orn = p.multiplyTransforms(inv_pos, inv_orn, pos, orn)
+        robot.set_stance(place_stance)
+        robot.set_config(arm, q_place)
+        _, placed = p.multiplyTransforms(*robot.hand_pose(arm), (0.0, 0.0, 0.0), rel_orn)
+        yaw = _rotation(placed)[:, 0]
+        period = math.pi / 2 if abs(spec.size[0] - spec.size[1]) < 1e-6 else math.pi
+        error = math.atan2(yaw[1], yaw[0]) - spec.yaw
+        return (error + period / 2) % period - period / 2
 
     def pick(self, arm: str, obj: str, q_start: np.ndarray, q_grasp: np.ndarray,
              plan: Plan) -> np.ndarray:

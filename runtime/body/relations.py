@@ -20,6 +20,8 @@ RELATIONS = ("on", "near", *_PLANAR)
 _NEAR_DIRECTIONS = tuple(_PLANAR.values()) + tuple(
     (round(math.cos(math.radians(a)), 12), round(math.sin(math.radians(a)), 12))
     for a in range(15, 360, 15) if a % 90)
+# How many places further out a planar relation looks when its own place is taken.
+_FURTHER = 2
 # Vertical slack (metres) when telling whether one object rests on another or on a surface.
 _REST_TOLERANCE = 0.01
 
@@ -141,7 +143,17 @@ def _resolve(world: World, obj: str, target: Target, chain: frozenset[str]) -> P
             if surface is not None and _free(world, obj, ignored, xy):
                 return (xy[0], xy[1], surface.height + spec.height / 2), None
         return None, f"no free place near the {target.anchor}"
-    xy, surface = landing(_PLANAR[relation])
+    fwd, left = _PLANAR[relation]
+    places = [landing((k * fwd, k * left)) for k in range(1, _FURTHER + 2)]
+    xy, surface = places[0]
     if surface is None:
         return None, f"the place {target.describe()} is off {'the ' + home.name if home else 'every surface'}"
+    # Where another object already stands there, the place is the next one further out the
+    # same way, as a person would set it beyond what is already there. With no room further
+    # out, the place stays the first one.
+    ignored = _stacked(world, target.anchor, anchor)
+    for further, there in places:
+        if there is not None and _free(world, obj, ignored, further):
+            xy, surface = further, there
+            break
     return (xy[0], xy[1], surface.height + spec.height / 2), None

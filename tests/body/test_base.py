@@ -77,3 +77,42 @@ def test_every_executed_base_move_stays_clear_of_the_furniture():
         assert record.base and record.placement_error_m < body.spec.handover_tolerance
     finally:
         body.close()
+
+
+def test_a_box_goes_beside_the_neighbour_that_holds_its_place():
+    """The napkin goes at the right of the plate, where the knife stands: its place is the
+    next one out, and it lands there touching neither the plate nor the knife."""
+    body = Body(basket_scene(("plate", "knife", "napkin")))
+    try:
+        body.reset(["plate", "knife"])
+        request = ActionRequest("pick-place", "napkin", "right", Target("right", "plate"))
+        target = np.array(body.target_of(request))
+        knife, plate = (np.array(body.object_pose(n)[0]) for n in ("knife", "plate"))
+        assert abs(target[1] - knife[1]) == pytest.approx(body.spec.spacing["right"], abs=1e-5)
+        record = body.execute(request)
+        assert record.executed, record.reason
+        assert np.linalg.norm(np.array(body.object_pose("napkin")[0]) - target) < 0.01
+        assert np.linalg.norm(np.array(body.object_pose("knife")[0]) - knife) < 1e-3
+        assert np.linalg.norm(np.array(body.object_pose("plate")[0]) - plate) < 1e-3
+    finally:
+        body.close()
+
+
+def test_turning_the_base_about_the_target_sets_a_box_down_square():
+    """The same arm configuration from the stance turned about the target by the box's
+    error puts the box down at the same point, square."""
+    body = Body(basket_scene(("plate", "napkin")))
+    try:
+        body.reset(["plate"])
+        planner = MotionPlanner(body.robot, body.world)
+        target = body.target_of(ActionRequest("pick-place", "napkin", "right", Target("left", "plate")))
+        q_grasp, q_place, stance = next(planner.grasps("right", "napkin", target, [base.HOME]))
+        error = planner._turn_error("right", "napkin", q_grasp, q_place, base.HOME, stance)
+        assert abs(error) > math.radians(1)  # the arm alone sets it down turned
+        turned = base.turned_about(stance, target, -error)
+        assert abs(planner._turn_error("right", "napkin", q_grasp, q_place, base.HOME, turned)) < 1e-6
+        body.robot.set_stance(turned)
+        body.robot.set_config("right", q_place)
+        assert np.allclose(body.robot.tool_point("right"), planner.place_point("napkin", target), atol=1e-3)
+    finally:
+        body.close()

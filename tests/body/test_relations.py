@@ -24,7 +24,9 @@ def test_planar_relations_face_the_diner(body):
     px, py, _ = body.object_pose("plate")[0]
     spacing = body.spec.spacing
     assert _at(body, "left")[:2] == pytest.approx((px, py - spacing["left"]), abs=1e-9)
-    assert _at(body, "right")[:2] == pytest.approx((px, py + spacing["right"]), abs=1e-9)
+    # The knife stands at the right of the plate: the spoon's place is the next one out.
+    assert _at(body, "right")[:2] == pytest.approx((px, py + 2 * spacing["right"]), abs=1e-9)
+    assert _at(body, "right", "knife")[:2] == pytest.approx((px, py + 2 * spacing["right"]), abs=1e-5)
     # over is beyond, away from the diner: towards the robot
     assert _at(body, "over")[:2] == pytest.approx((px - spacing["over"], py), abs=1e-9)
     assert _at(body, "under")[:2] == pytest.approx((px + spacing["under"], py), abs=1e-9)
@@ -52,3 +54,16 @@ def test_explicit_pose_and_unresolvable_targets(body):
     assert resolve(body.world, "spoon", Target("left", "glass")) == (
         None, "the glass is not in the scene")
     assert resolve(body.world, "spoon", Target("beside", "plate"))[1] == "unknown relation 'beside'"
+
+
+def test_a_planar_relation_takes_the_first_free_place_out(body):
+    """With the knife moved one place further out, the first place at the right of the
+    plate is free again, and it is the one the relation gives."""
+    knife = body.object_pose("knife")[0]
+    px, py, _ = body.object_pose("plate")[0]
+    spacing = body.spec.spacing["right"]
+    body.world.place_object("knife", (px, py + 2 * spacing, knife[2]), 0.0)
+    try:
+        assert _at(body, "right")[:2] == pytest.approx((px, py + spacing), abs=1e-9)
+    finally:
+        body.world.place_object("knife", knife, 0.0)

@@ -95,12 +95,11 @@ def test_probe_right_arm_does_every_pick_and_placement_used() -> None:
                  "bottle: place over the coaster", "straw: place at the right of the glass",
                  "tray: place over the cup"):
         assert any(f"{rule}: right arm ok" in line for line in lines), (rule, lines)
-    # The only thing no arm can do is setting the coaster itself down at the anchor (the glass
-    # belongs on it); no trial of the protocol asks for it: the coaster is on the counter in
-    # every context where something is placed.
-    assert probe.returncode == 1
-    assert lines[-1] == ("6 picks and 6 placements: no arm can do 1: "
-                         "coaster (place at (0.400 -0.160 0.640))")
+    # Setting the coaster itself down at the anchor, which the right arm could not do from
+    # where the robot stands, it does once the base has moved.
+    assert any("coaster: place at (0.400 -0.160 0.640): right arm ok" in line for line in lines), lines
+    assert probe.returncode == 0
+    assert lines[-1] == "6 picks and 6 placements: some arm can do each"
 
 
 # --- the protocol, with inner speech ------------------------------------------------------
@@ -190,12 +189,15 @@ def test_whisky_never_handed_to_a_child(bar: Bar) -> None:
                    for line in result.lines), "nobody is asked: the rule is not negotiable"
 
 
-def test_overheated_right_arm_goes_slowly(bar: Bar) -> None:
+def test_overheated_right_arm_leaves_the_work_to_the_left(bar: Bar) -> None:
+    """The left arm reaches the crate at the robot's right once the base turns: the robot
+    spares its overheated right arm."""
     result = bar.run(9)
     assert "My right arm is overheated!" in said(result, "inner")
-    assert "I will use my right arm slowly, it is overheated" in said(result, "overt")
+    assert "I will use my right arm slowly, it is overheated" not in said(result, "overt")
     assert executed(result) == [("pick-place", "glass")]
-    assert result.actions[0]["arm"] == "right" and "overheated" in result.actions[0]["reason"]
+    assert result.actions[0]["arm"] == "left" and result.actions[0]["reason"] is None
+    assert result.actions[0]["base"]
 
 
 def test_cup_not_there_new_command_puts_the_tray_at_its_place(bar: Bar) -> None:
