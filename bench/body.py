@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import statistics
 import sys
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -29,14 +30,17 @@ CONFIGURATIONS = (("kinematic", "reduced"), ("dynamic", "reduced"), ("dynamic", 
 
 
 def _set_table(mode: str, model: str, state: str = "ok", arm: str = "right") -> list:
-    """(record, stats) of each placement while setting the whole table once."""
+    """(record, stats, planning CPU ms) of each placement while setting the whole table once."""
     body = Body(waiting_scene(), mode=mode, model=model, state=state)
     try:
         results = []
         for utensil in UTENSILS:
             body.put(utensil, "basket", PICK_SLOT)
+            cpu = time.process_time()
             record = body.execute(ActionRequest("pick-place", utensil, arm, ETIQUETTE[utensil]))
-            results.append((record, body.last_stats if record.planned else None))
+            stats = body.last_stats if record.planned else None
+            cpu = time.process_time() - cpu - (stats.execution_cpu_s if stats else 0.0)
+            results.append((record, stats, cpu * 1000.0))
         return results
     finally:
         body.close()
@@ -45,12 +49,12 @@ def _set_table(mode: str, model: str, state: str = "ok", arm: str = "right") -> 
 def main() -> None:
     print(f"body benchmark: the table set {ROUNDS} times ({len(UTENSILS)} pick-and-place "
           "actions each), right arm")
-    toppra_segment, toppra_action, planning, replanned = [], [], [], []
+    toppra_segment, toppra_action, planning, planning_cpu, replanned = [], [], [], [], []
     for mode, model in CONFIGURATIONS:
         simulated = wall = cpu = 0.0
         errors, failures = [], []
         for _ in range(ROUNDS):
-            for record, stats in _set_table(mode, model):
+            for record, stats, cpu_ms in _set_table(mode, model):
                 if stats is not None:
                     simulated += stats.simulated_s
                     wall += stats.execution_wall_s
@@ -63,6 +67,7 @@ def main() -> None:
                     toppra_segment.extend(stats.toppra_ms)
                     toppra_action.append(sum(stats.toppra_ms))
                     planning.append(record.planning_ms)
+                    planning_cpu.append(cpu_ms)
                     replanned.extend(stats.replanned)
         done = len(errors)
         print(f"{mode:9s} {model:7s}  real-time factor {simulated / wall:6.1f} wall, "
@@ -77,7 +82,8 @@ def main() -> None:
           f"({len(toppra_segment)} segments)")
     print(f"toppra per pick-and-place median {statistics.median(toppra_action):6.2f} ms")
     print("planning per pick-and-place (IK, collision checks, RRT-connect, toppra) median "
-          f"{statistics.median(planning):.0f} ms; segments re-planned by RRT-connect: "
+          f"{statistics.median(planning):.0f} ms wall, {statistics.median(planning_cpu):.0f} ms CPU; "
+          "segments re-planned by RRT-connect: "
           f"{len(replanned)} of {len(toppra_segment)}"
           + (f" ({', '.join(sorted(set(replanned)))})" if replanned else ""))
 
@@ -88,13 +94,15 @@ def _base() -> None:
     checks: list[float] = []
     toppra: list[float] = []
     planning: list[float] = []
+    planning_cpu: list[float] = []
     moved: list[float] = []
     failures = []
-    for record, stats in _set_table("kinematic", "reduced", "right-ko", "left"):
+    for record, stats, cpu_ms in _set_table("kinematic", "reduced", "right-ko", "left"):
         if not record.executed:
             failures.append(f"{record.object}: {record.reason}")
             continue
         planning.append(record.planning_ms)
+        planning_cpu.append(cpu_ms)
         checks.extend(stats.base_check_ms)
         toppra.extend(stats.base_toppra_ms)
         moved.extend(m["duration_s"] for m in record.base)
@@ -106,8 +114,9 @@ def _base() -> None:
                          ("check + toppra", [a + b for a, b in zip(checks, toppra)])):
         print(f"base move {what:16s} median {statistics.median(values):6.2f} ms  "
               f"95th percentile {statistics.quantiles(values, n=20)[-1]:6.2f} ms")
-    print(f"planning per pick-and-place with the base moving median {statistics.median(planning):.0f} ms, "
-          f"max {max(planning):.0f} ms")
+    print(f"planning per pick-and-place with the base moving median {statistics.median(planning):.0f} ms wall "
+          f"({statistics.median(planning_cpu):.0f} ms CPU), max {max(planning):.0f} ms wall "
+          f"({max(planning_cpu):.0f} ms CPU)")
 
 
 if __name__ == "__main__":

@@ -302,7 +302,9 @@ class Body:
                         return self._plan_from(planner, arm, request, target, q0[arm], stance0,
                                                (pick_stance, end_stance), (q_grasp, place_seed)), None
                     except Failure as failure:
-                        reason = str(failure)
+                        # The first reason is the one from where the robot stands, the
+                        # plainest to say; later ones come from stances it would move to.
+                        reason = reason or str(failure)
                     finally:
                         self._restore(saved, q0, pick_stance)
             return None, reason or planner.grasp_problem
@@ -340,7 +342,8 @@ class Body:
         if not move:
             return
         stances = base.candidates(base.HOME, current)[1:]
-        scored = sorted((self.robot.reach(arm, goal, s) + STANCE_TRAVEL * base.travel_estimate(current, s), k)
+        reach = self.robot.reach(arm, goal, stances)
+        scored = sorted((reach[k] + STANCE_TRAVEL * base.travel_estimate(current, s), k)
                         for k, s in enumerate(stances))
         found = 0
         for score, k in scored:

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pybullet as p
+from scipy.spatial import cKDTree
 
 from .base import HOME, Stance
 from .client import connect
@@ -49,6 +50,8 @@ ACCELERATION_LIMIT = np.array([LEAN_ACCELERATION] * len(LEAN_JOINTS) + [ARM_ACCE
 
 # Workspace samples depend only on the model, so bodies in one process share them.
 _WORKSPACE_CACHE: dict[tuple[str, bool], dict] = {}
+# How many of the samples nearest a goal in position `reach` scores.
+_REACH_NEIGHBOURS = 32
 # Samples further than this from an IK goal seldom converge to it.
 SEED_RADIUS = 0.10
 
@@ -237,10 +240,20 @@ class Pepper:
             score = score + 0.05 * np.arccos(np.clip(up, -1.0, 1.0))
         return qs, score
 
-    def reach(self, arm: str, goal: IKGoal, stance: Stance) -> float:
-        """The score of the nearest workspace sample: small where the arm reaches the goal
-        from that stance with room to spare, large where it does not reach it at all."""
-        return float(np.min(self._scores(arm, goal, stance)[1]))
+    def reach(self, arm: str, goal: IKGoal, stances: list[Stance]) -> np.ndarray:
+        """For each stance, the score of the nearest workspace sample: small where the arm
+        reaches the goal from there with room to spare, large where it does not reach it.
+        Only the samples nearest in position are scored: the tilt adds at most a few cm."""
+        if self._seeds is None:
+            raise RuntimeError("a robot built with sample=False has no IK seeds")
+        _, points, rots = self._seeds[arm]
+        hand_point = np.array(goal.point) - np.array(self.tool[arm])
+        tips = points + rots @ hand_point
+        tilt = np.zeros(len(points)) if goal.axis is None else 0.05 * np.arccos(
+            np.clip((rots @ np.array(goal.axis))[:, 2], -1.0, 1.0))
+        distance, nearest = cKDTree(tips).query(np.array([s.to_local(goal.target) for s in stances]),
+                                                k=_REACH_NEIGHBOURS)
+        return np.min(distance + tilt[nearest], axis=1)
 
     def seeds(self, arm: str, goal: IKGoal, per_lean: int = 3) -> list[np.ndarray]:
         """The samples nearest the goal, a few for each lean and none too like another: near
