@@ -36,6 +36,8 @@ class CollisionChecker:
     ignored: set[int] = field(default_factory=set)
     carried: Carried | None = None
     placed: dict[int, tuple] = field(default_factory=dict)
+    # Pinching a flat object brings the fingertips down to what it lies on (grasp.py).
+    fixture_clearance: float = FIXTURE_CLEARANCE
 
     def _obstacles(self) -> list[int]:
         bodies = self.world.fixtures + list(self.world.objects.values())
@@ -61,7 +63,7 @@ class CollisionChecker:
         # Every link counts: the lean carries the trunk and head forward over the table.
         fixtures = set(self.world.fixtures)
         for body in self._obstacles():
-            margin = FIXTURE_CLEARANCE if body in fixtures else OBJECT_CLEARANCE
+            margin = self.fixture_clearance if body in fixtures else OBJECT_CLEARANCE
             if p.getClosestPoints(robot.body, body, margin, physicsClientId=client):
                 return self.name(body)
             if self.carried is not None:

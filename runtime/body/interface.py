@@ -13,12 +13,12 @@ from typing import TypedDict, Unpack
 import numpy as np
 import pybullet as p
 
-from . import render
+from . import base, render
+from .base import Stance
 from .client import connect
 from .collision import CollisionChecker
 from .execute import KINEMATIC_STRIDE, PHYSICS_DT, SETTLE_S, Executor, Grasp
-from . import base
-from .base import Stance
+from .grasp import grip, refusal
 from .kinematics import ACCELERATION_LIMIT, ARMS, IKGoal, Pepper
 from .motion import GIVE, GRASP, RELEASE, Failure, MotionPlanner, Plan, during
 from .relations import resolve
@@ -268,15 +268,7 @@ class Body:
 
     def hand_refusal(self, name: str) -> tuple[str, str] | None:
         """("too-big" or "too-heavy", why) when the hand cannot hold the object at all."""
-        obj, hand = self.spec.known_object(name), self.spec.hand
-        width = min(obj.size[:2]) if obj.shape == "box" else 2 * obj.size[0]
-        if hand.grip_width is not None and width > hand.grip_width:
-            return "too-big", (f"the {name} is too big for the hand: {width * 100:.0f} cm across, "
-                               f"and the hand opens {hand.grip_width * 100:.0f} cm")
-        if hand.payload is not None and obj.mass > hand.payload:
-            return "too-heavy", (f"the {name} is too heavy for the hand: {obj.mass:.2f} kg, "
-                                 f"the hand holds {hand.payload:.2f} kg")
-        return None
+        return refusal(name, self.spec.known_object(name), self.spec.hand)
 
     def _plan(self, arm: str, request: ActionRequest, target,
               move: bool = True) -> tuple[Plan, None] | tuple[None, str]:
@@ -286,8 +278,9 @@ class Body:
         saved = {n: self.world.object_pose(n) for n in self.world.objects}
         q0 = {a: self.robot.config(a) for a in ARMS}
         stance0 = self.robot.stance
-        planner = MotionPlanner(self.robot, self.world, self.seed)
         obj = request.object
+        planner = MotionPlanner(self.robot, self.world, self.seed,
+                                grip(self.spec.known_object(obj)).clearance)
         placing = request.verb != "hand-over"
         pick_goal = planner.reach_goal(arm, planner.grasp_point(obj))
         end_goal = planner.reach_goal(arm, planner.place_point(obj, target) if placing else target)
@@ -455,7 +448,8 @@ class Body:
             for planned, segment in zip(plan.segments, timed):
                 # Execution checks the world as it is, not as planning imagined it.
                 checker = CollisionChecker(self.robot, world, planned.checker.ignored,
-                                           grasp.carried if planned.carrying and grasp else None)
+                                           grasp.carried if planned.carrying and grasp else None,
+                                           fixture_clearance=planned.checker.fixture_clearance)
                 # A follower takes joint trajectories; where the base stands it reads from frames().
                 if self.follower is not None and not planned.moves_base:
                     why = self.follower(Motion(arm, planned.label, self.robot.joint_names(arm),

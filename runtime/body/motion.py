@@ -13,7 +13,7 @@ import pybullet as p
 
 from . import base
 from .base import Stance
-from .collision import Carried, CollisionChecker, densify
+from .collision import FIXTURE_CLEARANCE, Carried, CollisionChecker, densify
 from .kinematics import LEANS, IKGoal, Pepper
 from .planner import plan_path
 from .scene import World
@@ -121,15 +121,18 @@ def _rotation(orn) -> np.ndarray:
 
 
 class MotionPlanner:
-    def __init__(self, robot: Pepper, world: World, seed: int = 0) -> None:
+    def __init__(self, robot: Pepper, world: World, seed: int = 0,
+                 clearance: float = FIXTURE_CLEARANCE) -> None:
         self.robot = robot
         self.world = world
         self.seed = seed
+        # How close the hand may come to the furniture in this manipulation (grasp.py).
+        self.clearance = clearance
         # Why `grasps` yielded nothing, once it has run and if it did not.
         self.grasp_problem = ""
 
     def _checker(self, ignored=(), carried: Carried | None = None, placed=None) -> CollisionChecker:
-        return CollisionChecker(self.robot, self.world, set(ignored), carried, placed or {})
+        return CollisionChecker(self.robot, self.world, set(ignored), carried, placed or {}, self.clearance)
 
     def _ik(self, arm: str, goal: IKGoal, checker: CollisionChecker, near, task: str):
         """`task` completes "the right arm cannot ..." ("lift the cup", "reach above the cup")."""
