@@ -11,6 +11,7 @@ from typing import Any
 
 from compiler.build import load_model, write_atomic
 from dsl.errors import DiagnosticError
+from runtime.body.base import describe_moves
 from runtime.engine.trace import ActrTextSink, JsonLinesSink, TraceSink
 from runtime.experiment import experiment_json, run_blocks
 from runtime.options import OptionError, check_domain
@@ -81,7 +82,8 @@ def printer(colour: bool):
 def show_action(action: dict[str, Any]) -> None:
     outcome = "done" if action["executed"] else f"refused: {action['reason']}"
     print(f"{action['t']:8.2f}  ACTION:    {action['verb']} {action['object']} {action['target'] or ''} "
-          f"({action['arm'] or 'no'} arm, {action['duration_s']:.2f} s) {outcome}", flush=True)
+          f"({action['arm'] or 'no'} arm{describe_moves(action.get('base') or [])}, {action['duration_s']:.2f} s) "
+          f"{outcome}", flush=True)
 
 
 def make_runner(tables: dict[str, Any], args: argparse.Namespace, **live) -> TrialRunner:

@@ -12,6 +12,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from runtime.body.base import describe_moves  # noqa: E402
 from runtime.experiment import Block  # noqa: E402
 from runtime.trial import ROBOT_SPEECH, TrialResult  # noqa: E402
 
@@ -96,8 +97,7 @@ def _transcript(result: TrialResult) -> list[str]:
                for line in result.lines]
     for action in result.actions:
         state = "done" if action["executed"] else f"refused: {action['reason']}"
-        moves = "".join(f", the base to ({move['to'][0]:.2f} m, {move['to'][1]:.2f} m, {move['to'][2]:.2f} rad)"
-                        for move in action.get("base") or [])
+        moves = describe_moves(action.get("base") or [])
         entries.append((action["t"], "body", f"{action['verb']} {action['object']} {action['target'] or ''} "
                                              f"with the {action['arm']} arm{moves}, {action['duration_s']:.2f} s: "
                                              f"{state}"))

@@ -102,5 +102,10 @@ def turned_about(stance: Stance, point, angle: float) -> Stance:
     return Stance(point[0] + c * dx - s * dy, point[1] + s * dx + c * dy, stance.yaw + angle)
 
 
+def describe_moves(moves: list[dict]) -> str:
+    """An action record's moves of the base as words: ", the base to (x m, y m, yaw rad)"."""
+    return "".join(f", the base to ({m['to'][0]:.2f} m, {m['to'][1]:.2f} m, {m['to'][2]:.2f} rad)" for m in moves)
+
+
 def stance_at(q: np.ndarray) -> Stance:
     return Stance(float(q[0]), float(q[1]), float(q[2]))
