@@ -105,7 +105,7 @@ def _base() -> None:
         planning_cpu.append(cpu_ms)
         checks.extend(stats.base_check_ms)
         toppra.extend(stats.base_toppra_ms)
-        moved.extend(m["duration_s"] for m in record.base)
+        moved.extend(m["duration_s"] for m in record.base_moves)
     print(f"left arm, right arm out of order: executed {len(planning)}/{len(UTENSILS)}, "
           f"{len(toppra)} moves of the base, {statistics.median(moved):.2f} s each (median)")
     for failure in failures:

@@ -82,7 +82,7 @@ def printer(colour: bool):
 def show_action(action: dict[str, Any]) -> None:
     outcome = "done" if action["executed"] else f"refused: {action['reason']}"
     print(f"{action['t']:8.2f}  ACTION:    {action['verb']} {action['object']} {action['target'] or ''} "
-          f"({action['arm'] or 'no'} arm{describe_moves(action.get('base') or [])}, {action['duration_s']:.2f} s) "
+          f"({action['arm'] or 'no'} arm{describe_moves(action.get('base_moves') or [])}, {action['duration_s']:.2f} s) "
           f"{outcome}", flush=True)
 
 

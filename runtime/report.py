@@ -97,7 +97,7 @@ def _transcript(result: TrialResult) -> list[str]:
                for line in result.lines]
     for action in result.actions:
         state = "done" if action["executed"] else f"refused: {action['reason']}"
-        moves = describe_moves(action.get("base") or [])
+        moves = describe_moves(action.get("base_moves") or [])
         entries.append((action["t"], "body", f"{action['verb']} {action['object']} {action['target'] or ''} "
                                              f"with the {action['arm']} arm{moves}, {action['duration_s']:.2f} s: "
                                              f"{state}"))
@@ -141,7 +141,7 @@ def _short(text: str, limit: int = 26) -> str:
 
 def _action_words(action: dict[str, Any]) -> str:
     """What the body did, as a bar's label says it."""
-    moves = len(action.get("base") or [])
+    moves = len(action.get("base_moves") or [])
     base = f", base moved {moves}×" if moves else ""
     return f"{action['verb']} {action['object']} ({action['arm'] or 'no'} arm{base})"
 

@@ -45,9 +45,6 @@ class Stance:
         dx, dy = point[0] - self.x, point[1] - self.y
         return np.array((c * dx + s * dy, -s * dx + c * dy, point[2]))
 
-    def rounded(self) -> list[float]:
-        return [round(self.x, 4), round(self.y, 4), round(self.yaw, 4)]
-
 
 HOME = Stance()
 
@@ -102,9 +99,19 @@ def turned_about(stance: Stance, point, angle: float) -> Stance:
     return Stance(point[0] + c * dx - s * dy, point[1] + s * dx + c * dy, stance.yaw + angle)
 
 
+def move_record(t: float, move: Segment) -> dict:
+    """A timed move as an action record lists it: its start, duration, and displacement in
+    the base's frame at its start (dx forward, dy left, dyaw anticlockwise)."""
+    start, end = stance_at(move.q[0]), stance_at(move.q[-1])
+    dx, dy, _ = start.to_local((end.x, end.y, 0.0))
+    return {"t": round(t, 4), "duration_s": round(move.duration, 4), "dx": round(float(dx), 4),
+            "dy": round(float(dy), 4), "dyaw": round(end.yaw - start.yaw, 4)}
+
+
 def describe_moves(moves: list[dict]) -> str:
-    """An action record's moves of the base as words: ", the base to (x m, y m, yaw rad)"."""
-    return "".join(f", the base to ({m['to'][0]:.2f} m, {m['to'][1]:.2f} m, {m['to'][2]:.2f} rad)" for m in moves)
+    """An action record's moves of the base as words: ", the base turned 60° and moved 0.10 m"."""
+    return "".join(f", the base turned {math.degrees(m['dyaw']):.0f}° and moved "
+                   f"{math.hypot(m['dx'], m['dy']):.2f} m" for m in moves)
 
 
 def stance_at(q: np.ndarray) -> Stance:

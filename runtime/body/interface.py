@@ -37,7 +37,7 @@ STANCE_TRAVEL = 0.005
 STANCES_TRIED = 3
 RECORD_KEYS = ("t", "verb", "object", "arm", "target", "planned", "executed", "duration_s",
                "planning_ms", "max_vel_ratio", "max_acc_ratio", "placement_error_m",
-               "handed_over", "reason", "base")
+               "handed_over", "reason", "base_moves")
 
 
 class LayoutError(ValueError):
@@ -67,10 +67,12 @@ class ActionRecord:
     |q̈|/limit over the executed trajectory against the URDF velocity limits and the stated
     acceleration limits; placement_error_m is the distance from the object's measured final
     centre to its target (for a hand-over, to the hand-over point); `reason` says why an
-    action was refused or failed, or, for an executed one, the risk it ran. `base` lists
-    the moves of the base the action made, in order: the stance each went to (x, y in
-    metres, yaw in radians) and its duration; the ratios cover them too, against the base's
-    speed and acceleration limits over the floor and in yaw."""
+    action was refused or failed, or, for an executed one, the risk it ran. `base_moves`
+    lists the moves of the base the action made, in order: the model time each starts at,
+    its duration, and how far it goes in the base's own frame at its start (forward dx, left
+    dy in metres, turned dyaw in radians, anticlockwise), as the ROS node's /cmd_vel takes
+    them; the ratios cover them too, against the base's speed and acceleration limits over
+    the floor and in yaw."""
     t: float
     verb: str
     object: str
@@ -85,7 +87,7 @@ class ActionRecord:
     placement_error_m: float | None
     handed_over: bool
     reason: str | None
-    base: list[dict] = field(default_factory=list)
+    base_moves: list[dict] = field(default_factory=list)
 
     def to_json(self) -> dict:
         return {k: v for k, v in asdict(self).items() if k in RECORD_KEYS}
@@ -105,7 +107,7 @@ class _Outcome(TypedDict, total=False):
     placement_error_m: float | None
     handed_over: bool
     reason: str | None
-    base: list[dict]
+    base_moves: list[dict]
 
 
 def _holding(grasp: Grasp | None) -> Grasp:
@@ -433,11 +435,12 @@ class Body:
         timed = [planned.trajectory() for planned in plan.segments]
         ratios = [base.ratios(s) if planned.moves_base else s.ratios(nominal_vel, ACCELERATION_LIMIT)
                   for planned, s in zip(plan.segments, timed)]
-        moves = [{"to": base.stance_at(s.q[-1]).rounded(), "duration_s": round(s.duration, 4)}
-                 for planned, s in zip(plan.segments, timed) if planned.moves_base]
+        starts = np.concatenate([[0.0], np.cumsum([s.duration for s in timed])])
+        moves = [base.move_record(request.t + start, s) for planned, s, start in zip(plan.segments, timed, starts)
+                 if planned.moves_base]
         fields = _Outcome(arm=arm, planned=True, executed=True, planning_ms=planning_ms,
                           max_vel_ratio=max(r[0] for r in ratios),
-                          max_acc_ratio=max(r[1] for r in ratios), reason=self.state.risk(arm), base=moves)
+                          max_acc_ratio=max(r[1] for r in ratios), reason=self.state.risk(arm), base_moves=moves)
         t0 = executor.sim_time
         wall0, cpu0 = time.perf_counter(), time.process_time()
         executor.set_collisions(body, False)

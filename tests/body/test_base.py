@@ -44,13 +44,20 @@ def test_with_the_right_arm_broken_the_left_arm_fetches_from_the_basket_at_the_r
         target = np.array(body.target_of(request))
         record = body.execute(request)
         assert record.executed and record.arm == "left", record.reason
-        assert record.base, "the base must have moved"
+        assert record.base_moves, "the base must have moved"
         assert record.max_vel_ratio <= 1.0 and record.max_acc_ratio <= 1.01
         assert np.linalg.norm(np.array(body.object_pose("knife")[0]) - target) < 0.01
         # The robot stands where the record says the last move took it.
-        assert np.allclose(body.robot.stance.array(), record.base[-1]["to"], atol=1e-3)
-        assert np.allclose(_base_pose(body)[2], record.base[-1]["to"][2], atol=1e-3)
-        assert record.duration_s > sum(m["duration_s"] for m in record.base) > 0
+        # The moves, each in the base's frame at its start, add up to where the robot stands.
+        stance = base.HOME
+        for move in record.base_moves:
+            c, s = math.cos(stance.yaw), math.sin(stance.yaw)
+            stance = Stance(stance.x + c * move["dx"] - s * move["dy"], stance.y + s * move["dx"] + c * move["dy"],
+                            stance.yaw + move["dyaw"])
+        assert np.allclose(body.robot.stance.array(), stance.array(), atol=1e-3)
+        assert _base_pose(body)[2] == pytest.approx(stance.yaw, abs=1e-3)
+        assert record.duration_s > sum(m["duration_s"] for m in record.base_moves) > 0
+        assert all(record.t <= m["t"] < record.t + record.duration_s for m in record.base_moves)
     finally:
         body.close()
 
@@ -74,7 +81,7 @@ def test_every_executed_base_move_stays_clear_of_the_furniture():
         body.reset(["plate"])
         record = body.execute(ActionRequest("hand-over", "napkin", None))
         assert record.executed and record.handed_over and record.arm == "left", record.reason
-        assert record.base and record.placement_error_m < body.spec.handover_tolerance
+        assert record.base_moves and record.placement_error_m < body.spec.handover_tolerance
     finally:
         body.close()
 

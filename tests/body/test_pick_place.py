@@ -39,7 +39,7 @@ def test_the_left_arm_reaches_the_basket_at_the_right_only_by_moving_the_base():
             feasible = body.feasible_arms(request)
             assert feasible["right"] is None and feasible["left"] is None, feasible
             record = body.execute(request)
-            assert record.executed and record.base, record.reason
+            assert record.executed and record.base_moves, record.reason
         finally:
             body.close()
 

@@ -8,7 +8,7 @@ from table_scene import ETIQUETTE
 
 DESIGN_KEYS = ("t", "verb", "object", "arm", "target", "planned", "executed", "duration_s",
                "planning_ms", "max_vel_ratio", "max_acc_ratio", "placement_error_m",
-               "handed_over", "reason", "base")
+               "handed_over", "reason", "base_moves")
 
 
 def test_to_json_has_exactly_the_design_keys():

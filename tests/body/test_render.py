@@ -85,5 +85,5 @@ def test_gif_follows_the_moves_of_the_base(tmp_path):
         frames = body.record_gif(str(tmp_path / "trial.gif"))
     finally:
         body.close()
-    assert record.executed and record.base, record.reason
+    assert record.executed and record.base_moves, record.reason
     assert frames >= record.duration_s * 5.0 - 2

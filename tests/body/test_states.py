@@ -33,8 +33,8 @@ def test_right_ko_refuses_the_right_arm_and_the_left_reaches_once_the_base_turns
         assert feasible["left"] is None
         assert not body.execute(_request(arm="right")).executed
         record = body.execute(_request())
-        assert record.executed and record.arm == "left" and record.base, record.reason
-        assert all(move["to"][2] < 0 for move in record.base[:1])  # it turns to the basket at its right
+        assert record.executed and record.arm == "left" and record.base_moves, record.reason
+        assert record.base_moves[0]["dyaw"] < 0  # it turns to the basket at its right
     finally:
         body.close()
 
@@ -57,7 +57,7 @@ def test_left_ko_refuses_the_left_arm():
         assert "out of order" in feasible["left"] and feasible["right"] is None
         assert not body.execute(ActionRequest("pick-place", "plate", "left", target)).executed
         record = body.execute(request)
-        assert record.executed and record.arm == "right" and record.base, record.reason
+        assert record.executed and record.arm == "right" and record.base_moves, record.reason
     finally:
         body.close()
 

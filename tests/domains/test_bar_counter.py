@@ -197,7 +197,7 @@ def test_overheated_right_arm_leaves_the_work_to_the_left(bar: Bar) -> None:
     assert "I will use my right arm slowly, it is overheated" not in said(result, "overt")
     assert executed(result) == [("pick-place", "glass")]
     assert result.actions[0]["arm"] == "left" and result.actions[0]["reason"] is None
-    assert result.actions[0]["base"]
+    assert result.actions[0]["base_moves"]
 
 
 def test_cup_not_there_new_command_puts_the_tray_at_its_place(bar: Bar) -> None:
