@@ -40,7 +40,8 @@ def _types() -> dict[str, Any]:
     string = ros.std_msgs.String
     return {"/partner_speech": string, "/robot_state": string, "/inner_speech": string, "/speech": string,
             "/joint_states": ros.sensor_msgs.JointState, "/arm_trajectory": ros.trajectory_msgs.JointTrajectory,
-            "/tf": ros.tf2_msgs.TFMessage, "/trial": string, "/feedback": string, "/rosout": ros.rosgraph_msgs.Log}
+            "/tf": ros.tf2_msgs.TFMessage, "/trial": string, "/feedback": string, "/rosout": ros.rosgraph_msgs.Log,
+            "/cmd_vel": ros.geometry_msgs.Twist}
 
 
 def _free_port() -> int:

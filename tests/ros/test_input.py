@@ -58,7 +58,8 @@ def test_bad_input_is_answered_logged_and_the_node_goes_on(ros_node, tmp_path):
 
 def test_the_robot_state_reaches_the_next_task(ros_node, tmp_path):
     """Context I1 has the robot ok; the robot reports its right arm out of order: the task is
-    not done with it (the left arm cannot reach), until the robot reports it ok again."""
+    done with the left arm, the base turning it to the basket at its right (the turn goes out
+    on /cmd_vel), until the robot reports it ok again."""
     with ros_node(tmp_path) as node:
         listener = node.listener
         node.state.publish(data='{"battery": "ok", "right": "ko", "left": "ok"}')
@@ -67,8 +68,11 @@ def test_the_robot_state_reaches_the_next_task(ros_node, tmp_path):
         node.say("Give me the fork")
         listener.wait_for(lambda: listener.on("/trial"), why="the /trial summary")
         trial = json.loads(listener.texts("/trial")[0])
-        assert trial["success"] is False and "the right arm is broken" in trial["judgement"]
-        assert not [a for a in trial["actions"] if a["executed"]]
+        executed = [a for a in trial["actions"] if a["executed"]]
+        assert trial["success"] is True and [a["arm"] for a in executed] == ["left"]
+        assert executed[0]["base_moves"]
+        listener.wait_for(lambda: any(h.message.angular.z != 0.0 for h in listener.on("/cmd_vel")), 30,
+                          "the base's turn on /cmd_vel")
         # the state holds for later tasks too, until the robot reports another
         node.state.publish(data="ok")
         listener.wait_for(lambda: any(h.message.msg == "the robot is ok" for h in listener.on("/rosout")),
