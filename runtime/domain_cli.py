@@ -177,7 +177,7 @@ def run_domain(args: argparse.Namespace) -> int:
     print(f"\n{'success' if result.success else 'failure'}: {result.verdict.task} — {result.verdict.reason}")
     print(f"t_e {result.te_ms} ms, t_d {result.td_ms} ms, transparent: {result.transparent}")
     if args.gif:
-        frames = body.record_gif(args.gif)
+        frames = body.record_gif(args.gif, result.end_s)
         print(f"wrote {args.gif} ({frames} frames)")
     if args.png:
         body.snapshot_png(args.png)

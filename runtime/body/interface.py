@@ -181,6 +181,8 @@ class Body:
         self.last_stats: ExecutionStats | None = None
         self.follower: Follower | None = None
         self._recorder: render.Recorder | None = None
+        # The model time up to which the recording shows the trial.
+        self._recorded_to = 0.0
         self.executor = Executor(self.robot, self.world, mode, self._frame)
         self.reset()
 
@@ -397,6 +399,13 @@ class Body:
     def execute(self, request: ActionRequest, progress: Progress | None = None) -> ActionRecord:
         """Plan and run the request; the record says what happened. Never raises for a
         domain-level failure."""
+        if self._recorder is not None:
+            self._recorder.hold(request.t - self._recorded_to)
+        record = self._execute(request, progress)
+        self._recorded_to = max(self._recorded_to, request.t + record.duration_s)
+        return record
+
+    def _execute(self, request: ActionRequest, progress: Progress | None) -> ActionRecord:
         start = time.perf_counter()
         problem = self._check_request(request)
         if problem is None and not self.state.can_move:
@@ -554,13 +563,18 @@ class Body:
         self.picture()[0].save(path, format="PNG")
 
     def start_recording(self, fps: float = 10.0) -> None:
-        """Frames from now on, from the view of the scene as it stands now, until record_gif."""
+        """Frames from now on, from the view of the scene as it stands now, until record_gif;
+        the scene stands still on them between actions, for the model time between them."""
         self._recorder = render.Recorder(self.world.client, self.view(), self.labels, fps)
+        self._recorded_to = 0.0
 
-    def record_gif(self, path: str) -> int:
-        """Write the frames recorded since start_recording; returns their number."""
+    def record_gif(self, path: str, until: float | None = None) -> int:
+        """Write the frames recorded since start_recording, the scene held still after the
+        last action up to model time `until` if given; returns their number."""
         if self._recorder is None:
             return 0
+        if until is not None:
+            self._recorder.hold(until - self._recorded_to)
         count = self._recorder.save_gif(path)
         self._recorder = None
         return count

@@ -79,7 +79,9 @@ def capture(client: int, view: View, labels: dict[str, Vec3] | None = None, widt
 
 
 class Recorder:
-    """Keeps a frame every 1/fps seconds of simulated time, all from one view."""
+    """Keeps a frame every 1/fps seconds of simulated time, all from one view; `hold` keeps
+    the scene still on screen for the model seconds in which nothing moves (the robot
+    talking), so that the GIF runs as long as the trial."""
 
     def __init__(self, client: int, view: View, labels, fps: float, width: int = 480,
                  height: int = 360) -> None:
@@ -90,6 +92,12 @@ class Recorder:
 
     def _capture(self) -> Image.Image:
         return capture(self.client, self.view, self.labels(), self.width, self.height)[0]
+
+    def hold(self, seconds: float) -> None:
+        if seconds < self.period:
+            return
+        still = self._capture()
+        self.frames.extend([still] * int(seconds / self.period))
 
     def offer(self, sim_time: float) -> None:
         if self._next is None or sim_time >= self._next:

@@ -87,3 +87,25 @@ def test_gif_follows_the_moves_of_the_base(tmp_path):
         body.close()
     assert record.executed and record.base_moves, record.reason
     assert frames >= record.duration_s * 5.0 - 2
+
+
+def test_gif_runs_as_long_as_the_trial_the_scene_still_while_nothing_moves(tmp_path):
+    """An action at model time 4 s of a trial that ends 3 s after it: the frames before and
+    after it show the scene still, so the GIF lasts the whole trial."""
+    body = table_body("plate")
+    try:
+        body.start_recording(fps=5.0)
+        record = body.execute(ActionRequest("pick-place", "plate", "right", ETIQUETTE["plate"], t=4.0))
+        end = 4.0 + record.duration_s + 3.0
+        frames = body.record_gif(str(tmp_path / "trial.gif"), until=end)
+    finally:
+        body.close()
+    assert record.executed
+    assert abs(frames - end * 5.0) <= 3
+    gif = Image.open(tmp_path / "trial.gif")
+    durations = []
+    for k in range(gif.n_frames):
+        gif.seek(k)
+        durations.append(gif.info["duration"])
+    # The writer merges identical neighbours into one long frame: the still start is one.
+    assert durations[0] >= 3000 and abs(sum(durations) / 1000 - end) < 1.0
