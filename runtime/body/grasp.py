@@ -2,7 +2,7 @@
 
 An object thicker than PINCH_THICKNESS is wrapped: the fingers close across its
 footprint (a box's narrower side, a cylinder's diameter), which must fit the hand's opening.
-A thinner one (a cloth, a thin disc, cutlery lying flat) is pinched across its thickness,
+A thinner one (a cloth, a thin disc, a flat bar lying down) is pinched across its thickness,
 whatever its footprint: the fingertips come down to the surface it lies on, so the hand may
 come as close as PINCH_CLEARANCE to the furniture while it takes it and sets it down."""
 from __future__ import annotations

@@ -236,7 +236,10 @@ class Body:
     def frames(self) -> dict[str, tuple]:
         """Where the robot's base (`base_link`) and each object still in the scene stand, as
         (position, quaternion x y z w) in the world."""
-        poses = {"base_link": p.getBasePositionAndOrientation(self.robot.body, physicsClientId=self.client)}
+        stance = self.robot.stance
+        # The URDF frame of base_link, on the floor where the base stands (PyBullet's own base
+        # pose is the inertial frame's, 32 cm up).
+        poses = {"base_link": ((stance.x, stance.y, 0.0), p.getQuaternionFromEuler((0.0, 0.0, stance.yaw)))}
         poses.update((name, self.world.object_pose(name)) for name in self.world.objects)
         return poses
 

@@ -56,6 +56,10 @@ def test_with_the_right_arm_broken_the_left_arm_fetches_from_the_basket_at_the_r
                             stance.yaw + move["dyaw"])
         assert np.allclose(body.robot.stance.array(), stance.array(), atol=1e-3)
         assert _base_pose(body)[2] == pytest.approx(stance.yaw, abs=1e-3)
+        # The frame the ROS node publishes for base_link is the URDF's, on the floor.
+        position, orientation = body.frames()["base_link"]
+        assert np.allclose(position, (stance.x, stance.y, 0.0), atol=1e-3)
+        assert p.getEulerFromQuaternion(orientation)[2] == pytest.approx(stance.yaw, abs=1e-3)
         assert record.duration_s > sum(m["duration_s"] for m in record.base_moves) > 0
         assert all(record.t <= m["t"] < record.t + record.duration_s for m in record.base_moves)
     finally:
