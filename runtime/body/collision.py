@@ -38,6 +38,8 @@ class CollisionChecker:
     placed: dict[int, tuple] = field(default_factory=dict)
     # Pinching a flat object brings the fingertips down to what it lies on (grasp.py).
     fixture_clearance: float = FIXTURE_CLEARANCE
+    # Bounding boxes of the fixtures, which never move: computed at the first check.
+    _fixture_boxes: dict[int, np.ndarray] = field(default_factory=dict, init=False, repr=False)
 
     def _obstacles(self) -> list[int]:
         bodies = self.world.fixtures + list(self.world.objects.values())
@@ -60,20 +62,35 @@ class CollisionChecker:
             p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=client)
         robot.set_config(arm, q)
         self.move_carried(arm)
-        # Every link counts: the lean carries the trunk and head forward over the table.
+        # Bounding boxes first: a pair whose boxes lie further apart than the margin cannot
+        # come within it, so only the pairs whose boxes meet are measured. The answer is the
+        # one measuring every pair gives, at a fraction of the distance queries.
+        links = _boxes(client, robot.body, range(-1, robot.link_count))
         fixtures = set(self.world.fixtures)
-        for body in self._obstacles():
-            margin = self.fixture_clearance if body in fixtures else OBJECT_CLEARANCE
-            if p.getClosestPoints(robot.body, body, margin, physicsClientId=client):
+        obstacles = self._obstacles()
+        boxes = np.array([self._fixture_box(b) if b in fixtures else p.getAABB(b, physicsClientId=client)
+                          for b in obstacles]).reshape(-1, 2, 3)
+        margins = np.array([self.fixture_clearance if b in fixtures else OBJECT_CLEARANCE
+                            for b in obstacles])
+        robot_near = _meeting(links, boxes, margins).any(axis=0).reshape(-1)
+        carried = self.carried
+        carried_near: np.ndarray = (_meeting(_boxes(client, carried.body, (-1,)), boxes, 0.0)[0]
+                                    if carried is not None else np.zeros(len(obstacles), dtype=bool))
+        # Every link counts: the lean carries the trunk and head forward over the table.
+        for k, body in enumerate(obstacles):
+            if robot_near[k] and p.getClosestPoints(robot.body, body, float(margins[k]),
+                                                    physicsClientId=client):
                 return self.name(body)
-            if self.carried is not None:
-                if p.getClosestPoints(self.carried.body, body, -PENETRATION,
-                                      physicsClientId=client):
-                    return f"{self.name(body)} with the object it carries"
-        for link in robot.arm_links[arm][1:]:
-            for trunk in robot.trunk_links:
-                if p.getClosestPoints(robot.body, robot.body, 0.0, linkIndexA=link,
-                                      linkIndexB=trunk, physicsClientId=client):
+            if carried is not None and carried_near[k] and p.getClosestPoints(
+                    carried.body, body, -PENETRATION, physicsClientId=client):
+                return f"{self.name(body)} with the object it carries"
+        arm_links = robot.arm_links[arm][1:]
+        self_near = _meeting(links[[link + 1 for link in arm_links]],
+                             links[[trunk + 1 for trunk in robot.trunk_links]], 0.0)
+        for i, link in enumerate(arm_links):
+            for j, trunk in enumerate(robot.trunk_links):
+                if self_near[i, j] and p.getClosestPoints(robot.body, robot.body, 0.0, linkIndexA=link,
+                                                          linkIndexB=trunk, physicsClientId=client):
                     return "the robot's own body"
         if self.carried is not None:
             hand = robot.hand_link[arm]
@@ -82,6 +99,14 @@ class CollisionChecker:
                 if point[4] not in (hand, robot.arm_links[arm][-2]):
                     return "the robot with the object it carries"
         return None
+
+    def _fixture_box(self, body: int) -> np.ndarray:
+        box = self._fixture_boxes.get(body)
+        if box is None:
+            parts = _boxes(self.world.client, body,
+                           range(-1, p.getNumJoints(body, physicsClientId=self.world.client)))
+            box = self._fixture_boxes[body] = np.stack([parts[:, 0].min(axis=0), parts[:, 1].max(axis=0)])
+        return box
 
     def name(self, body: int) -> str:
         """The body as a message names what is hit: "the " and its name in the scene."""
@@ -97,6 +122,20 @@ class CollisionChecker:
             if hit is not None:
                 return hit
         return None
+
+
+def _boxes(client: int, body: int, links) -> np.ndarray:
+    """The axis-aligned bounding boxes of a body's links, as rows of (lower, upper) corners."""
+    return np.array([p.getAABB(body, link, physicsClientId=client) for link in links])
+
+
+def _meeting(boxes: np.ndarray, others: np.ndarray, margin) -> np.ndarray:
+    """Which of `boxes` (rows) come within `margin` of which of `others` (columns); the
+    margin is one for all or one per column."""
+    reach = np.asarray(margin, dtype=float).reshape(1, -1, 1)
+    lower, upper = boxes[:, None, 0, :], boxes[:, None, 1, :]
+    return ((lower <= others[None, :, 1, :] + reach).all(axis=2)
+            & (upper >= others[None, :, 0, :] - reach).all(axis=2))
 
 
 def densify(a: np.ndarray, b: np.ndarray, step: float = 0.03) -> list[np.ndarray]:

@@ -103,6 +103,7 @@ class Pepper:
         self.joint_index: dict[str, int] = {}
         self.link_index: dict[str, int] = {"base_link": -1}
         self.movable: list[int] = []
+        self.link_count = p.getNumJoints(self.body, physicsClientId=client)
         lower, upper, vel, effort = {}, {}, {}, {}
         for i in range(p.getNumJoints(self.body, physicsClientId=client)):
             info = p.getJointInfo(self.body, i, physicsClientId=client)
@@ -146,8 +147,10 @@ class Pepper:
             self.set_config(arm, self.home(arm))
 
     def set_config(self, arm: str, q: np.ndarray) -> None:
-        for j, v in zip(self.joints[arm], q):
-            p.resetJointState(self.body, j, float(v), physicsClientId=self.client)
+        # One call for all the joints: collision checks set a configuration thousands of
+        # times per plan, and a call per joint was a fifth of their time.
+        p.resetJointStatesMultiDof(self.body, self.joints[arm], [[float(v)] for v in q],
+                                   physicsClientId=self.client)
 
     def joint_names(self, arm: str) -> tuple[str, ...]:
         """The URDF names of the joints an arm's configuration holds, in its order."""

@@ -3,6 +3,7 @@ limits, with the constant-acceleration parametrizer so the acceleration limit ho
 grid points too."""
 from __future__ import annotations
 
+import functools
 import logging
 import time
 from dataclasses import dataclass
@@ -41,10 +42,19 @@ def _path(waypoints: list[np.ndarray]) -> toppra.SplineInterpolator:
     return toppra.SplineInterpolator(ss / ss[-1], pts, bc_type="natural")
 
 
+@functools.lru_cache(maxsize=64)
+def _constraints(velocity_limit: tuple[float, ...], acceleration_limit: tuple[float, ...]) -> tuple:
+    """The joint velocity and acceleration constraints for these limits. toppra's
+    constructors format their limits into log text whether or not it is logged, a few
+    milliseconds per segment; the constraints hold no state of a solve, so one pair serves
+    every segment under the same limits."""
+    vel, acc = np.array(velocity_limit), np.array(acceleration_limit)
+    return (constraint.JointVelocityConstraint(np.stack([-vel, vel], axis=1)),
+            constraint.JointAccelerationConstraint(np.stack([-acc, acc], axis=1)))
+
+
 def _solve(path, velocity_limit, acceleration_limit, gridpoints):
-    vel = constraint.JointVelocityConstraint(np.stack([-velocity_limit, velocity_limit], axis=1))
-    acc = constraint.JointAccelerationConstraint(
-        np.stack([-acceleration_limit, acceleration_limit], axis=1))
+    vel, acc = _constraints(tuple(velocity_limit.tolist()), tuple(acceleration_limit.tolist()))
     grid = np.linspace(0.0, 1.0, gridpoints + 1)
     instance = algo.TOPPRA([vel, acc], path, gridpoints=grid, parametrizer="ParametrizeConstAccel")
     return instance.compute_trajectory(0.0, 0.0)
