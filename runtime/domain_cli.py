@@ -11,6 +11,7 @@ from typing import Any
 
 from compiler.build import load_model, write_atomic
 from dsl.errors import DiagnosticError
+from runtime.body.base import describe_moves
 from runtime.engine.trace import ActrTextSink, JsonLinesSink, TraceSink
 from runtime.experiment import experiment_json, run_blocks
 from runtime.options import OptionError, check_domain
@@ -81,7 +82,8 @@ def printer(colour: bool):
 def show_action(action: dict[str, Any]) -> None:
     outcome = "done" if action["executed"] else f"refused: {action['reason']}"
     print(f"{action['t']:8.2f}  ACTION:    {action['verb']} {action['object']} {action['target'] or ''} "
-          f"({action['arm'] or 'no'} arm, {action['duration_s']:.2f} s) {outcome}", flush=True)
+          f"({action['arm'] or 'no'} arm{describe_moves(action.get('base_moves') or [])}, {action['duration_s']:.2f} s) "
+          f"{outcome}", flush=True)
 
 
 def make_runner(tables: dict[str, Any], args: argparse.Namespace, **live) -> TrialRunner:
@@ -179,7 +181,7 @@ def run_domain(args: argparse.Namespace) -> int:
         print(f"\n{'success' if result.success else 'failure'}: {result.verdict.task} — {result.verdict.reason}")
         print(f"t_e {result.te_ms} ms, t_d {result.td_ms} ms, transparent: {result.transparent}")
     if args.gif:
-        frames = body.record_gif(args.gif)
+        frames = body.record_gif(args.gif, result.end_s)
         print(f"wrote {args.gif} ({frames} frames)")
     if args.png:
         body.snapshot_png(args.png)

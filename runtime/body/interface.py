@@ -6,18 +6,20 @@ from __future__ import annotations
 
 import json
 import time
-from collections.abc import Callable, Iterable, Mapping
-from dataclasses import asdict, dataclass, replace
+from collections.abc import Callable, Iterable, Iterator, Mapping
+from dataclasses import asdict, dataclass, field, replace
 from typing import TypedDict, Unpack
 
 import numpy as np
 import pybullet as p
 
-from . import render
+from . import base, render
+from .base import Stance
 from .client import connect
 from .collision import CollisionChecker
 from .execute import KINEMATIC_STRIDE, PHYSICS_DT, SETTLE_S, Executor, Grasp
-from .kinematics import ACCELERATION_LIMIT, ARMS, Pepper
+from .grasp import grip, refusal
+from .kinematics import ACCELERATION_LIMIT, ARMS, IKGoal, Pepper
 from .motion import GIVE, GRASP, RELEASE, Failure, MotionPlanner, Plan, during
 from .relations import resolve
 from .robot import RobotState
@@ -26,9 +28,16 @@ from .spec import SceneSpec, Target
 from .trajectory import Segment
 
 VERBS = ("pick-place", "hand-over")
+# A stance other than where the base stands is tried only where a workspace sample comes this
+# close to the goal (metres, plus 0.05 m per radian of the hand's tilt from palm down), and
+# STANCE_TRAVEL per second of the move counts against it. At most STANCES_TRIED such
+# stances are tried for each pick and each place, the best first.
+STANCE_REACH = 0.08
+STANCE_TRAVEL = 0.005
+STANCES_TRIED = 3
 RECORD_KEYS = ("t", "verb", "object", "arm", "target", "planned", "executed", "duration_s",
                "planning_ms", "max_vel_ratio", "max_acc_ratio", "placement_error_m",
-               "handed_over", "reason")
+               "handed_over", "reason", "base_moves")
 
 
 class LayoutError(ValueError):
@@ -58,7 +67,12 @@ class ActionRecord:
     |q̈|/limit over the executed trajectory against the URDF velocity limits and the stated
     acceleration limits; placement_error_m is the distance from the object's measured final
     centre to its target (for a hand-over, to the hand-over point); `reason` says why an
-    action was refused or failed, or, for an executed one, the risk it ran."""
+    action was refused or failed, or, for an executed one, the risk it ran. `base_moves`
+    lists the moves of the base the action made, in order: the model time each starts at,
+    its duration, and how far it goes in the base's own frame at its start (forward dx, left
+    dy in metres, turned dyaw in radians, anticlockwise), as the ROS node's /cmd_vel takes
+    them; the ratios cover them too, against the base's speed and acceleration limits over
+    the floor and in yaw."""
     t: float
     verb: str
     object: str
@@ -73,6 +87,7 @@ class ActionRecord:
     placement_error_m: float | None
     handed_over: bool
     reason: str | None
+    base_moves: list[dict] = field(default_factory=list)
 
     def to_json(self) -> dict:
         return {k: v for k, v in asdict(self).items() if k in RECORD_KEYS}
@@ -92,6 +107,7 @@ class _Outcome(TypedDict, total=False):
     placement_error_m: float | None
     handed_over: bool
     reason: str | None
+    base_moves: list[dict]
 
 
 def _holding(grasp: Grasp | None) -> Grasp:
@@ -125,13 +141,16 @@ Follower = Callable[[Motion], "str | None"]
 @dataclass
 class ExecutionStats:
     """Details of the last executed action: its segments, which of them RRT-connect
-    re-planned, toppra's time per segment, the wall-clock and
+    re-planned, toppra's time per segment of the arm and per move of the base, the time
+    each move of the base took to check for collisions, the wall-clock and
     simulated seconds of its execution (and its process CPU seconds, which other load on
     the machine does not inflate), and each moved joint's largest |q̇|/limit against
     its URDF limit (knee, hip, then the five arm joints)."""
     segments: list[str]
     replanned: list[str]
     toppra_ms: list[float]
+    base_toppra_ms: list[float]
+    base_check_ms: list[float]
     execution_wall_s: float
     execution_cpu_s: float
     simulated_s: float
@@ -162,6 +181,8 @@ class Body:
         self.last_stats: ExecutionStats | None = None
         self.follower: Follower | None = None
         self._recorder: render.Recorder | None = None
+        # The model time up to which the recording shows the trial.
+        self._recorded_to = 0.0
         self.executor = Executor(self.robot, self.world, mode, self._frame)
         self.reset()
 
@@ -215,7 +236,10 @@ class Body:
     def frames(self) -> dict[str, tuple]:
         """Where the robot's base (`base_link`) and each object still in the scene stand, as
         (position, quaternion x y z w) in the world."""
-        poses = {"base_link": p.getBasePositionAndOrientation(self.robot.body, physicsClientId=self.client)}
+        stance = self.robot.stance
+        # The URDF frame of base_link, on the floor where the base stands (PyBullet's own base
+        # pose is the inertial frame's, 32 cm up).
+        poses = {"base_link": ((stance.x, stance.y, 0.0), p.getQuaternionFromEuler((0.0, 0.0, stance.yaw)))}
         poses.update((name, self.world.object_pose(name)) for name in self.world.objects)
         return poses
 
@@ -251,50 +275,97 @@ class Body:
 
     def hand_refusal(self, name: str) -> tuple[str, str] | None:
         """("too-big" or "too-heavy", why) when the hand cannot hold the object at all."""
-        obj, hand = self.spec.known_object(name), self.spec.hand
-        width = min(obj.size[:2]) if obj.shape == "box" else 2 * obj.size[0]
-        if hand.grip_width is not None and width > hand.grip_width:
-            return "too-big", (f"the {name} is too big for the hand: {width * 100:.0f} cm across, "
-                               f"and the hand opens {hand.grip_width * 100:.0f} cm")
-        if hand.payload is not None and obj.mass > hand.payload:
-            return "too-heavy", (f"the {name} is too heavy for the hand: {obj.mass:.2f} kg, "
-                                 f"the hand holds {hand.payload:.2f} kg")
-        return None
+        return refusal(name, self.spec.known_object(name), self.spec.hand)
 
-    def _plan(self, arm: str, request: ActionRequest, target) -> tuple[Plan, None] | tuple[None, str]:
-        """Plan with one arm, leaving the world exactly as it was."""
+    def _plan(self, arm: str, request: ActionRequest, target,
+              move: bool = True) -> tuple[Plan, None] | tuple[None, str]:
+        """Plan with one arm, leaving the world exactly as it was. The base stays where it
+        stands if the arm can do the action from there; otherwise, if `move`, it moves, for
+        the pick, for the place, or for both, to stances from which the arm reaches."""
         saved = {n: self.world.object_pose(n) for n in self.world.objects}
         q0 = {a: self.robot.config(a) for a in ARMS}
-        planner = MotionPlanner(self.robot, self.world, self.seed)
+        stance0 = self.robot.stance
+        obj = request.object
+        planner = MotionPlanner(self.robot, self.world, self.seed,
+                                grip(self.spec.known_object(obj)).clearance)
+        placing = request.verb != "hand-over"
+        pick_goal = planner.reach_goal(arm, planner.grasp_point(obj))
+        end_goal = planner.reach_goal(arm, planner.place_point(obj, target) if placing else target)
         reason = None
         try:
-            placing = request.verb != "hand-over"
-            grasps = planner.grasps(arm, request.object, target if placing else None)
-            for q_grasp, place_seed in grasps:
-                plan = Plan(arm)
-                try:
-                    q = planner.pick(arm, request.object, q0[arm], q_grasp, plan)
-                    if not placing:
-                        q = planner.hand_over(arm, request.object, target, q, plan)
-                        # The partner has taken the object by then.
-                        planner.go_home(arm, q, plan, ignored=[self.world.objects[request.object]])
-                    else:
-                        q = planner.place(arm, request.object, target, q, plan, place_seed)
-                        planner.retreat(arm, request.object, q, plan)
-                    planner.time_plan(plan, *self._limits(arm), PHYSICS_DT, KINEMATIC_STRIDE)
-                    return plan, None
-                except Failure as failure:
-                    reason = str(failure)
-                finally:
-                    self._restore(saved, q0)
+            for pick_stance in self._stances(arm, pick_goal, stance0, move):
+                self.robot.set_stance(pick_stance)
+                ends = list(self._stances(arm, end_goal, pick_stance, move))
+                for q_grasp, place_seed, end_stance in planner.grasps(arm, obj, target if placing else None,
+                                                                      ends):
+                    try:
+                        return self._plan_from(planner, arm, request, target, q0[arm], stance0,
+                                               (pick_stance, end_stance), (q_grasp, place_seed)), None
+                    except Failure as failure:
+                        # The first reason is the one from where the robot stands, the
+                        # plainest to say; later ones come from stances it would move to.
+                        reason = reason or str(failure)
+                    finally:
+                        self._restore(saved, q0, pick_stance)
             return None, reason or planner.grasp_problem
         finally:
-            self._restore(saved, q0)
+            self._restore(saved, q0, stance0)
 
-    def _restore(self, poses, configs) -> None:
+    def _plan_from(self, planner: MotionPlanner, arm: str, request: ActionRequest, target, q_start,
+                   start: Stance, stances: tuple[Stance, Stance], configs) -> Plan:
+        """One plan: the base to the pick stance, the pick, the base to the place (or
+        hand-over) stance with the arm folded, and the place; raises Failure."""
+        pick_stance, end_stance = stances
+        q_grasp, place_seed = configs
+        plan = Plan(arm)
+        self.robot.set_stance(start)
+        planner.move_base(arm, pick_stance, q_start, plan)
+        q = planner.pick(arm, request.object, q_start, q_grasp, plan)
+        if end_stance != pick_stance:
+            q = planner.stow(arm, q, plan)
+            planner.move_base(arm, end_stance, q, plan, plan.holding())
+        if request.verb == "hand-over":
+            q = planner.hand_over(arm, request.object, target, q, plan)
+            # The partner has taken the object by then.
+            planner.go_home(arm, q, plan, ignored=[self.world.objects[request.object]])
+        else:
+            q = planner.place(arm, request.object, target, q, plan, place_seed)
+            planner.retreat(arm, request.object, q, plan)
+        planner.time_plan(plan, *self._limits(arm), PHYSICS_DT, KINEMATIC_STRIDE)
+        return plan
+
+    def _stances(self, arm: str, goal: IKGoal, current: Stance, move: bool) -> Iterator[Stance]:
+        """Where the base may stand for the arm to reach `goal`: where it stands, then, if
+        it may `move`, a few stances around the trial's, clear of the furniture, from which
+        the arm reaches the goal best (a short move breaking a near tie)."""
+        yield current
+        if not move:
+            return
+        stances = base.candidates(base.HOME, current)[1:]
+        reach = self.robot.reach(arm, goal, stances)
+        scored = sorted((reach[k] + STANCE_TRAVEL * base.travel_estimate(current, s), k)
+                        for k, s in enumerate(stances))
+        found = 0
+        for score, k in scored:
+            if found == STANCES_TRIED or score > STANCE_REACH:
+                return
+            if self._stands_clear(arm, stances[k]):
+                found += 1
+                yield stances[k]
+
+    def _stands_clear(self, arm: str, stance: Stance) -> bool:
+        before = self.robot.stance
+        self.robot.set_stance(stance)
+        try:
+            return CollisionChecker(self.robot, self.world).collides(arm, self.robot.config(arm)) is None
+        finally:
+            self.robot.set_stance(before)
+
+    def _restore(self, poses, configs, stance: Stance) -> None:
         for name, (pos, orn) in poses.items():
             p.resetBasePositionAndOrientation(self.world.objects[name], pos, orn,
                                               physicsClientId=self.client)
+        self.robot.set_stance(stance)
         for arm in ARMS:
             self.robot.set_config(arm, configs[arm])
 
@@ -331,6 +402,13 @@ class Body:
     def execute(self, request: ActionRequest, progress: Progress | None = None) -> ActionRecord:
         """Plan and run the request; the record says what happened. Never raises for a
         domain-level failure."""
+        if self._recorder is not None:
+            self._recorder.hold(request.t - self._recorded_to)
+        record = self._execute(request, progress)
+        self._recorded_to = max(self._recorded_to, request.t + record.duration_s)
+        return record
+
+    def _execute(self, request: ActionRequest, progress: Progress | None) -> ActionRecord:
         start = time.perf_counter()
         problem = self._check_request(request)
         if problem is None and not self.state.can_move:
@@ -342,16 +420,19 @@ class Body:
             return self._record(request, reason=reason)
         arms = [request.arm] if request.arm else [
             a for a in self.state.arm_order() if self.state.refusal(a) is None]
-        reasons = []
-        for arm in arms:
-            attempt = self._plan(arm, request, target)
+        # Left to choose, the body takes an arm that does the action from where the robot
+        # stands before one that needs the base to move.
+        tries = [(arm, False) for arm in arms] if request.arm is None else []
+        reasons: dict[str, str] = {}
+        for arm, move in tries + [(arm, True) for arm in arms]:
+            attempt = self._plan(arm, request, target, move)
             if attempt[0] is None:
-                reasons.append(attempt[1])
+                reasons[arm] = attempt[1]
                 continue
             planning_ms = (time.perf_counter() - start) * 1000.0
             return self._run(request, arm, attempt[0], target, planning_ms, progress)
         return self._record(request, arm=request.arm, planning_ms=(time.perf_counter() - start) * 1000.0,
-                            reason="; ".join(reasons))
+                            reason="; ".join(reasons.values()))
 
     def _limits(self, arm: str) -> tuple[np.ndarray, np.ndarray]:
         vel = self.robot.velocity_limit[arm].copy()
@@ -363,12 +444,15 @@ class Body:
         executor, world = self.executor, self.world
         body = world.objects[request.object]
         nominal_vel = self.robot.velocity_limit[arm]
-        acc = ACCELERATION_LIMIT
         timed = [planned.trajectory() for planned in plan.segments]
-        ratios = [s.ratios(nominal_vel, acc) for s in timed]
+        ratios = [base.ratios(s) if planned.moves_base else s.ratios(nominal_vel, ACCELERATION_LIMIT)
+                  for planned, s in zip(plan.segments, timed)]
+        starts = np.concatenate([[0.0], np.cumsum([s.duration for s in timed])])
+        moves = [base.move_record(request.t + start, s) for planned, s, start in zip(plan.segments, timed, starts)
+                 if planned.moves_base]
         fields = _Outcome(arm=arm, planned=True, executed=True, planning_ms=planning_ms,
                           max_vel_ratio=max(r[0] for r in ratios),
-                          max_acc_ratio=max(r[1] for r in ratios), reason=self.state.risk(arm))
+                          max_acc_ratio=max(r[1] for r in ratios), reason=self.state.risk(arm), base_moves=moves)
         t0 = executor.sim_time
         wall0, cpu0 = time.perf_counter(), time.process_time()
         executor.set_collisions(body, False)
@@ -379,13 +463,16 @@ class Body:
             for planned, segment in zip(plan.segments, timed):
                 # Execution checks the world as it is, not as planning imagined it.
                 checker = CollisionChecker(self.robot, world, planned.checker.ignored,
-                                           grasp.carried if planned.carrying and grasp else None)
-                if self.follower is not None:
+                                           grasp.carried if planned.carrying and grasp else None,
+                                           fixture_clearance=planned.checker.fixture_clearance)
+                # A follower takes joint trajectories; where the base stands it reads from frames().
+                if self.follower is not None and not planned.moves_base:
                     why = self.follower(Motion(arm, planned.label, self.robot.joint_names(arm),
                                                request.t + executor.sim_time - t0, segment))
                     if why is not None:
                         return self._failed(request, fields, t0, f"{why} during {during(planned.label)}")
-                hit = executor.move(arm, segment, checker)
+                hit = (executor.move_base(arm, segment, checker, planned.arm_config()) if planned.moves_base
+                       else executor.move(arm, segment, checker))
                 done += segment.duration
                 if progress is not None:
                     progress(planned.label, done / total if total else 1.0)
@@ -415,10 +502,13 @@ class Body:
                 executor.release(grasp)
             if request.object in world.objects:
                 executor.set_collisions(body, True)
-            joint_ratios = np.max([np.max(np.abs(s.qd), axis=0) for s in timed], axis=0) / nominal_vel
+            arm_timed = [s for planned, s in zip(plan.segments, timed) if not planned.moves_base]
+            joint_ratios = np.max([np.max(np.abs(s.qd), axis=0) for s in arm_timed], axis=0) / nominal_vel
             self.last_stats = ExecutionStats([s.label for s in plan.segments],
                                              [s.label for s in plan.segments if s.replanned],
-                                             [s.planning_ms for s in timed],
+                                             [s.planning_ms for s in arm_timed],
+                                             [s.planning_ms for planned, s in zip(plan.segments, timed)
+                                              if planned.moves_base], plan.base_check_ms,
                                              time.perf_counter() - wall0,
                                              time.process_time() - cpu0, executor.sim_time - t0,
                                              joint_ratios.tolist())
@@ -446,16 +536,48 @@ class Body:
         return _Outcome(placement_error_m=error, handed_over=True)
 
     # -- pictures --------------------------------------------------------------------------
+    def view(self) -> render.View:
+        """The camera on the robot and the objects as they stand now."""
+        robot = self.robot
+        # The head and the hands, wherever they are; the trunk's middle stands for the rest.
+        links = [robot.link_index[n] for n in ("Head", "torso")] + list(robot.hand_link.values())
+        points = [tuple(state[0]) for state in p.getLinkStates(robot.body, links, physicsClientId=self.client)]
+        points.append((robot.stance.x, robot.stance.y, self.world.support_top(self.spec.main_surface)))
+        points += [tuple(self.world.object_pose(name)[0]) for name in self.world.objects]
+        for c in self.spec.containers:
+            top = self.world.support_top(c.surface)
+            points += [(c.center[0] + sx * c.size[0] / 2, c.center[1] + sy * c.size[1] / 2, top)
+                       for sx in (-1, 1) for sy in (-1, 1)]
+        return render.frame(self.spec, points)
+
+    def labels(self) -> dict[str, tuple[float, float, float]]:
+        """Each object still in the scene, named just above its top."""
+        out = {}
+        for name in self.world.objects:
+            x, y, z = self.world.object_pose(name)[0]
+            out[name] = (x, y, z + self.spec.known_object(name).height / 2 + 0.015)
+        return out
+
+    def picture(self, width: int = 640, height: int = 480):
+        """The labelled picture of this moment and its segmentation mask."""
+        return render.capture(self.world.client, self.view(), self.labels(), width, height)
+
     def snapshot_png(self, path: str) -> None:
-        render.save_png(self.world.client, self.spec, path)
+        self.picture()[0].save(path, format="PNG")
 
     def start_recording(self, fps: float = 10.0) -> None:
-        self._recorder = render.Recorder(self.world.client, self.spec, fps)
+        """Frames from now on, from the view of the scene as it stands now, until record_gif;
+        the scene stands still on them between actions, for the model time between them."""
+        self._recorder = render.Recorder(self.world.client, self.view(), self.labels, fps)
+        self._recorded_to = 0.0
 
-    def record_gif(self, path: str) -> int:
-        """Write the frames recorded since start_recording; returns their number."""
+    def record_gif(self, path: str, until: float | None = None) -> int:
+        """Write the frames recorded since start_recording, the scene held still after the
+        last action up to model time `until` if given; returns their number."""
         if self._recorder is None:
             return 0
+        if until is not None:
+            self._recorder.hold(until - self._recorded_to)
         count = self._recorder.save_gif(path)
         self._recorder = None
         return count

@@ -7,7 +7,9 @@ from dataclasses import dataclass
 
 import numpy as np
 import pybullet as p
+from scipy.spatial import cKDTree
 
+from .base import HOME, Stance
 from .client import connect
 from .merge import attribute, sub_element
 from .urdf import installed_mesh_dir, pepper_models, source_urdf
@@ -48,6 +50,8 @@ ACCELERATION_LIMIT = np.array([LEAN_ACCELERATION] * len(LEAN_JOINTS) + [ARM_ACCE
 
 # Workspace samples depend only on the model, so bodies in one process share them.
 _WORKSPACE_CACHE: dict[tuple[str, bool], dict] = {}
+# How many of the samples nearest a goal in position `reach` scores.
+_REACH_NEIGHBOURS = 32
 # Samples further than this from an IK goal seldom converge to it.
 SEED_RADIUS = 0.10
 
@@ -99,6 +103,7 @@ class Pepper:
         self.joint_index: dict[str, int] = {}
         self.link_index: dict[str, int] = {"base_link": -1}
         self.movable: list[int] = []
+        self.link_count = p.getNumJoints(self.body, physicsClientId=client)
         lower, upper, vel, effort = {}, {}, {}, {}
         for i in range(p.getNumJoints(self.body, physicsClientId=client)):
             info = p.getJointInfo(self.body, i, physicsClientId=client)
@@ -124,6 +129,8 @@ class Pepper:
         if sample and key not in _WORKSPACE_CACHE:
             _WORKSPACE_CACHE[key] = _sample_workspace_elsewhere(reduced)
         self._seeds = _WORKSPACE_CACHE.get(key)
+        self._base_inertial = p.getDynamicsInfo(self.body, -1, physicsClientId=client)[3:5]
+        self.stance = HOME
         self.go_home()
 
     # -- configuration -------------------------------------------------------------------
@@ -131,6 +138,7 @@ class Pepper:
         return np.array((0.0, 0.0) + HOME_ARM[arm])
 
     def go_home(self) -> None:
+        self.set_stance(HOME)
         # Zero is outside some hand joints' ranges; holding a joint there fights its limit.
         for j in self.movable:
             rest = float(np.clip(0.0, *self.limits[j]))
@@ -139,8 +147,10 @@ class Pepper:
             self.set_config(arm, self.home(arm))
 
     def set_config(self, arm: str, q: np.ndarray) -> None:
-        for j, v in zip(self.joints[arm], q):
-            p.resetJointState(self.body, j, float(v), physicsClientId=self.client)
+        # One call for all the joints: collision checks set a configuration thousands of
+        # times per plan, and a call per joint was a fifth of their time.
+        p.resetJointStatesMultiDof(self.body, self.joints[arm], [[float(v)] for v in q],
+                                   physicsClientId=self.client)
 
     def joint_names(self, arm: str) -> tuple[str, ...]:
         """The URDF names of the joints an arm's configuration holds, in its order."""
@@ -158,6 +168,20 @@ class Pepper:
     def all_positions(self) -> list[float]:
         states = p.getJointStates(self.body, self.movable, physicsClientId=self.client)
         return [s[0] for s in states]
+
+    # -- base ----------------------------------------------------------------------------
+    def set_stance(self, stance: Stance) -> None:
+        """Stand the base at `stance`; the joints keep their positions."""
+        # PyBullet places a base by its inertial frame, which sits off the URDF link frame.
+        pos, orn = p.multiplyTransforms((stance.x, stance.y, 0.0),
+                                        p.getQuaternionFromEuler((0.0, 0.0, stance.yaw)),
+                                        *self._base_inertial)
+        p.resetBasePositionAndOrientation(self.body, pos, orn, physicsClientId=self.client)
+        self.stance = stance
+
+    def base_rotation(self) -> np.ndarray:
+        c, s = np.cos(self.stance.yaw), np.sin(self.stance.yaw)
+        return np.array(((c, -s, 0.0), (s, c, 0.0), (0.0, 0.0, 1.0)))
 
     # -- forward kinematics --------------------------------------------------------------
     def hand_pose(self, arm: str):
@@ -183,7 +207,10 @@ class Pepper:
         lin, ang = p.calculateJacobian(self.body, link, (0, 0, 0), self.all_positions(), zeros,
                                        zeros, physicsClientId=self.client)
         cols = [self._dof_column[j] for j in self.joints[arm][2:]]
-        lin, ang = np.array(lin)[:, cols], np.array(ang)[:, cols]
+        # PyBullet states a fixed base's Jacobian in the base frame: turned into the world's,
+        # it serves wherever the base stands.
+        turn = self.base_rotation()
+        lin, ang = turn @ np.array(lin)[:, cols], turn @ np.array(ang)[:, cols]
         return lin - _skew(point_world - com) @ ang, ang
 
     def _sample_workspace(self, arm: str, count: int = 3000):
@@ -200,18 +227,41 @@ class Pepper:
             points[k], rots[k] = pos + rot @ np.array(self.tool[arm]), rot
         return qs, points, rots
 
-    def seeds(self, arm: str, goal: IKGoal, per_lean: int = 3) -> list[np.ndarray]:
-        """The samples nearest the goal, a few for each lean and none too like another: near
-        seeds that share a basin would all end in the same local minimum."""
+    def _scores(self, arm: str, goal: IKGoal, stance: Stance) -> tuple[np.ndarray, np.ndarray]:
+        """How far each workspace sample is from the goal with the base at `stance`: the
+        distance of its point, plus a little for the tilt of its axis."""
         if self._seeds is None:
             raise RuntimeError("a robot built with sample=False has no IK seeds")
         qs, points, rots = self._seeds[arm]
         hand_point = np.array(goal.point) - np.array(self.tool[arm])
-        reach = points + rots @ hand_point - np.array(goal.target)
+        # The samples were taken with the base at home; the goal is read in the base frame.
+        # Turning about the vertical changes no hand's view of world up.
+        reach = points + rots @ hand_point - stance.to_local(goal.target)
         score = np.linalg.norm(reach, axis=1)
         if goal.axis is not None:
             up = (rots @ np.array(goal.axis))[:, 2]
             score = score + 0.05 * np.arccos(np.clip(up, -1.0, 1.0))
+        return qs, score
+
+    def reach(self, arm: str, goal: IKGoal, stances: list[Stance]) -> np.ndarray:
+        """For each stance, the score of the nearest workspace sample: small where the arm
+        reaches the goal from there with room to spare, large where it does not reach it.
+        Only the samples nearest in position are scored: the tilt adds at most a few cm."""
+        if self._seeds is None:
+            raise RuntimeError("a robot built with sample=False has no IK seeds")
+        _, points, rots = self._seeds[arm]
+        hand_point = np.array(goal.point) - np.array(self.tool[arm])
+        tips = points + rots @ hand_point
+        tilt = np.zeros(len(points)) if goal.axis is None else 0.05 * np.arccos(
+            np.clip((rots @ np.array(goal.axis))[:, 2], -1.0, 1.0))
+        distance, nearest = cKDTree(tips).query(np.array([s.to_local(goal.target) for s in stances]),
+                                                k=_REACH_NEIGHBOURS)
+        return np.min(distance + tilt[nearest], axis=1)
+
+    def seeds(self, arm: str, goal: IKGoal, per_lean: int = 3) -> list[np.ndarray]:
+        """The samples nearest the goal, a few for each lean and none too like another: near
+        seeds that share a basin would all end in the same local minimum."""
+        qs, score = self._scores(arm, goal, self.stance)
         chosen: list[np.ndarray] = []
         taken = dict.fromkeys(LEANS, 0)
         for k in np.argsort(score, kind="stable")[:400]:
