@@ -12,8 +12,13 @@ $(BIN)/innerspeech: pyproject.toml | system-deps
 	touch $@
 
 # The voice speaks with Debian's espeak-ng (pocketsphinx, for hearing, comes from PyPI).
+# Debian's sphinxtrain, sphinxbase-utils and pocketsphinx re-estimate the recogniser's adapted
+# means (python -m runtime.voice.adapt); hearing needs only the committed result.
+SPHINX_DEBS := sphinxtrain sphinxbase-utils pocketsphinx
 system-deps:
 	command -v espeak-ng || (apt-get update && apt-get install -y espeak-ng)
+	(test -x /usr/lib/sphinxtrain/bw && command -v sphinx_fe && command -v pocketsphinx_mdef_convert) \
+	|| (apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y $(SPHINX_DEBS))
 
 # ROS 1 for `innerspeech ros` and tests/ros, from Debian's packages (roscore, rospy, rosbag, the
 # message packages, tf2). They install into the system Python's dist-packages, which the node

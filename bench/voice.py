@@ -3,7 +3,7 @@ espeak-ng → pocketsphinx, per domain, on the development or the held-out voice
 
     .venv/bin/python bench/voice.py [DOMAIN_DIR...] [--voices held-out|development|robot]
                                     [--snr DB] [--seed N] [--set OPTION=VALUE]... [--floor DB|none]
-                                    [--errors] [--jobs N] [--cache DIR] [--json OUT]
+                                    [--unadapted] [--errors] [--jobs N] [--cache DIR] [--json OUT]
 
 Every :say and :replies sentence of each domain's protocol (by default every domain under
 domains/ and tests/data/domains/) is spoken by espeak-ng in every voice of the set
@@ -11,9 +11,12 @@ domains/ and tests/data/domains/) is spoken by espeak-ng in every voice of the s
 noise at --snr dB (20 by default), and decoded by pocketsphinx within the JSGF grammar the
 compiler generates from that domain (compiler.speech_grammar). --set overrides one decoder
 option of runtime.voice.stt.DECODER_OPTIONS (how the settings were chosen, on the development
-voices only); --floor the noise floor. Decode times are wall-clock seconds of one decode, the
-recogniser already built, audio resampling and the noise floor included; xRT is decode time
-over audio time. --json writes every hearing (with its confidence and score) for analysis.
+voices only); --floor the noise floor; --unadapted decodes with the model's own means instead
+of those adapted to the development voices (runtime/voice/adapt.py). Decode times are wall-clock
+seconds of one decode, the recogniser already built, audio resampling and the noise floor
+included; xRT is decode time over audio time, CPU xRT the decoding process's CPU time over it
+(what a decode costs, however busy the shared machine). --json writes every hearing (with its
+confidence and score) for analysis.
 """
 from __future__ import annotations
 
@@ -36,7 +39,7 @@ from compiler.speech_grammar import speech_grammar, spoken_words  # noqa: E402
 from runtime.voice.audio import Audio  # noqa: E402
 from runtime.voice.loopback import partner_sentences  # noqa: E402
 from runtime.voice.noise import with_white_noise  # noqa: E402
-from runtime.voice.stt import DEFAULT_CONFIDENCE_THRESHOLD, FLOOR_SNR_DB, Recogniser, confidence  # noqa: E402
+from runtime.voice.stt import DEFAULT_CONFIDENCE_THRESHOLD, FLOOR_SNR_DB, Recogniser, confidence, unadapted  # noqa: E402
 from runtime.voice.tts import VOICES, Voice, synthesize  # noqa: E402
 from runtime.voice.voices import SETS  # noqa: E402
 from runtime.voice.wer import word_errors  # noqa: E402
@@ -95,16 +98,16 @@ def _hear(item: Item) -> dict:
     if item.snr_db is not None:
         audio = with_white_noise(audio, item.snr_db, item.seed)
         audio = Audio(np.clip(np.round(audio.samples), -32768, 32767), audio.rate)
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     decoding = recogniser.search(audio)
-    decode_s = time.perf_counter() - start
+    decode_s, cpu_s = time.perf_counter() - start, time.process_time() - cpu_start
     said = spoken_words(item.sentence)
     return {"domain": item.domain, "known": item.known, "voice": f"{item.voice.name} s{item.voice.speed} p{item.voice.pitch}",
             "snr_db": item.snr_db, "said": " ".join(said), "heard": decoding.text,
             "errors": word_errors(said, decoding.text.split()), "words": len(said),
             "deficit": decoding.deficit if decoding.text else None, "llr": decoding.llr if decoding.text else None,
             "confidence": confidence(decoding),
-            "audio_s": audio.duration, "decode_s": decode_s}
+            "audio_s": audio.duration, "decode_s": decode_s, "cpu_s": cpu_s}
 
 
 def _value(text: str):
@@ -152,15 +155,16 @@ def _row(label: str, noise: str, part: list[dict]) -> str:
     errors, words = sum(h["errors"] for h in part), sum(h["words"] for h in part)
     exact = sum(h["errors"] == 0 for h in part)
     decode = [h["decode_s"] for h in part]
-    xrt = sum(decode) / sum(h["audio_s"] for h in part)
+    audio_s = sum(h["audio_s"] for h in part)
+    xrt, cpu_xrt = sum(decode) / audio_s, sum(h["cpu_s"] for h in part) / audio_s
     return (f"| {label} | {noise} | {errors / words:.1%} | {errors} / {words} | {exact / len(part):.1%} | "
-            f"{exact} / {len(part)} | {np.mean(decode):.3f} | {max(decode):.3f} | {xrt:.3f} |")
+            f"{exact} / {len(part)} | {np.mean(decode):.3f} | {max(decode):.3f} | {xrt:.3f} | {cpu_xrt:.3f} |")
 
 
 def report(heard: list[dict], snrs) -> list[str]:
     heard = [h for h in heard if h["known"]]
-    lines = ["| domain | noise | WER | errors / words | sentences right | right / heard | decode mean s | max s | ×RT |",
-             "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+    lines = ["| domain | noise | WER | errors / words | sentences right | right / heard | decode mean s | max s | ×RT | CPU ×RT |",
+             "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     domains = list(dict.fromkeys(h["domain"] for h in heard))
     for snr in snrs:
         noise = "clean" if snr is None else f"{snr:g} dB"
@@ -191,6 +195,7 @@ def main() -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--set", action="append", default=[], metavar="OPTION=VALUE")
     parser.add_argument("--floor", default=str(FLOOR_SNR_DB))
+    parser.add_argument("--unadapted", action="store_true", help="the model's own means, not the adapted ones")
     parser.add_argument("--jobs", type=int, default=min(2, multiprocessing.cpu_count()))
     parser.add_argument("--cache", type=Path, help="keep espeak-ng's audio here between runs")
     parser.add_argument("--json", type=Path)
@@ -198,7 +203,8 @@ def main() -> int:
     parser.add_argument("--no-strangers", action="store_true",
                         help="leave out the sentences outside each grammar (heard only for the confidence table)")
     args = parser.parse_args()
-    options = dict((key, _value(value)) for key, value in (s.split("=", 1) for s in args.set))
+    options = {**(unadapted() if args.unadapted else {}),
+               **dict((key, _value(value)) for key, value in (s.split("=", 1) for s in args.set))}
     floor = None if args.floor == "none" else float(args.floor)
     domains = [Path(d) for d in args.domains] or DEFAULT_DOMAINS
     voices = VOICE_SETS[args.voices]

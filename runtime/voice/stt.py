@@ -32,9 +32,17 @@ RATE = 16000  # the acoustic model's sample rate
 #   (batch CMN, spectral noise removal), which overrides them, so live CMN with a -cmninit
 #   warm-up cannot be chosen for whole files (it would matter only for streaming). pocketsphinx
 #   5 has no -vtln search, only a fixed frequency warp (warp_type inverse_linear, warp_params):
-#   1.1 and 1.15 were within noise of none, 0.9 worse, so none is used. MLLR needs a transform
-#   estimated with sphinxtrain from a speaker's adaptation data: not done.
-DECODER_OPTIONS: dict[str, Any] = {"cmn": "batch", "bestpath": False, "fsgusealtpron": False, "pip": 2.5, "topn": 8, "wip": 0.05}
+#   1.1 and 1.15 were within noise of none, 0.9 worse, so none is used.
+# * mean: the model's Gaussian means MAP-adapted to the development voices reading a text with no
+#   command and no domain word (runtime/voice/adapt.py). Chosen over a global MLLR transform
+#   estimated from the same data: with the voices split in two, adapted on one half and heard on
+#   the other, WER 1.9% -> 0.04% clean and 2.4% -> 0.04% at 20 dB (MLLR: 1.0%, 1.0%). A per-speaker
+#   frequency warp chosen by likelihood (the best total score over a speaker's hearings among
+#   warps 0.8-1.3) was measured too: 1.5% -> 1.4% on the unadapted model, not kept. The other
+#   settings above were chosen before the adaptation, on the unadapted model.
+ADAPTED_MEANS = Path(__file__).resolve().parent / "adaptation" / "means"
+DECODER_OPTIONS: dict[str, Any] = {"cmn": "batch", "bestpath": False, "fsgusealtpron": False, "pip": 2.5, "topn": 8, "wip": 0.05,
+                                   "mean": str(ADAPTED_MEANS)}
 # Synthetic or studio audio has digital silence, which the model (trained on recorded speech)
 # never saw; a noise floor 25 dB below the speech keeps those frames in its range, and leaves
 # audio that is noisier already almost as it is.
@@ -43,19 +51,20 @@ FLOOR_SEED = 0
 
 # Confidence (Recogniser.hear): the grammar path's acoustic score against a free phoneme loop's over
 # the same frames (a log-likelihood ratio per frame, `Decoding.llr`), through a logistic whose
-# midpoint and scale were fitted (classes weighted equally) on the development voices' hearings
-# of every domain's protocol, clean and at 20 dB, and of sentences outside each grammar. Of the
-# measures tried there it separated right from wrong hearings best (area under the ROC 0.86 for
-# protocol sentences misheard, 0.97 for speech outside the grammar; the per-frame score deficit
-# without the phoneme loop 0.85 and 0.96; the worst or median word's ratio 0.74-0.87). The phoneme
-# loop doubles the decode time (still ~0.05x real time), and runs only when a confidence is asked.
-CONFIDENCE_MIDPOINT = -21.6
-CONFIDENCE_SCALE = 2.0
-# Below this a hearing should be doubted (the robot asks again). On the development voices it
-# doubts 5.7% of the right hearings and catches half (50%) of the protocol sentences misheard and
-# 87% of the hearings of speech outside the grammar. On the held-out voices it doubts 23% of the
-# right hearings, catches 65% of the misheard and 93% of the outside (BENCHMARKS.md, Voice).
-DEFAULT_CONFIDENCE_THRESHOLD = 0.35
+# midpoint and scale were fitted (classes weighted equally) on hearings of development voices the
+# means were not adapted on (the model adapted on every other development voice, heard in the
+# others): every domain's protocol, clean and at 20 dB, and sentences outside each grammar. Of the
+# measures tried (on the unadapted model) it separated right from wrong hearings best (area under
+# the ROC 0.86 for protocol sentences misheard, 0.97 for speech outside the grammar; the per-frame
+# score deficit without the phoneme loop 0.85 and 0.96; the worst or median word's ratio
+# 0.74-0.87); with the adapted means 0.99 and 1.00. The phoneme loop doubles the decode time, and
+# runs only when a confidence is asked.
+CONFIDENCE_MIDPOINT = -17.6
+CONFIDENCE_SCALE = 1.1
+# Below this a hearing should be doubted (the robot asks again): on those same hearings it doubts
+# 4.7% of the right ones and catches 98% of the hearings of speech outside the grammar
+# (BENCHMARKS.md, Voice, for the held-out voices).
+DEFAULT_CONFIDENCE_THRESHOLD = 0.7
 
 
 @dataclass(frozen=True)
@@ -97,13 +106,27 @@ def confidence(decoding: Decoding) -> float:
     return 1.0 / (1.0 + math.exp(-(llr - CONFIDENCE_MIDPOINT) / CONFIDENCE_SCALE))
 
 
+def model_dir() -> Path:
+    """The en-us model pocketsphinx's wheel ships: dictionary, language models and en-us/ (acoustic)."""
+    try:
+        from pocketsphinx import get_model_path
+    except ImportError:
+        raise VoiceError("pocketsphinx is not installed: `make` installs the project's dependencies") from None
+    return Path(get_model_path()) / "en-us"
+
+
+def unadapted() -> dict[str, Any]:
+    """Options that decode with the model's own means, as before adaptation (for comparison)."""
+    return {"mean": str(model_dir() / "en-us" / "means")}
+
+
 class Recogniser:
     """One pocketsphinx decoder bound to one grammar, with a free phoneme loop to compare against."""
 
     def __init__(self, grammar_text: str, options: Mapping[str, Any] | None = None,
                  floor_snr_db: float | None = FLOOR_SNR_DB):
         try:
-            from pocketsphinx import Config, Decoder, get_model_path
+            from pocketsphinx import Config, Decoder
         except ImportError:
             raise VoiceError("pocketsphinx is not installed: `make` installs the project's dependencies") from None
         settings = {**DECODER_OPTIONS, **(options or {}), "loglevel": "FATAL"}
@@ -117,7 +140,9 @@ class Recogniser:
             self.decoder.add_jsgf_string("grammar", grammar_text)
         except (RuntimeError, ValueError) as error:
             raise VoiceError(f"the recogniser rejected the grammar: {error}") from None
-        self.decoder.add_allphone_file("phonemes", str(Path(get_model_path()) / "en-us-phone.lm.bin"))
+        # Every phoneme after every other with equal probability: the loop the confidence was
+        # fitted against (the model's phoneme bigram is not what "any sound at all" means here).
+        self.decoder.add_allphone_file("phonemes")
         self.decoder.activate_search("grammar")
 
     def _run(self, pcm: bytes, search: str) -> tuple[str | None, float]:

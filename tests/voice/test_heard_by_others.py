@@ -61,14 +61,15 @@ def _wer(heard, snr_db) -> tuple[float, list[str]]:
     return errors / words, [f"{voice}: {said} -> {text}" for voice, _, said, text in part if spoken_words(said) != text.split()]
 
 
-# Not met yet on this small set (BENCHMARKS.md, Voice: not on the whole held-out set either):
-# strict, so that the day they are met the mark must go.
-NOT_YET = {"household", "bar_counter"}
+# Not met yet on this small set, by en-gb-x-rp ("phone" heard as "pen", "no" as "no i do"; on the
+# whole held-out set the clean goal is not met in three domains, BENCHMARKS.md, Voice): strict, so
+# that the day they are met the mark must go.
+NOT_YET = {("household", None), ("household", 20.0), ("bar_counter", None)}
 
 
 @pytest.mark.parametrize("snr_db", GOALS, ids=["clean", "20dB"])
 def test_held_out_voices_are_heard_within_the_goal(heard, snr_db, request):
-    if request.node.callspec.params["tables"].name in NOT_YET:
+    if (request.node.callspec.params["tables"].name, snr_db) in NOT_YET:
         request.applymarker(pytest.mark.xfail(strict=True, reason="issue 16's goal not met in this domain yet"))
     wer, misheard = _wer(heard, snr_db)
     assert wer <= GOALS[snr_db], misheard
@@ -76,9 +77,9 @@ def test_held_out_voices_are_heard_within_the_goal(heard, snr_db, request):
 
 @pytest.mark.parametrize("snr_db", GOALS, ids=["clean", "20dB"])
 def test_held_out_voices_stay_below_the_measured_level(heard, snr_db):
-    # What this small set measured when the settings were chosen (at most 11.5%), with a margin.
+    # What this small set measured with the adapted means (at most 7.7%; 11.5% before), with a margin.
     wer, misheard = _wer(heard, snr_db)
-    assert wer <= 0.15, misheard
+    assert wer <= 0.10, misheard
 
 
 def _wav(tmp_path: Path, name: str, audio: Audio) -> Path:
