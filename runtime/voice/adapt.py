@@ -133,10 +133,10 @@ def adapt(utterances: Iterable[Utterance], out: Path, work: Path) -> Path:
           "-fdictfn", str(acoustic / "noisedict"), "-ctlfn", str(work / "ctl"), "-lsnfn", str(work / "lsn"),
           "-cepdir", str(work / "mfc"), "-cepext", "mfc", "-accumdir", str(work / "acc")], work / "bw.log")
     _run([str(SPHINXTRAIN / "map_adapt"), *model_files, "-accumdir", str(work / "acc"),
-          "-mapmeanfn", str(work / "means"), "-mapvarfn", str(work / "variances"),
+          "-mapmeanfn", str(work / "adapted_means"), "-mapvarfn", str(work / "adapted_variances"),
           "-mapmixwfn", str(work / "mixw"), "-maptmatfn", str(work / "tmat")], work / "map.log")
     out.parent.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(work / "means", out)
+    shutil.copyfile(work / "adapted_means", out)
     return out
 
 

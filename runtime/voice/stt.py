@@ -36,8 +36,11 @@ RATE = 16000  # the acoustic model's sample rate
 # * mean: the model's Gaussian means MAP-adapted to the development voices reading a text with no
 #   command and no domain word (runtime/voice/adapt.py). Chosen over a global MLLR transform
 #   estimated from the same data: with the voices split in two, adapted on one half and heard on
-#   the other, WER 1.9% -> 0.04% clean and 2.4% -> 0.04% at 20 dB (MLLR: 1.0%, 1.0%). A per-speaker
-#   frequency warp chosen by likelihood (the best total score over a speaker's hearings among
+#   the other, WER 1.9% -> 0.04% clean and 2.4% -> 0.04% at 20 dB (MLLR: 1.0%, 1.0%). Split by
+#   accent instead (adapted on the 12 en-us voices, heard in the 6 en-gb ones) MLLR did better
+#   (3.3% -> 1.7% clean, MAP 5.5%), but on the held-out voices, measured after, MLLR estimated
+#   on all 18 heard 5.8% clean and 6.8% at 20 dB against MAP's 2.7% and 3.6% (BENCHMARKS.md).
+#   A per-speaker frequency warp chosen by likelihood (the best total score over a speaker's hearings among
 #   warps 0.8-1.3) was measured too: 1.5% -> 1.4% on the unadapted model, not kept. The other
 #   settings above were chosen before the adaptation, on the unadapted model.
 ADAPTED_MEANS = Path(__file__).resolve().parent / "adaptation" / "means"
