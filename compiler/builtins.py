@@ -40,8 +40,9 @@ REQUEST_SLOTS: dict[str, tuple[str, ...]] = {
 # The buffers of modules whose times ACT-R varies with :randomize-time and this project does not.
 UNRANDOMIZED_BUFFERS: frozenset[str] = frozenset({"MOTOR"})
 
-# The buffers production compilation composes (ACT-R's goal, imaginal and retrieval styles).
-COMPILED_BUFFERS: frozenset[str] = frozenset({"GOAL", "IMAGINAL", "RETRIEVAL"})
+# The buffers production compilation composes (ACT-R's goal, imaginal, retrieval, perceptual
+# and motor styles).
+COMPILED_BUFFERS: frozenset[str] = frozenset({"GOAL", "IMAGINAL", "RETRIEVAL", "AURAL", "AURAL-LOCATION", "VOCAL"})
 
 # The buffers whose modules take modification requests (*buffer>), as in ACT-R 7.27.
 MOD_REQUEST_BUFFERS: tuple[str, ...] = ("GOAL", "IMAGINAL")

@@ -462,9 +462,9 @@ def _set_params(model: n.Model, name: str) -> list[n.Param]:
 
 
 def _check_compiled_buffers(model: n.Model, report: Report) -> None:
-    """Production compilation composes the goal, imaginal and retrieval styles of buffer: a model that
-    turns it on with other buffers in its productions is refused, not compiled differently
-    from ACT-R. So are !safe-eval! and !safe-bind!, which ACT-R compiles and !eval! and !bind!
+    """Production compilation composes the buffers of ACT-R's modules this project has: a model
+    that turns it on with the motor buffer (the robot's body) is refused, not compiled as ACT-R
+    would compile its manual module. So are !safe-eval! and !safe-bind!, which ACT-R compiles and !eval! and !bind!
     (what they act as here) it does not."""
     settings = _set_params(model, ":EPL")
     if not settings:
@@ -475,7 +475,7 @@ def _check_compiled_buffers(model: n.Model, report: Report) -> None:
     if others:
         report.error(settings[0].name.span, f"{settings[0].name.text} is not supported with the "
                                             f"{', '.join(b.lower() for b in others)} buffer(s): production "
-                                            f"compilation composes the goal, imaginal and retrieval buffers only")
+                                            f"compilation composes the goal, imaginal, retrieval, aural and vocal buffers only")
     for p in productions:
         for node in (*p.lhs, *p.rhs):
             if isinstance(node, (n.EvalForm, n.BindForm)) and node.safe:

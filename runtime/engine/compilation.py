@@ -3,8 +3,9 @@
 When a production fires within `:tt` of the one before, the two may be composed into a new
 production that does in one step what they did in two: each buffer the pair uses is composed
 by the rules of its compilation style — the goal style (goal buffer), the imaginal style
-(imaginal buffer) and the retrieval style (retrieval buffer, whose request and harvest drop
-out, the retrieved chunk's values instantiated into the new production). The checker refuses
+(imaginal buffer), the retrieval style (retrieval buffer, whose request and harvest drop
+out, the retrieved chunk's values instantiated into the new production), the perceptual
+style (aural and aural-location) and the motor style (vocal). The checker refuses
 `:epl` in models whose productions use buffers of the other styles.
 
 The new production is named PRODUCTION0, PRODUCTION1 … with the parents' names (and the chunk
@@ -42,7 +43,10 @@ Pair = list  # [variable, value]: one binding, mutable so that mappings can shar
 Alist = list  # of Pairs
 
 GOAL_STYLE, IMAGINAL_STYLE, RETRIEVAL_STYLE = "GOAL", "IMAGINAL", "RETRIEVAL"
-STYLES = {"GOAL": GOAL_STYLE, "IMAGINAL": IMAGINAL_STYLE, "RETRIEVAL": RETRIEVAL_STYLE}
+PERCEPTUAL_STYLE, MOTOR_STYLE = "PERCEPTUAL", "MOTOR"
+# each buffer's compilation style (ACT-R gives the vocal buffer the default, motor, style)
+STYLES = {"GOAL": GOAL_STYLE, "IMAGINAL": IMAGINAL_STYLE, "RETRIEVAL": RETRIEVAL_STYLE,
+          "AURAL": PERCEPTUAL_STYLE, "AURAL-LOCATION": PERCEPTUAL_STYLE, "VOCAL": MOTOR_STYLE}
 
 
 # ---------------------------------------------------------------------- Lisp's list operations
@@ -739,6 +743,102 @@ def imaginal_reason(i1: int, i2: int, failed: Check | bool | None) -> str:
     return "the first production makes a modification request and the other makes a modification."
 
 
+def compose_perceptual(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> tuple[list[Item], list[Item]]:
+    i1, _ = pair.usage(buffer)
+    c1, c2 = _find(p1s[0], "=", buffer), _find(p2s[0], "=", buffer)
+    q1, q2 = _find(p1s[0], "?", buffer), _find(p2s[0], "?", buffer)
+    a1, a2 = _find(p1s[1], "+", buffer), _find(p2s[1], "+", buffer)
+    if i1 == 0:
+        return _listed(c2, q2), _listed(a2)
+    if i1 in (4, 12):
+        return _listed(c1), _listed(a1)
+    if i1 == 8:
+        if q2 is not None and not pair.compiler.unharvested(buffer):
+            kept = tuple(x for x in q2[1] if x != ("=", "BUFFER", "EMPTY"))
+            q2 = (q2[0], kept) if kept else None
+        return _listed(_union_conditions(c1, c2, None), q2), _listed(a2)
+    if i1 in (16, 24):
+        return _listed(_union_conditions(c1, c2, None), q1), _listed(a2)
+    if i1 in (20, 28):
+        return _listed(c1, q1), _listed(a1)
+    return [], []
+
+
+def compose_motor(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> tuple[list[Item], list[Item]]:
+    i1, _ = pair.usage(buffer)
+    q1, q2 = _find(p1s[0], "?", buffer), _find(p2s[0], "?", buffer)
+    a1, a2 = _find(p1s[1], "+", buffer), _find(p2s[1], "+", buffer)
+    if i1 in (0, 16):
+        return _listed(q2 if i1 == 0 else q1), _listed(a2)
+    if i1 in (4, 20):
+        return _listed(q1 if i1 == 20 else None), _listed(a1)
+    return [], []
+
+
+def _m_b_c1(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> bool:
+    """After a request the second may only ask whether the module is busy."""
+    return all(x == ("=", "STATE", "BUSY") for x in _query_slots(p2s, buffer))
+
+
+def _p_b_c4(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> bool:
+    return _r_b_c2(pair, buffer, p1s, p2s) and _i_b_c5(pair, buffer, p1s, p2s)
+
+
+PERCEPTUAL_TABLE = _table(
+    "28 16 P-B-C1;28 0 T;24 28 P-B-C4;24 24 P-B-C4;24 20 P-B-C2;24 16 P-B-C2;24 12 P-B-C3;24 8 P-B-C3;24 4 T;"
+    "24 0 T;20 16 P-B-C1;20 0 T;16 28 P-B-C2;16 24 P-B-C2;16 20 P-B-C2;16 16 P-B-C2;16 12 T;16 8 T;16 4 T;"
+    "16 0 T;12 16 P-B-C1;12 0 T;8 28 P-B-C3;8 24 P-B-C3;8 20 T;8 16 T;8 12 P-B-C3;8 8 P-B-C3;8 4 T;8 0 T;"
+    "4 16 P-B-C1;4 0 T;0 28 T;0 24 T;0 20 T;0 16 T;0 12 T;0 8 T;0 4 T",
+    {"P-B-C1": _r_b_c1, "P-B-C2": _r_b_c2, "P-B-C3": _i_b_c5, "P-B-C4": _p_b_c4})
+MOTOR_TABLE = _table("20 16 M-B-C1;20 0 T;16 20 M-B-C2;16 16 M-B-C2;16 4 T;16 0 T;4 16 M-B-C1;4 0 T;0 20 T;"
+                     "0 16 T;0 4 T", {"M-B-C1": _m_b_c1, "M-B-C2": _r_b_c2})
+
+
+def perceptual_reason(i1: int, i2: int, failed: Check | bool | None) -> str:
+    if failed is _r_b_c1:
+        return ("when the first production makes a request and the second does not harvest it the second can "
+                "only query for state busy or buffer empty.")
+    if failed is _r_b_c2:
+        return "the queries in both productions must be the same."
+    if i1 > 30 or i1 in _MODIFIED:
+        return "buffer modification actions in first production are not allowed."
+    if i2 > 30:
+        return "buffer modification actions in second production are not allowed."
+    if i1 in _CLEARED:
+        return "the buffer is explicitly cleared in the first production."
+    if i2 in _CLEARED:
+        return "the buffer is explicitly cleared in the second production."
+    if i2 in _MODIFIED:
+        return "buffer modification actions in second production are not allowed."
+    if i2 in (4, 20):
+        return "both productions make a request."
+    if i1 in (4, 12, 20, 28):
+        return "the first production makes a request and the second production harvests the chunk."
+    return ("the second production harvests a chunk which is there because of buffer stuffing or because strict "
+            "harvesting has been disabled.")
+
+
+_M_TESTED = (8, 9, 10, 11, 12, 13, 14, 15, 24, 25, 26, 27, 28, 29, 30, 31, 40, 41, 42, 44, 43, 45, 46, 47, 56, 57, 58,
+             60, 59, 61, 62, 63)
+
+
+def motor_reason(i1: int, i2: int, failed: Check | bool | None) -> str:
+    if failed is _m_b_c1:
+        return "when the first production makes a request the second can only query for state busy."
+    if failed is _r_b_c2:
+        return "the queries in both productions must be the same."
+    for index, which in ((i1, "first"), (i2, "second")):
+        if index in _M_TESTED:
+            return f"buffer tests in {which} production are not allowed."
+        if index in (2, 6, 18, 22):
+            return f"the buffer is explicitly cleared in the {which} production."
+    return "both productions make requests."
+
+
+def _no_mapping(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> list:
+    return []
+
+
 @dataclass(frozen=True)
 class Style:
     table: dict[tuple[int, int], Check | bool]
@@ -754,6 +854,8 @@ STYLE_RULES = {
     IMAGINAL_STYLE: Style(IMAGINAL_TABLE, map_imaginal, compose_imaginal, check_imaginal_consistency, False,
                           imaginal_reason),
     RETRIEVAL_STYLE: Style(RETRIEVAL_TABLE, map_retrieval, compose_retrieval, None, True, retrieval_reason),
+    PERCEPTUAL_STYLE: Style(PERCEPTUAL_TABLE, _no_mapping, compose_perceptual, None, False, perceptual_reason),
+    MOTOR_STYLE: Style(MOTOR_TABLE, _no_mapping, compose_motor, None, False, motor_reason),
 }
 
 

@@ -51,6 +51,7 @@ MODELS = {
                         "requested again, an unharvested retrieval buffer, the goal's buffer variable",
     "compile_imaginal": "production compilation of the imaginal style (+imaginal>, =imaginal>, *imaginal>, "
                         "-imaginal>), paired associates with rewards, compiled productions firing",
+    "compile_voice": "production compilation of the perceptual (aural, aural-location) and motor (vocal) styles",
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
 }
