@@ -165,11 +165,8 @@ def _ops_less(a: tuple, b: tuple) -> bool:
 
 
 def _slots_text(slots: Any) -> str:
-    return "(" + " ".join("(" + " ".join(_lisp(x) for x in s) + ")" for s in slots or ()) + ")"
-
-
-def _lisp(value: Any) -> str:
-    return value if isinstance(value, str) and not value.startswith(("(", '"')) else lisp_repr(value)
+    """A statement's slots as Lisp prints the list of them (~s)."""
+    return "(" + " ".join("(" + " ".join(lisp_repr(x) for x in s) + ")" for s in slots or ()) + ")"
 
 
 def stable_sort(items: Iterable[Any], less: Callable[[Any, Any], bool]) -> list:
@@ -192,7 +189,6 @@ class Shape:
     invalid: str | None  # why it cannot be compiled at all
     not_first: str | None  # why it cannot be the first of a pair
     user: bool  # a production of the model, not one compilation made
-    doc: str | None
     standard: tuple | None = None  # the canonical form duplicates are found by
 
 
@@ -244,11 +240,10 @@ def shape(p: Production, user: bool) -> Shape:
         indices[b] = ((8 if b in lhs_buffers else 0) + (16 if any(op == "?" and t == b for op, t, _ in lhs) else 0)
                       + (1 if "=" in rhs_ops else 0) + (2 if "-" in rhs_ops else 0) + (4 if "+" in rhs_ops else 0)
                       + (32 if "*" in rhs_ops else 0))
-    variables = remove_duplicates(find_variables([s for _, _, s in lhs if _ != "!"])
-                                  + find_variables([s for op, _, s in rhs if op != "!" or _ == "OUTPUT"])
+    variables = remove_duplicates(find_variables([slots for op, _, slots in lhs if op != "!"])
+                                  + find_variables([slots for op, name, slots in rhs if op != "!" or name == "OUTPUT"])
                                   + [buffer_var(b) for b in lhs_buffers])
-    return Shape(lhs, rhs, lhs_buffers, rhs_buffers, indices, variables, _invalid(lhs, rhs), _not_first(rhs), user,
-                 p.doc)
+    return Shape(lhs, rhs, lhs_buffers, rhs_buffers, indices, variables, _invalid(lhs, rhs), _not_first(rhs), user)
 
 
 def _invalid(lhs: list, rhs: list) -> str | None:
@@ -288,6 +283,12 @@ def composition_rep(s: Shape) -> Rep:
             [((op, b, _token(op, b)), slots) for op, b, slots in stable_sort(s.rhs, _ops_less)])
 
 
+def _bang_key(item: tuple[str, str, Any]) -> str:
+    """How ACT-R orders a production's !commands! in its canonical form: by their printed arguments
+    (!eval! and !bind!, which no compiled production has, by the table's own text)."""
+    return _slots_text((item[2],)) if item[1] in ("OUTPUT", "STOP") else repr(item[2])
+
+
 def standard_rep(s: Shape) -> tuple:
     """ACT-R's canonical form of a (composable) production: its statements sorted, each LHS
     variable renamed after the buffer and slot that bind it, the !commands! last."""
@@ -303,7 +304,7 @@ def standard_rep(s: Shape) -> tuple:
     renamed = [[v, ("var", f"{b}-&-{slot}")] for v, b, slot in reversed(slot_vars)]
     lhs = replace_variables(lhs, renamed)
     rhs = replace_variables(rhs, renamed)
-    bangs = sorted((x for x in rhs if x[0] == "!"), key=lambda x: _lisp(("list", x[2])))
+    bangs = sorted((x for x in rhs if x[0] == "!"), key=_bang_key)
     rest = stable_sort((x for x in rhs if x[0] != "!"), _ops_less)
     return (tuple(lhs), tuple(rest + bangs))
 
