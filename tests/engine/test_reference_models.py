@@ -52,6 +52,8 @@ MODELS = {
     "compile_imaginal": "production compilation of the imaginal style (+imaginal>, =imaginal>, *imaginal>, "
                         "-imaginal>), paired associates with rewards, compiled productions firing",
     "compile_voice": "production compilation of the perceptual (aural, aural-location) and motor (vocal) styles",
+    "compile_edges": "production compilation: an indirect request (invalid), retrieval modifications "
+                     "(a style's reason in each direction), the buffer's variable in an action",
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
 }
