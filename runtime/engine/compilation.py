@@ -881,12 +881,20 @@ class Compilation:
         self.made_from: dict[str, list[Production]] = {}  # documentation → compiled productions
         self.basic: dict[str, list] = {}
 
-    def reset(self, productions: Iterable[Production]) -> None:
+    def reset(self) -> None:
         self.previous = None
         self.composable.clear()
         self.made_from.clear()
         self.basic.clear()
-        self.shapes = {p.name: shape(p, True) for p in productions}
+        self.shapes.clear()
+
+    def shape(self, p: Production) -> Shape:
+        """What compilation needs of a production, worked out when first needed: the model's
+        own productions are only looked at when :epl is on."""
+        found = self.shapes.get(p.name)
+        if found is None:
+            found = self.shapes[p.name] = shape(p, True)
+        return found
 
     # -------------------------------------------------------------- helpers
 
@@ -917,7 +925,7 @@ class Compilation:
 
     def fired(self, p2: Production, bindings: Bindings) -> None:
         self.say(f"Production Compilation process started for {p2.name}")
-        s2 = self.shapes[p2.name]
+        s2 = self.shape(p2)
         b2 = [[("var", k), v] for k, v in bindings.items()]
         previous = self.previous
         if s2.invalid is not None:
@@ -929,7 +937,7 @@ class Compilation:
             self.say("  No previous production to compose with.")
         else:
             p1 = previous.production
-            s1 = self.shapes[p1.name]
+            s1 = self.shape(p1)
             if self.procedural.now_ms - previous.time_ms > round(self.param(":TT") * 1000):
                 self.say(f"  Cannot compile {p1.name} and {p2.name} because the time between them exceeds the "
                          f"threshold time.")
@@ -1078,13 +1086,13 @@ class Compilation:
                 return old
         signature = self._signature(s3)
         for old in self.procedural.productions:
-            s = self.shapes[old.name]
+            s = self.shape(old)
             if self._signature(s) == signature and self._standard(old) == s3.standard:
                 return old
         return None
 
     def _standard(self, p: Production) -> tuple:
-        s = self.shapes[p.name]
+        s = self.shape(p)
         if s.standard is None:
             s.standard = standard_rep(s)
         return s.standard

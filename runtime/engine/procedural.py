@@ -235,7 +235,7 @@ class Procedural(Module):
             p.action_time = None
             p.fixed = False
             p.last_utility = None
-        self.compilation.reset(self.productions)
+        self.compilation.reset()
 
     def find(self, name: str) -> Production | None:
         return self._by_name.get(name)
@@ -481,7 +481,7 @@ class Procedural(Module):
             self._index()
             compilation.added(p3, doc)
             shown = p3
-        elif not compilation.shapes[old.name].user:
+        elif not compilation.shape(old).user:
             if trace:
                 self.model.output(f"  Recreating production {old.name}")
             if values[":UL"] and not old.fixed:
