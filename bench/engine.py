@@ -7,7 +7,11 @@
    pyactr and by python_actr (PyPI `actr`) when they are installed.
 2. The same run by this engine with noise on: activation noise (:ans 0.2) on every retrieval
    and utility noise (:egs 0.3) on every conflict resolution, seeded (:seed (1 0)).
-3. The cost of one cycle (firing + retrieval) with 1,000 and with 100,000 distractor chunks of
+3. The same run by this engine with production compilation on (:ul t :epl t): every firing
+   offered to the compiler (the count model's increment, with its `- end` test, is not valid
+   for compilation, so this is the cost of looking); and tests/data/reference/compile_count.lisp
+   run for 200 s of model time, where pairs are composed and the new productions compete.
+4. The cost of one cycle (firing + retrieval) with 1,000 and with 100,000 distractor chunks of
    the same chunk-type added to declarative memory.
 
 Times are the CPU time of this process (time.process_time), so other load on the machine
@@ -28,6 +32,7 @@ from runtime.engine.model import Model  # noqa: E402
 
 
 NOISE = ":ans 0.2 :egs 0.3 :rt -10 :seed (1 0)"
+COMPILATION = ":ul t :epl t"
 
 
 def count_model_text(n: int, distractors: int = 0, noise: str = "") -> str:
@@ -75,7 +80,7 @@ def best_of(repeat: int, fn) -> float:
     return min(fn() for _ in range(repeat))
 
 
-def bench_this(tables: dict, repeat: int) -> tuple[float, int]:
+def bench_this(tables: dict, repeat: int, seconds: float | None = None) -> tuple[float, int]:
     model = Model(tables, modules=[])
     firings = 0
 
@@ -83,7 +88,7 @@ def bench_this(tables: dict, repeat: int) -> tuple[float, int]:
         nonlocal firings
         model.reset()
         start = time.process_time()
-        model.run()
+        model.run(seconds)
         elapsed = time.process_time() - start
         firings = model.procedural.firings
         return elapsed
@@ -163,6 +168,9 @@ def main() -> int:
         noisy_path = Path(tmp) / "count_bench_noise.lisp"
         noisy_path.write_text(count_model_text(n, noise=NOISE))
         noisy = load_model(noisy_path)
+        compiling_path = Path(tmp) / "count_bench_epl.lisp"
+        compiling_path.write_text(count_model_text(n, noise=COMPILATION))
+        compiling = load_model(compiling_path)
 
     print(f"count 1 -> {n}, {n} count-order chunks in memory (best of {args.repeat})")
     elapsed, fired = bench_this(tables, args.repeat)
@@ -177,6 +185,15 @@ def main() -> int:
 
     elapsed, fired = bench_this(noisy, args.repeat)
     print(f"  with noise ({NOISE})")
+    print(f"  this engine   {fired:6d} firings in {elapsed * 1000:8.1f} ms = {fired / elapsed:10,.0f} firings/s")
+
+    elapsed, fired = bench_this(compiling, args.repeat)
+    print(f"  with production compilation ({COMPILATION})")
+    print(f"  this engine   {fired:6d} firings in {elapsed * 1000:8.1f} ms = {fired / elapsed:10,.0f} firings/s")
+
+    composing = load_model(Path(__file__).resolve().parents[1] / "tests" / "data" / "reference" / "compile_count.lisp")
+    elapsed, fired = bench_this(composing, args.repeat, seconds=200)
+    print("  compile_count.lisp, 200 s of model time")
     print(f"  this engine   {fired:6d} firings in {elapsed * 1000:8.1f} ms = {fired / elapsed:10,.0f} firings/s")
 
     print("cost per cycle (one firing + one retrieval) with distractor chunks of the same type")

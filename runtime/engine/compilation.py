@@ -72,15 +72,23 @@ def set_difference(a: list, b: list) -> list:
 
 
 def replace_variables(value: Any, bindings: Alist) -> Any:
-    if is_var(value):
-        for pair in bindings:
-            if pair[0] == value:
-                return pair[1]
-        return value
-    if isinstance(value, tuple):
-        return tuple(replace_variables(v, bindings) for v in value)
-    if isinstance(value, list):
-        return [replace_variables(v, bindings) for v in value]
+    """Lisp ACT-R's replace-variables: each variable bound in the alist (its first binding) by
+    its value, anywhere in nested tuples and lists."""
+    table: dict[Any, Any] = {}
+    for pair in bindings:
+        if pair is not None and is_var(pair[0]):
+            table.setdefault(pair[0], pair[1])
+    return _replaced(value, table) if table else value
+
+
+def _replaced(value: Any, table: dict[Any, Any]) -> Any:
+    kind = type(value)
+    if kind is tuple:
+        if len(value) == 2 and value[0] == "var":
+            return table.get(value, value)
+        return tuple(_replaced(v, table) for v in value)
+    if kind is list:
+        return [_replaced(v, table) for v in value]
     return value
 
 
