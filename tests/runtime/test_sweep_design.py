@@ -26,7 +26,7 @@ DATA = ROOT / "tests" / "data" / "sweeps"
     (":rt=", "--grid: :RT has no values: must be :NAME=V1,V2,... (e.g. :rt=-2,-1.5,-1), not :rt="),
     ("rt=-1", "--grid: must be :NAME=V1,V2,... (e.g. :rt=-2,-1.5,-1), not rt=-1"),
     (":rt", "--grid: must be :NAME=V1,V2,... (e.g. :rt=-2,-1.5,-1), not :rt"),
-    (":rtt=-1", "--grid: unknown parameter :RTT (did you mean :RT"),
+    (":rtt=-1", "--grid: unknown parameter :RTT (did you mean :TT or :RT"),
     (":rt=-1,low", "--grid: the value low of :RT is not a number (a sweep's values are numbers: :rt=-1,low)"),
     (":rt=-1,,0", "--grid: an empty value of :RT is not a number"),
     (":rt=inf", "--grid: the value inf of :RT is not a number"),
