@@ -280,7 +280,7 @@ SLOT_SPEC: Pattern[Symbol | dict[str, Any]] = Alt(
 CHUNK_TYPE_NAME: Pattern[Symbol | dict[str, Any]] = Alt(
     (NAME, ListOf(Seq((("name", NAME), ("options", Many(AnyDatum())))), "(name (:include parent))")),
     "a chunk-type name")
-CHUNK_DEF = Of((SList,), "a chunk definition (name isa type slot value ...)")
+CHUNK_DEF: Of[SList | Symbol] = Of((SList, Symbol), "a chunk definition (name isa type slot value ...) or a chunk name")
 PARAM_LIST = Many(AnyDatum())
 BASE_LEVEL = ListOf(Seq((("chunk", NAME), ("value", NUMBER), ("creation", Opt(NUMBER)))), "(chunk level [creation-time])")
 SIMILARITY = ListOf(Seq((("a", NAME), ("b", NAME), ("value", NUMBER))), "(chunk chunk similarity)")
@@ -334,8 +334,12 @@ def chunk_def(items: tuple[Datum, ...], span: Span, end: Span) -> n.ChunkDef:
     return n.ChunkDef(span, name, isa, slots)
 
 
-def _chunks(found: list[SList], span: Span) -> list[n.ChunkDef]:
-    return [chunk_def(c.items, c.span, list_end(c)) for c in found]
+def _chunks(found: list[SList | Symbol], span: Span) -> list[n.ChunkDef]:
+    # as ACT-R's define-chunks: bare names (chunks with no slots) or definitions, one kind per form
+    if len({type(c) for c in found}) > 1:
+        raise ShapeError(span, "chunk definitions must be all lists or all names, as ACT-R's define-chunks takes them")
+    return [n.ChunkDef(c.span, c, None, []) if isinstance(c, Symbol) else chunk_def(c.items, c.span, list_end(c))
+            for c in found]
 
 
 def _params(items: list[Datum], span: Span, what: str) -> list[n.Param]:
