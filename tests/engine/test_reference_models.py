@@ -51,7 +51,11 @@ MODELS = {
                         "requested again, an unharvested retrieval buffer, the goal's buffer variable",
     "compile_imaginal": "production compilation of the imaginal style (+imaginal>, =imaginal>, *imaginal>, "
                         "-imaginal>), paired associates with rewards, compiled productions firing",
+    "compile_voice": "production compilation of the perceptual (aural, aural-location) and motor (vocal) styles",
+    "compile_edges": "production compilation: an indirect request (invalid), retrieval modifications "
+                     "(a style's reason in each direction), the buffer's variable in an action",
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
+    "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
 }
 NOISY = ["compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
