@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 
+from .footprint import footprint, overlap
 from .scene import World
 from .spec import Target, Vec3
 
@@ -75,8 +76,9 @@ def _stacked(world: World, anchor: str, at: Vec3) -> set[str]:
     the anchor counts as standing at `at`."""
     def rests(a: str, pa: Vec3, b: str, pb: Vec3) -> bool:
         sa, sb = world.spec.known_object(a), world.spec.known_object(b)
-        overlap = math.hypot(pa[0] - pb[0], pa[1] - pb[1]) < sa.footprint_radius + sb.footprint_radius
-        return overlap and abs(pa[2] - pb[2]) >= (sa.height + sb.height) / 2 - _REST_TOLERANCE
+        return (overlap(footprint(sa, world.object_yaw(a)), (pa[0], pa[1]),
+                        footprint(sb, world.object_yaw(b)), (pb[0], pb[1]))
+                and abs(pa[2] - pb[2]) >= (sa.height + sb.height) / 2 - _REST_TOLERANCE)
 
     found = {o.name: world.object_position(o.name) for o in world.spec.objects if o.name != anchor}
     positions = {n: p for n, p in found.items() if p is not None}
@@ -91,13 +93,15 @@ def _stacked(world: World, anchor: str, at: Vec3) -> set[str]:
 
 
 def _free(world: World, obj: str, ignored: set[str], xy: tuple[float, float]) -> bool:
-    """No object but `obj` and the `ignored` ones overlaps the object's footprint at xy."""
+    """No object but `obj` and the `ignored` ones overlaps the object's footprint at xy,
+    where it would be set down square (at its own yaw)."""
     spec = world.spec.known_object(obj)
+    shape = footprint(spec, spec.yaw)
     for other in world.spec.objects:
         pos = world.object_position(other.name)
         if other.name == obj or other.name in ignored or pos is None:
             continue
-        if math.hypot(pos[0] - xy[0], pos[1] - xy[1]) < spec.footprint_radius + other.footprint_radius:
+        if overlap(shape, xy, footprint(other, world.object_yaw(other.name)), (pos[0], pos[1])):
             return False
     return True
 

@@ -35,6 +35,11 @@ class World:
         pose = self.object_pose(name)
         return None if pose is None else tuple(pose[0])
 
+    def object_yaw(self, name: str) -> float:
+        """The object's turn about the vertical (0 for an object no longer in the world)."""
+        pose = self.object_pose(name)
+        return 0.0 if pose is None else p.getEulerFromQuaternion(pose[1])[2]
+
     def support_top(self, name: str) -> float:
         """Height of the top of the surface or container floor named `name`."""
         surface = self.spec.surface(name)
