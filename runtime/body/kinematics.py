@@ -3,6 +3,7 @@ holds a fixed forward lean of knee and hip (an arm alone does not reach the tabl
 from __future__ import annotations
 
 import xml.etree.ElementTree as ET
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -264,9 +265,10 @@ class Pepper:
         qs, score = self._scores(arm, goal, self.stance)
         chosen: list[np.ndarray] = []
         taken = dict.fromkeys(LEANS, 0)
-        for k in np.argsort(score, kind="stable")[:400]:
-            if score[k] > SEED_RADIUS:
-                break
+        # The nearest 400 within SEED_RADIUS, nearest first (ties in sample order): sorting
+        # only those within the radius, not every sample, gives the same order.
+        within = np.flatnonzero(score <= SEED_RADIUS)
+        for k in within[np.argsort(score[within], kind="stable")][:400]:
             q = qs[k]
             lean = (q[0], q[1])
             if taken[lean] >= per_lean or any(np.max(np.abs(q - c)) < 0.4 for c in chosen):
@@ -281,8 +283,13 @@ class Pepper:
                   accept=None) -> np.ndarray | None:
         """A solution from `near` if given, else from the workspace samples; `accept` may
         reject a solution (a collision, say) so that the next seed is tried."""
-        candidates = ([near] if near is not None else []) + self.seeds(arm, goal)
-        for seed in candidates:
+        def candidates() -> Iterator[np.ndarray]:
+            if near is not None:
+                yield near
+            # The samples are scored only if `near` gives no solution.
+            yield from self.seeds(arm, goal)
+
+        for seed in candidates():
             q = self.solve(arm, goal, seed)
             if q is not None and (accept is None or accept(q)):
                 return q
