@@ -136,6 +136,9 @@ class Motion:
 # it): called as each segment starts, before the body runs it; a reason returned fails the
 # action there, as a collision would.
 Follower = Callable[[Motion], "str | None"]
+# A party driving the base (a robot middleware): called with each move of the base, as the
+# action record lists it, as the move starts and before the body runs it.
+BaseFollower = Callable[[dict], None]
 
 
 @dataclass
@@ -180,6 +183,7 @@ class Body:
         self.handed_over: set[str] = set()
         self.last_stats: ExecutionStats | None = None
         self.follower: Follower | None = None
+        self.base_follower: BaseFollower | None = None
         self._recorder: render.Recorder | None = None
         # The model time up to which the recording shows the trial.
         self._recorded_to = 0.0
@@ -459,14 +463,19 @@ class Body:
         grasp: Grasp | None = None
         total = sum(s.duration for s in timed)
         done = 0.0
+        pending = iter(moves)
         try:
             for planned, segment in zip(plan.segments, timed):
                 # Execution checks the world as it is, not as planning imagined it.
                 checker = CollisionChecker(self.robot, world, planned.checker.ignored,
                                            grasp.carried if planned.carrying and grasp else None,
                                            fixture_clearance=planned.checker.fixture_clearance)
-                # A follower takes joint trajectories; where the base stands it reads from frames().
-                if self.follower is not None and not planned.moves_base:
+                # A follower takes joint trajectories; a base follower the moves of the base.
+                if planned.moves_base:
+                    move = next(pending)
+                    if self.base_follower is not None:
+                        self.base_follower(move)
+                elif self.follower is not None:
                     why = self.follower(Motion(arm, planned.label, self.robot.joint_names(arm),
                                                request.t + executor.sim_time - t0, segment))
                     if why is not None:

@@ -163,9 +163,9 @@ class BaseMove:
     dyaw: float = 0.0
 
 
-def base_moves(action: Mapping[str, Any]) -> list[BaseMove]:
-    """The base moves an action record holds (its "base_moves"); arm actions have none."""
-    return [BaseMove(**move) for move in action.get("base_moves", ())]
+def base_move(move: Mapping[str, Any]) -> BaseMove:
+    """A move of the base as an action record lists it (one of its "base_moves")."""
+    return BaseMove(**move)
 
 
 def twist(move: BaseMove) -> Twist:

@@ -179,6 +179,7 @@ class Node:
         self._trials += 1
         body = self._body = self.runner.new_body()
         body.follower = self._follow
+        body.base_follower = self._drive
         self.player.hold(body.robot.movable_names(), body.robot.all_positions())
         self.pace.start()
         try:
@@ -290,14 +291,15 @@ class Node:
             self._feedback(f"{m.ARM_TRAJECTORY.name} ({motion.arm} arm, {motion.label}): {why}", "error")
         return why
 
+    def _drive(self, move: dict[str, float]) -> None:
+        """Each move of the base as it starts: its velocity on /cmd_vel while it lasts."""
+        step = m.base_move(move)
+        self.pace.wait(step.t)
+        self._frames()
+        self._drives.append(_Drive(m.twist(step), time.monotonic() + step.duration_s / self.options.speed))
+
     def _action(self, action: dict[str, Any]) -> None:
         self._frames()
-        # The base's moves go out one after another once their action's record is in (the arm's
-        # segments need the follower, to be out as they start; a base that moves with them will too).
-        start = time.monotonic()
-        for move in m.base_moves(action):
-            start += move.duration_s / self.options.speed
-            self._drives.append(_Drive(m.twist(move), start))
         outcome = "done" if action["executed"] else f"not done: {action['reason']}"
         self.transport.log("info" if action["executed"] else "warn",
                            f"{action['t']:8.2f}  action: {action['verb']} {action['object']} {action['target'] or ''} "

@@ -127,3 +127,22 @@ def test_turning_the_base_about_the_target_sets_a_box_down_square():
         assert np.allclose(body.robot.tool_point("right"), planner.place_point("napkin", target), atol=1e-3)
     finally:
         body.close()
+
+
+def test_a_base_follower_hears_of_each_move_as_it_starts():
+    """A middleware driving the base (the ROS node's /cmd_vel) is told of each move of the
+    base as it starts, before the body runs it: the robot still stands where the move begins."""
+    body = Body(basket_scene(("plate", "napkin")), state="right-ko")
+    heard = []
+    body.base_follower = lambda move: heard.append((move, body.robot.stance))
+    try:
+        body.reset(["plate"])
+        start = body.robot.stance
+        record = body.execute(ActionRequest("hand-over", "napkin", None))
+        assert record.executed and record.base_moves, record.reason
+        assert [move for move, _ in heard] == record.base_moves
+        assert heard[0][1] == start
+        # Each later move begins where the one before ended, not where the robot ends.
+        assert all(stance != body.robot.stance for _, stance in heard)
+    finally:
+        body.close()

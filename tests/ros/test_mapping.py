@@ -25,15 +25,10 @@ def _motion(duration: float = 1.0, dt: float = 1 / 240, start_s: float = 0.0) ->
 
 
 def test_a_base_move_is_a_twist_for_as_long_as_it_lasts():
-    moves = m.base_moves({"verb": "move", "base_moves": [{"t": 1.0, "duration_s": 2.0, "dx": 0.4, "dy": -0.2,
-                                                          "dyaw": 0.5}]})
-    assert moves == [m.BaseMove(1.0, 2.0, 0.4, -0.2, 0.5)]
-    assert m.twist(moves[0]) == m.Twist((0.2, -0.1, 0.0), (0.0, 0.0, 0.25))
+    move = m.base_move({"t": 1.0, "duration_s": 2.0, "dx": 0.4, "dy": -0.2, "dyaw": 0.5})
+    assert move == m.BaseMove(1.0, 2.0, 0.4, -0.2, 0.5)
+    assert m.twist(move) == m.Twist((0.2, -0.1, 0.0), (0.0, 0.0, 0.25))
     assert m.twist(m.BaseMove(0.0, 0.0, dx=1.0)) == m.STILL
-
-
-def test_an_arm_action_has_no_base_move():
-    assert m.base_moves({"verb": "pick-place", "object": "x", "arm": "right"}) == []
 
 
 def test_a_timed_segment_is_a_joint_trajectory():
