@@ -3,7 +3,10 @@ with the next of the protocol's replies (the simulated partner), or with what a 
 (`talk`) — or stays silent when there is no answer.
 
 The partner hears only what the robot says overtly, and takes an overt sentence that ends
-in a question mark as a question put to it; its words take speech time like the robot's.
+in a question mark as a question put to it; one that ends in an ellipsis ("…", as "As last
+time, I place ... …") is no question but leaves the partner a pause to object in, which the
+partner may fill (the same answerer: the next protocol reply, what a person types) or leave
+silent. Its words take speech time like the robot's.
 """
 from __future__ import annotations
 
@@ -14,6 +17,8 @@ from runtime.middleware import Middleware
 
 # Time the partner takes to start answering once the robot has finished its question.
 REACTION_S = 0.8
+# How the robot ends a sentence it pauses after (see above).
+PAUSE = "…"
 
 
 @dataclass
@@ -39,6 +44,11 @@ def is_question(text: str) -> bool:
     return text.rstrip().endswith("?")
 
 
+def leaves_room(text: str) -> bool:
+    """An overt sentence after which the robot pauses for the partner to object, if they want."""
+    return text.rstrip().endswith(PAUSE)
+
+
 def protocol_answers(replies: tuple[str, ...]) -> Answerer:
     """Answers in the protocol's order, one per question; silence once they run out."""
     queue = list(replies)
@@ -58,10 +68,11 @@ class Partner:
         self._say(audio, self.command, at_s)
 
     def hear(self, audio, text: str, start_s: float, duration_s: float) -> None:
-        """The robot said `text` aloud; answer it if it is a question."""
-        if not is_question(text):
+        """The robot said `text` aloud; answer it if it is a question, or object if it leaves room."""
+        if is_question(text):
+            self.questions += 1
+        elif not leaves_room(text):
             return
-        self.questions += 1
         at = start_s + duration_s + REACTION_S
         reply = self.answer(text)
         if reply:

@@ -5,7 +5,10 @@ memory. What the robot did changes what it believes, the ACT-R way: once it has 
 object, its belief about it (the object's inner-where chunk) is modified, which counts as a
 reference to it. A conflict the partner resolved, and a rule the partner taught, the model
 keeps itself as chunks about this partner (runtime/models/inner-speech.lisp), which decay
-with base-level learning; without inner speech the routines keep nothing.
+with base-level learning; without inner speech the routines keep nothing. When the robot
+says aloud that it does as the partner wanted last time and the partner contradicts it, the
+partner's new answer replaces the old one: the old wish is modified in place (mod-chunk),
+as a belief is once the robot has acted, so that it cannot outlive the contradiction.
 
 The knowledge the designer gave the robot (its words, chains, rules, what stands where at
 the start) is long practised: a session gives it, once, the base level of `PRACTICE_REFS`
@@ -34,6 +37,8 @@ PRACTICE_S = 10000.0
 TURN_GAP_S = 1.0
 # Who the partner is when the session does not say: what the robot remembers is about them.
 PARTNER = "partner"
+# The production that fires when the partner contradicts a wish the robot recalled aloud.
+CONTRADICTED = "REMEMBERED-WISH-CONTRADICTED"
 
 
 def setting_objects(body: Body, setting: str) -> set[str]:
@@ -130,6 +135,8 @@ class Session:
         given = consent(self.mind.middleware, heard.text, answers) if questions(result) else None
         if given is not None:
             self.consents[given[0]] = given[1]
+            if any(production == CONTRADICTED for _, production in result.firings):
+                self._replace_wish(given[0], given[1])
         rule = taught_rule(self.runner.domain, self.mind.middleware, heard.text, answers)
         if rule is not None:
             self.taught[rule[0]] = rule[1]
@@ -143,6 +150,17 @@ class Session:
         goal = model.chunks.create("TASK", {**model.type_defaults("TASK"), "STATE": "LISTEN", "MODE": "COMMAND",
                                             "PARTNER": self.partner.upper()}, "TASK")
         model.goal.focus(goal.name)
+
+    def _replace_wish(self, task: Command, yes: bool) -> None:
+        """The wishes this partner had about `task` now say what they answered this time."""
+        about = {"WISH-OF": self.partner.upper(), "ACT": None, "OBJ": task.obj, "REL": task.relation,
+                 "ANCHOR": task.anchor}
+        memory = self.mind.model.declarative
+        for chunk in list(memory.chunks):
+            if chunk.type == "PARTNER-WISH" and all(
+                    chunk.get(slot) == (value.upper() if isinstance(value, str) else value)
+                    for slot, value in about.items()):
+                memory.modify(chunk.name, {"ANSWER": "YES" if yes else "NO"})
 
     def _believe(self, action: ActionRecord) -> None:
         """What the robot did is what it now believes about where the object is: as soon as

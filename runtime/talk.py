@@ -1,6 +1,7 @@
 """`innerspeech talk DIR`: a person is the partner. They type (or, with --mic, say) a command;
 the robot's inner and overt speech appear as it thinks and talks; when it asks, the session
-waits for the person's answer; actions show their progress; each command ends with its
+waits for the person's answer, and when it says it does as they wanted last time, it waits
+for them to object (an empty line lets it go on); actions show their progress; each command ends with its
 measures. The session goes on, command after command, in one world and one mind
 (runtime.session), until an empty line, Ctrl-C or the end of input. Model time stands still
 while the person types."""
@@ -11,12 +12,14 @@ import sys
 from typing import Any, Callable
 
 from runtime.domain_cli import heard, make_runner, open_in_context, printer, show_action
-from runtime.partner import Heard
+from runtime.partner import Heard, is_question
 from runtime.scene_from_domain import DomainError, name
 from runtime.session import Session
 from runtime.trial import TrialResult
 
 PROMPT = "you> "
+# After a sentence that leaves the partner room to object (runtime.partner): Enter lets it go on.
+OBJECT_PROMPT = "you (no to stop it, Enter to let it go on)> "
 
 
 def _typed(prompt: str) -> str | None:
@@ -84,7 +87,7 @@ def talk(args: argparse.Namespace) -> int:
             session = Session(runner, context, inner_speech=not args.no_inner_speech)
 
         def answer(question: str) -> str | Heard | None:
-            return hear(PROMPT)
+            return hear(PROMPT if is_question(question) else OBJECT_PROMPT)
 
         while command is not None and session is not None:
             for result in session.say(command, answer):

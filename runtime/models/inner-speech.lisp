@@ -29,7 +29,7 @@
 
   (chunk-type task state step mode verb act vtext obj otext rel rtext anchor atext
               erel eanchor absent arm question answer turn why risk benefit negotiable unclear
-              partner recalled kept resume taught consent plan plan-at missed)
+              partner recalled kept resume taught consent plan plan-at missed wished)
   ;; What a partner answered to a conflict (a session's partner, named in its goals): to an
   ;; etiquette question (obj rel anchor), or to a negotiable evaluation (act obj [anchor]).
   (chunk-type partner-wish wish-of act obj rel anchor answer)
@@ -66,7 +66,7 @@
    ==>
      =goal> state listen mode command verb =a act =a vtext =s obj nil otext nil rel nil rtext nil
             anchor nil atext nil erel nil eanchor nil absent nil arm nil question nil answer nil
-            recalled nil kept nil consent nil)
+            recalled nil kept nil consent nil wished nil)
 
   (p encode-object
      =goal> isa task state recall obj nil
@@ -576,14 +576,50 @@
    ==>
      =goal> state ready step contravene)
 
+  ;; The robot says aloud what it will do as the partner wanted before, and pauses (the
+  ;; ellipsis leaves the partner room to object, runtime/partner.py): silence, or a yes, lets
+  ;; it go on; a no puts the question again, and the new answer replaces the old wish. Saying
+  ;; it is the decision; a contradiction is a conflict of its own.
+  (p announce-remembered-wish
+     =goal> isa task state ready step remembered answer yes wished nil vtext =v otext =o rtext =r atext =a
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "As last time, I " =v " the " =o " " =r " the " =a "…")
+     +vocal> cmd speak string =turn
+     =goal> state echo-wait question =turn wished yes)
+
+  (p announce-remembered-refusal
+     =goal> isa task state ready step remembered - answer yes wished nil vtext =v otext =o rtext =r atext =a
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "As last time, I do not " =v " the " =o " " =r " the " =a "…")
+     +vocal> cmd speak string =turn
+     =goal> state echo-wait question =turn wished no)
+
+  (p remembered-wish-stands
+     =goal> isa task state listen mode reply step remembered wished =w - answer no unclear nil
+     =aural-location> isa audio-event location external kind silence
+     ?aural> state free
+   ==>
+     +aural> event =aural-location
+     =goal> state ready question nil answer =w)
+
+  (p remembered-wish-contradicted
+     =goal> isa task state listen mode reply step remembered - wished nil answer no unclear nil
+     =aural-location> isa audio-event location external kind silence
+     ?aural> state free
+   ==>
+     +aural> event =aural-location
+     =goal> state ready step contravene question nil answer nil)
+
   (p follow-remembered-wish
-     =goal> isa task state ready step remembered answer yes
+     =goal> isa task state ready step remembered answer yes - wished nil question nil
    ==>
      +retrieval> isa turns-link chain remembered-yes inner-turn-1 nil
      =goal> state next step dilemma)
 
   (p follow-etiquette-as-before
-     =goal> isa task state ready step remembered - answer yes
+     =goal> isa task state ready step remembered - answer yes - wished nil question nil
    ==>
      +retrieval> isa turns-link chain remembered-no inner-turn-1 nil
      =goal> state next step dilemma)
@@ -950,7 +986,7 @@
      ?vocal> state free
    ==>
      =goal> state ready step plan rel nil rtext nil anchor nil atext nil erel nil eanchor nil absent nil arm nil
-            recalled nil kept nil taught nil)
+            recalled nil kept nil taught nil wished nil)
 
   ;; A step the robot could not do (no arm, a refusal) does not end the plan.
   (p plan-goes-on-without-it
@@ -958,7 +994,7 @@
      ?vocal> state free
    ==>
      =goal> state ready step plan rel nil rtext nil anchor nil atext nil erel nil eanchor nil absent nil arm nil
-            recalled nil kept nil taught nil missed t)
+            recalled nil kept nil taught nil wished nil missed t)
 
   (p plan-done
      =goal> isa task state planning missed nil
@@ -1104,6 +1140,7 @@
   (spp (say-task-with-place say-task) :u 10)
   ;; Memory of the partner before the question and before the decision.
   (spp (recall-partner-wish keep-partner-wish rehearse-partner-wish recall-taught-rule no-taught-rule
+        remembered-wish-stands remembered-wish-contradicted
         recall-partner-consent recall-partner-consent-with keep-partner-consent keep-partner-consent-with) :u 10)
   (spp (say-taught-rule plan-the-goal) :u 20)
   (spp plan-goes-on :u 5)
@@ -1196,6 +1233,7 @@
   etiquette-gives-place etiquette-differs etiquette-differs-in-anchor etiquette-near-elsewhere
   no-etiquette contravene dilemma-yes dilemma-no
   recall-partner-wish partner-wanted-it partner-did-not-want-it partner-wish-forgotten follow-remembered-wish
+  announce-remembered-wish announce-remembered-refusal remembered-wish-stands remembered-wish-contradicted
   follow-etiquette-as-before keep-partner-wish rehearse-partner-wish memory-kept
   recall-taught-rule no-taught-rule say-taught-rule weigh-taught-rule taught-rule-agrees taught-rule-is-new
   taught-rule-differs taught-rule-differs-in-anchor contravene-rule taught-rule-accepted taught-rule-declined
@@ -1210,14 +1248,14 @@
   announce-action act hand-over action-done action-failed finished give-up)
 
 (tag conflict
-  taught-rule-differs taught-rule-differs-in-anchor recall-partner-consent recall-partner-consent-with heard-unclearly answer-unclear action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
+  remembered-wish-contradicted taught-rule-differs taught-rule-differs-in-anchor recall-partner-consent recall-partner-consent-with heard-unclearly answer-unclear action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
   etiquette-differs-in-anchor etiquette-near-elsewhere right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy
   routine-already-on-table routine-unknown-object routine-wrong-relation
   routine-wrong-anchor routine-near-elsewhere)
 
 (tag decision
-  taught-rule-accepted taught-rule-declined refuse refuse-unpersuaded persuaded discrepancy-unresolved new-command-heard dilemma-yes dilemma-no
+  announce-remembered-wish announce-remembered-refusal taught-rule-accepted taught-rule-declined refuse refuse-unpersuaded persuaded discrepancy-unresolved new-command-heard dilemma-yes dilemma-no
   right-arm-ok left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails
   routine-already-on-table routine-unknown-object routine-wrong-relation
   routine-wrong-anchor routine-near-elsewhere routine-failed)

@@ -160,3 +160,42 @@ def test_a_later_answer_replaces_a_forgotten_one(session):
     assert not _questions(then)
     assert "Last time you did not want the knife on the plate" in _texts(then, LineKind.INNER)
     assert then.success, then.verdict
+
+
+def test_the_partner_contradicts_a_remembered_wish(session):
+    """Said aloud, a remembered wish can be contradicted: the robot stops, asks again, does
+    what the partner answers now, and remembers that instead."""
+    session.command(PLACE_ON, protocol_answers(("yes",)))
+    session.command(PLACE_RIGHT, protocol_answers(()))
+    plate = session.body.object_pose("plate")[0]
+    knife_before = session.body.object_pose("knife")[0]
+    contradicted = session.command(PLACE_ON, protocol_answers(("No", "No")))
+    overt = _texts(contradicted, LineKind.OVERT)
+    assert overt[0] == "As last time, I place the knife on the plate\u2026"
+    assert _questions(contradicted) == ["Sorry, do you desire that?"]  # asked again
+    assert "Ok, I will follow the etiquette" in _texts(contradicted, LineKind.INNER)
+    assert contradicted.success, contradicted.verdict
+    knife = session.body.object_pose("knife")[0]
+    assert knife[1] > plate[1] + 0.05 and math.dist(knife[:2], knife_before[:2]) < 0.03  # not on the plate
+    assert contradicted.td_ms > 0  # the contradiction is a conflict of its own
+    wishes = [c.get("ANSWER") for c in session.mind.model.declarative.chunks
+              if c.type == "PARTNER-WISH" and c.get("OBJ") == "KNIFE"]
+    assert wishes and set(wishes) == {"NO"}  # the old wish replaced, not kept beside the new
+
+    session.command(PLACE_RIGHT, protocol_answers(()))
+    later = session.command(PLACE_ON, protocol_answers(()))
+    assert "Last time you did not want the knife on the plate" in _texts(later, LineKind.INNER)
+    assert _texts(later, LineKind.OVERT)[0] == "As last time, I do not place the knife on the plate\u2026"
+    assert not _questions(later)
+    assert later.success, later.verdict
+    assert session.body.object_pose("knife")[0][1] > plate[1] + 0.05  # by the rule, as now wanted
+
+
+def test_a_yes_to_a_remembered_wish_lets_it_go_on(session):
+    session.command(PLACE_ON, protocol_answers(("yes",)))
+    session.command(PLACE_RIGHT, protocol_answers(()))
+    confirmed = session.command(PLACE_ON, protocol_answers(("Yes",)))
+    assert not _questions(confirmed) and confirmed.success, confirmed.verdict
+    assert "So I will do as you wish" in _texts(confirmed, LineKind.INNER)
+    plate, knife = session.body.object_pose("plate")[0], session.body.object_pose("knife")[0]
+    assert math.dist(knife[:2], plate[:2]) < 0.03

@@ -57,6 +57,10 @@ def test_a_session_goes_on_and_remembers():
     child.expect_exact("you> ")
     child.sendline("Place the knife on the plate")
     child.expect_exact("(thinks) Last time you wanted the knife on the plate")
+    child.expect_exact("ROBOT:     As last time, I place the knife on the plate…")
+    child.expect_exact("you (no to stop it, Enter to let it go on)> ")
+    assert "?" not in child.before  # nothing was asked
+    child.sendline("")
     child.expect(r"ACTION:\s+pick-place knife on the plate \(right arm, [0-9.]+ s\) done")
     assert "?" not in child.before  # nothing was asked before acting
     child.expect_exact("success: place knife on plate")
@@ -101,3 +105,34 @@ def test_mic_without_a_microphone_says_so():
         return  # a machine with a microphone records instead; nothing to refuse
     assert done.returncode == 1
     assert "no microphone" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_the_partner_contradicts_a_remembered_wish():
+    """The robot says aloud that it does as last time; the person says no: it stops, asks
+    again, and does what they answer now."""
+    child = _session("--context", "I1")
+    child.expect_exact("you> ")
+    child.sendline("Place the knife on the plate")
+    child.expect_exact("ROBOT:     Sorry, do you desire that?")
+    child.expect_exact("you> ")
+    child.sendline("yes")
+    child.expect_exact("success: place knife on plate")
+    child.expect_exact("you> ")
+    child.sendline("Place the knife at the right of the plate")
+    child.expect_exact("success: place knife right plate")
+    child.expect_exact("you> ")
+    child.sendline("Place the knife on the plate")
+    child.expect_exact("ROBOT:     As last time, I place the knife on the plate…")
+    child.expect_exact("you (no to stop it, Enter to let it go on)> ")
+    child.sendline("no")
+    child.expect_exact("ROBOT:     Sorry, do you desire that?")
+    assert "ACTION" not in child.before  # stopped before acting
+    child.expect_exact("you> ")
+    child.sendline("no")
+    child.expect_exact("(thinks) Ok, I will follow the etiquette")
+    child.expect_exact("success: place knife on plate")
+    child.expect_exact("you> ")
+    child.sendline("")
+    child.expect_exact("session ended after 3 commands (3 done right)")
+    child.expect(pexpect.EOF)
+    child.close()
