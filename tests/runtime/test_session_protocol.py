@@ -65,7 +65,7 @@ def test_the_report_json_holds_the_session_measures(table_setting):
 def test_another_domain_session():
     tables = load_model(ROOT / "domains" / "household")
     runner = TrialRunner(tables, scene_spec(tables["DOMAIN"]))
-    [session] = tables["DOMAIN"]["sessions"]
+    session = tables["DOMAIN"]["sessions"][0]
     results = run_session(runner, session)
     asked = [sum(line.kind == "overt" and line.text.endswith("?") for line in r.lines) for r in results]
     assert asked == [1, 0, 0, 0, 1, 0, 0]
@@ -74,6 +74,22 @@ def test_another_domain_session():
     assert [[(line.t, line.text) for line in r.lines] for r in again] == [[(line.t, line.text) for line in r.lines]
                                                                             for r in results]
     assert [r.firings for r in again] == [r.firings for r in results]
+
+
+def test_a_session_where_the_partner_changes_their_mind():
+    """Session 2 of the household: the partner contradicts the wish the robot says aloud;
+    it asks again, follows the new answer, and the next time recalls that one."""
+    tables = load_model(ROOT / "domains" / "household")
+    runner = TrialRunner(tables, scene_spec(tables["DOMAIN"]))
+    results = run_session(runner, tables["DOMAIN"]["sessions"][1])
+    asked = [sum(line.kind == "overt" and line.text.endswith("?") for line in r.lines) for r in results]
+    assert asked == [1, 0, 1, 0, 0]
+    assert all(r.success for r in results), [r.verdict for r in results if not r.success]
+    said = [[line.text for line in r.lines if line.kind == "overt"] for r in results]
+    assert said[2][0] == "As last time, I place the phone on the mat\u2026"
+    assert said[4][0] == "As last time, I do not place the phone on the mat\u2026"
+    # the phone ends where the rules have it, not on the mat (judged from the physics above)
+    assert [a["object"] for a in results[4].actions] == ["phone"]
 
 
 def test_the_sessions_command_reports(tmp_path):
