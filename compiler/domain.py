@@ -89,6 +89,7 @@ class DomainCheck:
         self.contexts = _declared(_of(files, n.Context), lambda c: c.id, report, "context")
         self.chains = _declared(_of(files, n.Chain), lambda c: c.name, report, "chain")
         self.etiquette = _of(files, n.Etiquette)
+        self.belongings = [b for bs in _of(files, n.Belongings) for b in bs.items]
         self.evaluations = _of(files, n.Evaluation)
         self.trials = _of(files, n.Trial)
         self.sessions = _of(files, n.Session)
@@ -124,6 +125,7 @@ class DomainCheck:
         self._etiquette()
         self._evaluations()
         self._pronouns()
+        self._belongings()
         self._chains()
         self._protocol()
         check_contract(self)
@@ -194,6 +196,18 @@ class DomainCheck:
                     self.report.error(rule.obj.span, f"the etiquette places {rule.obj.text} twice "
                                                      f"(first at {first_at(placed[rule.obj.name].span, rule.span)})")
                 placed[rule.obj.name] = rule
+
+    def _belongings(self) -> None:
+        owners = {w.sense.name for w in self.words if w.pos == "owner"}
+        seen: set[str] = set()
+        for item in self.belongings:
+            self._thing(item.obj, "a belonging")
+            if item.owner.name not in owners:
+                self.report.error(item.owner.span, f"a belonging names an owner no owner word of the vocabulary has "
+                                                   f"as its :sense: {item.owner.text}")
+            if item.obj.name in seen:
+                self.report.error(item.obj.span, f"the belongings give {item.obj.text} two owners")
+            seen.add(item.obj.name)
 
     def _pronouns(self) -> None:
         for word in self.words:
@@ -430,6 +444,15 @@ def _plan(check: DomainCheck) -> list[tuple[str, Span]]:
     return order
 
 
+def _word_phrase(word: n.Word) -> tuple[str, str] | None:
+    """What the robot says for a word in its own sentences: a position's phrase, an owner's sense."""
+    if word.pos == "position":
+        return ("str", phrase(word.sense.name))
+    if word.pos == "owner":
+        return ("str", word.sense.text.lower())
+    return None
+
+
 def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict[str, Any] | None]:
     """The chunks a domain adds to declarative memory, and its DOMAIN data (None if none)."""
     chunks: list[dict] = []
@@ -442,13 +465,17 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
         chunks.append(_chunk(f"WORD-{word.word.name}", "WORD", {
             "SYNTAX": ("str", word.word.text.lower()), "SENSE": word.sense.name, "POS": word.pos.upper(),
             "ACT": word.act.name if word.act else None,
-            "PHRASE": ("str", phrase(word.sense.name)) if word.pos == "position" else None}, word.span, sources))
+            "PHRASE": _word_phrase(word)}, word.span, sources))
     for etiquette in check.etiquette:
         for rule in etiquette.rules:
             obj, relation, anchor = rule.obj.name, rule.relation.name, rule.anchor.name
             chunks.append(_chunk(f"ETIQUETTE-{obj}", "INNER-ETIQUETTE-QUESTION", {
                 "POS": relation, "OBJ1": obj, "OBJ2": anchor, "SYMB": ("str", _sentence(obj, relation, anchor)),
                 "ABSENT": ("str", _absent_sentence(obj, relation, anchor))}, rule.span, sources))
+    for item in check.belongings:
+        chunks.append(_chunk(f"BELONGS-{item.obj.name}", "BELONGING", {
+            "OBJ": item.obj.name, "OWNER": item.owner.name, "PHRASE": ("str", item.owner.text.lower())},
+            item.span, sources))
     previous = None
     for obj, span in _plan(check):
         chunks.append(_chunk(f"PLAN-{obj}", "PLAN-STEP", {
@@ -490,6 +517,7 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
         "vocabulary": {w.word.name: {"pos": w.pos.upper(), "sense": w.sense.name, "act": w.act.name if w.act else None}
                        for w in check.words},
         "stop_words": tuple(sorted({w.name for w in check.stop_words})),
+        "belongings": {b.obj.name: b.owner.name for b in check.belongings},
         "etiquette": {"anchor": anchor, "rules": tuple((r.obj.name, r.relation.name, r.anchor.name)
                                                        for e in check.etiquette for r in e.rules),
                       "sources": {r.obj.name: _at(r.span) for e in check.etiquette for r in e.rules}},

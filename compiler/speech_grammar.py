@@ -11,7 +11,7 @@ Stop-words stand only where English commands of these shapes put them:
     giving     = GIVE-VERB [me] object [recipient]      (a verb whose act is GIVE)
     placing    = PLACE-VERB object [relation] [also]    (a verb whose act is PLACE)
     acting     = VERB object [relation | then]          (every other verb)
-    teaching   = object TEACH-VERB relation             ("the NOUN goes REL the NOUN")
+    teaching   = object TEACH-VERB (relation | OWNER)    ("the NOUN goes REL the NOUN", "the NOUN is mine")
     then       = and PLACE-VERB it relation             ("... and place it REL the NOUN")
     also       = and object relation                    ("... and the NOUN REL it": a second task)
     relation   = POSITION-PHRASE object | PLACE-PRONOUN ("there")
@@ -92,7 +92,7 @@ SHAPES: dict[str, Expr] = {
     "giving": Seq((Ref("give-verb"), Opt("me"), Ref("object"), Opt(Ref("recipient")))),
     "placing": Seq((Ref("place-verb"), Ref("object"), Opt(Ref("relation")), Opt(Ref("also")))),
     "acting": Seq((Ref("verb"), Ref("object"), Opt(Alt((Ref("relation"), Ref("then")))))),
-    "teaching": Seq((Ref("object"), Ref("teach-verb"), Ref("relation"))),
+    "teaching": Seq((Ref("object"), Ref("teach-verb"), Alt((Ref("relation"), Ref("owner"))))),
     "then": Seq(("and", Ref("place-verb"), "it", Ref("relation"))),
     "also": Seq(("and", Ref("object"), Ref("relation"))),
     "relation": Alt((Seq((Ref("position"), Ref("object"))), Ref("place-pronoun"))),
@@ -104,10 +104,10 @@ SHAPES: dict[str, Expr] = {
     "assent": Alt((Seq(("i", "do")), "please")),
 }
 # Word-list rules: the part of speech (DOMAIN vocabulary "pos") that fills them and, for verbs,
-# which acts (None: every act no other verb rule takes).
+# which acts (None: every act no other verb rule takes; an owner word's act is no verb's).
 WORD_RULES: dict[str, tuple[str, tuple[str, ...] | None]] = {
     "give-verb": ("VERB", ("GIVE",)), "place-verb": ("VERB", ("PLACE",)), "teach-verb": ("VERB", ("TEACH",)),
-    "verb": ("VERB", None), "noun": ("NOUN", None), "reply": ("ANSWER", None)}
+    "verb": ("VERB", None), "noun": ("NOUN", None), "reply": ("ANSWER", None), "owner": ("OWNER", None)}
 # Pronouns by what they stand for (runtime.requests resolves them).
 PRONOUN_RULES = {"object-pronoun": "OBJECT", "place-pronoun": "PLACE"}
 POSITION_RULE, PERSON_RULE = "position", "person"
@@ -168,7 +168,7 @@ def _word_lists(domain: dict[str, Any]) -> dict[str, Expr]:
     for rule, (pos, acts) in WORD_RULES.items():
         lists[rule] = Alt(tuple(sorted(
             w for w, entry in vocabulary.items() if entry["pos"] == pos
-            and (entry.get("act") in acts if acts else entry.get("act") not in named_acts))))
+            and (entry.get("act") in acts if acts else pos != "VERB" or entry.get("act") not in named_acts))))
     for rule, sense in PRONOUN_RULES.items():
         lists[rule] = Alt(tuple(sorted(w for w, entry in vocabulary.items()
                                        if entry["pos"] == "PRONOUN" and entry["sense"] == sense)))

@@ -52,10 +52,11 @@ def _word_entries(pos: str) -> Callable[[list[Symbol | dict[str, Any]]], list[n.
 _WORD: Pattern[Symbol | dict[str, Any]] = Alt(
     (NAME, ListOf(Seq((("word", NAME), ("opts", Keywords({":sense": NAME, ":act": NAME})))), "(word :sense s :act a)")),
     "a word or (word :sense s :act a)")
-_GROUPS = {"VERBS": "verb", "NOUNS": "noun", "POSITIONS": "position", "ANSWERS": "answer", "PRONOUNS": "pronoun"}
-VOCAB_GROUP = ListOf(Seq((("group", Sym("verbs, nouns, positions, answers or pronouns", names=tuple(_GROUPS))),
+_GROUPS = {"VERBS": "verb", "NOUNS": "noun", "POSITIONS": "position", "ANSWERS": "answer", "PRONOUNS": "pronoun",
+           "OWNERS": "owner"}
+VOCAB_GROUP = ListOf(Seq((("group", Sym("verbs, nouns, positions, answers, pronouns or owners", names=tuple(_GROUPS))),
                           ("words", Many(_WORD)))),
-                     "(verbs|nouns|positions|answers|pronouns word ...)")
+                     "(verbs|nouns|positions|answers|pronouns|owners word ...)")
 
 
 def _vocabulary(found: list[dict[str, Any]], span: Span) -> n.Node:
@@ -66,6 +67,11 @@ def _vocabulary(found: list[dict[str, Any]], span: Span) -> n.Node:
 
 
 RULE = ListOf(Seq((("obj", NAME), ("relation", NAME), ("anchor", NAME))), "(object relation anchor)")
+BELONGING = ListOf(Seq((("obj", NAME), ("owner", NAME))), "(object owner)")
+
+
+def _belongings(found: list[dict[str, Any]], span: Span) -> n.Node:
+    return n.Belongings(span, [n.Belonging(b["_span"], b["obj"], b["owner"]) for b in found])
 
 
 def _etiquette(found: dict[str, Any], span: Span) -> n.Node:
@@ -179,7 +185,8 @@ TOPLEVEL_FORMS.update({
                    lambda f, s: n.ObjectDecl(s, f["name"], _unkey(_props(f["props"]))),
                    "(object NAME :shape box|cylinder :size (x y z)|(r h) :mass kg :on CONTAINER|SURFACE :at (x y) [:yaw rad] [:color (r g b)])"),
     "VOCABULARY": Form(Many(VOCAB_GROUP), _vocabulary, "(vocabulary (verbs w (w :act a) ...) (nouns ...) (positions ...) (answers ...) "
-                                                        "[(pronouns (w :sense object|place) ...)])"),
+                                                        "[(pronouns (w :sense object|place) ...)] [(owners (w :sense owner [:act a]) ...)])"),
+    "BELONGINGS": Form(Many(BELONGING), _belongings, "(belongings (object owner) ...)"),
     "STOP-WORDS": Form(Many(NAME), lambda f, s: n.StopWords(s, f), "(stop-words word ...)"),
     "ETIQUETTE": Form(Seq((("anchor", Opt(Seq((("key", Sym(":anchor", names=(":ANCHOR",))), ("anchor", NAME)))) ),
                            ("rules", Many(RULE)))), _etiquette,

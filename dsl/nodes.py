@@ -265,7 +265,7 @@ class ObjectDecl(Node):
 @dataclass
 class Word(Node):
     word: Symbol
-    pos: str  # verb | noun | position
+    pos: str  # verb | noun | position | answer | pronoun | owner
     sense: Symbol
     act: Symbol | None
 
@@ -285,6 +285,18 @@ class EtiquetteRule(Node):
     obj: Symbol
     relation: Symbol
     anchor: Symbol
+
+
+@dataclass
+class Belonging(Node):
+    obj: Symbol
+    owner: Symbol  # the sense of an owner word of the vocabulary
+
+
+@dataclass
+class Belongings(Node):
+    """Whose things are, as the designer knows it; a partner may teach more (an owner word)."""
+    items: list[Belonging]
 
 
 @dataclass

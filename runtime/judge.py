@@ -13,7 +13,7 @@ doing it — unless the evaluation is negotiable and the partner, asked, agreed.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from collections.abc import Mapping
 from typing import Any
 
@@ -39,9 +39,12 @@ class Command:
     relation: str | None
     anchor: str | None
     answer: str | None
+    owner: str | None = None  # the sense of an owner word ("mine"): a fact taught, not a rule
 
     def describe(self) -> str:
         parts = [self.act or "?", self.obj or "?"]
+        if self.owner:
+            parts.append(f"of {self.owner}")
         if self.relation:
             parts += [self.relation, self.anchor or "?"]
         return " ".join(parts)
@@ -49,7 +52,7 @@ class Command:
 
 def parse_command(middleware: Middleware, text: str) -> Command:
     """The partner's meaning: the last verb's act, the first noun, the position, the second noun."""
-    act = obj = relation = anchor = answer = None
+    act = obj = relation = anchor = answer = owner = None
     for word in middleware.content(text):
         entry = middleware.vocabulary.get(word.text.upper())
         if entry is None:
@@ -66,7 +69,9 @@ def parse_command(middleware: Middleware, text: str) -> Command:
             relation = entry["sense"].lower()
         elif pos == "ANSWER":
             answer = entry["sense"].lower()
-    return Command(act, obj, relation, anchor, answer)
+        elif pos == "OWNER":
+            owner = entry["sense"].lower()
+    return Command(act, obj, relation, anchor, answer, owner)
 
 
 @dataclass(frozen=True)
@@ -79,17 +84,24 @@ class Verdict:
 def judge(domain: dict[str, Any], middleware: Middleware, table: set[str], command: str,
           answers: tuple[str, ...], asked: bool, body, acted_on: set[str],
           earlier: Mapping[Command, bool] | None = None,
-          taught: Mapping[str, tuple[str, str]] | None = None) -> Verdict:
+          taught: Mapping[str, tuple[str, str]] | None = None,
+          owned: Mapping[str, str] | None = None) -> Verdict:
     """`acted_on`: the objects of the actions the body executed. In a session, `earlier` is
     what the partner answered (yes: True) when asked about a task before (`consent`), which
-    stands for this task when the robot did not ask again, and `taught` the placement rules
-    the partner taught (`taught_rule`), which stand before the domain's own."""
+    stands for this task when the robot did not ask again, `taught` the placement rules
+    the partner taught (`taught_rule`), which stand before the domain's own, and `owned` the
+    act a pick of a thing becomes because the partner said whose it is (`taught_fact`)."""
     rules = {**placement_rules(domain), **(taught or {})}
     task = final_request(middleware, command, answers)
+    instead = (owned or {}).get(task.obj or "") if task.act == "pick" else None
+    if instead is not None:
+        task = replace(task, act=instead)
     said_yes = any(parse_command(middleware, a).answer == "yes" for a in answers)
     before = _answered_before(domain, task, earlier or {}) if not asked else None
     if before is not None:
         asked, said_yes = True, before
+    if task.act == TEACH and task.owner is not None:
+        return _told(task, domain, asked, acted_on)
     if task.act == TEACH:
         return _teaching(task, rules, asked, acted_on)
     if task.act == ARRANGE:
@@ -138,6 +150,38 @@ def _teaching(task: Command, rules: dict[str, tuple[str, str]], asked: bool, act
     if rule is not None and rule != (task.relation, task.anchor) and not asked:
         return Verdict(False, task.describe(), "the taught rule breaks a placement rule and the partner was not asked")
     return Verdict(True, task.describe(), "a rule taught: nothing to move")
+
+
+def _told(task: Command, domain: dict[str, Any], asked: bool, acted_on: set[str]) -> Verdict:
+    """A fact is told, nothing is to be moved; one against what the domain knows, only once
+    the partner was asked whether they meant it."""
+    if acted_on:
+        return Verdict(False, task.describe(), f"a fact was told, and the robot moved the {', '.join(sorted(acted_on))}")
+    known = _belongings(domain).get(task.obj or "")
+    if known is not None and known != task.owner and not asked:
+        return Verdict(False, task.describe(), f"the fact says otherwise than the domain ({task.obj} of {known}) "
+                                               "and the partner was not asked")
+    return Verdict(True, task.describe(), "a fact told: nothing to move")
+
+
+def _belongings(domain: dict[str, Any]) -> dict[str, str]:
+    return {obj.lower(): owner.lower() for obj, owner in domain.get("belongings", {}).items()}
+
+
+def taught_fact(domain: dict[str, Any], middleware: Middleware, command: str,
+                answers: tuple[str, ...]) -> tuple[str, str | None] | None:
+    """(object, the act a pick of it becomes, from the owner word) that the partner told and
+    stood by: a fact the domain does not contradict, or one the partner, asked, said yes to."""
+    task = parse_command(middleware, command)
+    if task.act != TEACH or task.obj is None or task.owner is None:
+        return None
+    known = _belongings(domain).get(task.obj)
+    said = [c.answer for c in (parse_command(middleware, a) for a in answers) if c.answer is not None]
+    if known is not None and known != task.owner and said[-1:] != ["yes"]:
+        return None
+    act = next((w["act"] for w in domain["vocabulary"].values()
+                if w["pos"] == "OWNER" and w["sense"].lower() == task.owner), None)
+    return task.obj, act.lower() if act else None
 
 
 def _answered_before(domain: dict[str, Any], task: Command, earlier: Mapping[Command, bool]) -> bool | None:

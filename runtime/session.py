@@ -3,7 +3,7 @@
 The body keeps its scene (objects stay where the last command put them) and the model its
 memory. What the robot did changes what it believes, the ACT-R way: once it has moved an
 object, its belief about it (the object's inner-where chunk) is modified, which counts as a
-reference to it. A conflict the partner resolved, and a rule the partner taught, the model
+reference to it. A conflict the partner resolved, and a rule or a fact the partner taught, the model
 keeps itself as chunks about this partner (runtime/models/inner-speech.lisp), which decay
 with base-level learning; without inner speech the routines keep nothing. When the robot
 says aloud that it does as the partner wanted last time and the partner contradicts it, the
@@ -24,7 +24,7 @@ from typing import Any
 from runtime.body.interface import ActionRecord, Body
 from runtime.body.robot import RobotState
 from runtime.engine.trace import TraceSink
-from runtime.judge import Command, consent, taught_rule
+from runtime.judge import Command, consent, taught_fact, taught_rule
 from runtime.partner import Answerer, Heard, is_question, protocol_answers
 from runtime.requests import Referents, tasks
 from runtime.scene_from_domain import name
@@ -71,6 +71,7 @@ class Session:
     # experimenter records them (judge)
     consents: dict[Command, bool] = field(default_factory=dict)
     taught: dict[str, tuple[str, str]] = field(default_factory=dict)
+    owned: dict[str, str] = field(default_factory=dict)  # what a pick of the partner's thing becomes
     results: list[TrialResult] = field(default_factory=list)
     referents: Referents = field(default_factory=Referents)  # what "it" and "there" stand for
     _mind: Mind | None = None
@@ -130,7 +131,8 @@ class Session:
         assert self.body is not None
         table = setting_objects(self.body, self.setting)
         spec = TrialSpec(len(self.results) + 1, self.context, heard.text, replies, None, heard.unclear)
-        result = self.runner.command(self.mind, spec, answer, table, start, self.consents, self.taught)
+        result = self.runner.command(self.mind, spec, answer, table, start, self.consents, self.taught,
+                                     self.owned)
         answers = tuple(line.text for line in result.lines if line.kind == LineKind.PARTNER)[1:]
         given = consent(self.mind.middleware, heard.text, answers) if questions(result) else None
         if given is not None:
@@ -140,6 +142,13 @@ class Session:
         rule = taught_rule(self.runner.domain, self.mind.middleware, heard.text, answers)
         if rule is not None:
             self.taught[rule[0]] = rule[1]
+        fact = taught_fact(self.runner.domain, self.mind.middleware, heard.text, answers)
+        if fact is not None:
+            obj, act = fact
+            if act is None:
+                self.owned.pop(obj, None)
+            else:
+                self.owned[obj] = act
         self.results.append(result)
         return result
 

@@ -276,11 +276,12 @@ class TrialRunner:
 
     def command(self, mind: "Mind", spec: TrialSpec, answer: Answerer | None, table: set[str],
                 start_s: float = 0.0, earlier: Mapping[Command, bool] | None = None,
-                taught: Mapping[str, tuple[str, str]] | None = None) -> TrialResult:
+                taught: Mapping[str, tuple[str, str]] | None = None,
+                owned: Mapping[str, str] | None = None) -> TrialResult:
         """The partner says `spec`'s command at `start_s` (model time), the model runs until it
         has nothing left to do, and the outcome is judged and measured from `start_s` on.
-        `table` is what stands on the setting surface as the command is given; `earlier` and
-        `taught`, what the partner answered and taught before this command (judge)."""
+        `table` is what stands on the setting surface as the command is given; `earlier`,
+        `taught` and `owned`, what the partner answered and taught before this command (judge)."""
         mind.lines = []
         firsts = len(mind.firings.firings), len(mind.port.actions)
         partner = Partner(Heard(spec.say, spec.unclear), answer or protocol_answers(spec.replies), mind.middleware,
@@ -300,7 +301,8 @@ class TrialRunner:
         body = mind.port.body
         try:
             verdict = judge(self.domain, mind.middleware, table, spec.say, partner.answers_given(),
-                            partner.questions > 0, body, {a.object for a in actions if a.executed}, earlier, taught)
+                            partner.questions > 0, body, {a.object for a in actions if a.executed}, earlier, taught,
+                            owned)
         except Exception as exc:  # a body left in a state the judge cannot read
             error = error or f"judging the final state failed: {type(exc).__name__}: {exc}"
             verdict = Verdict(False, spec.say, "")

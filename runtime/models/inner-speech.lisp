@@ -29,12 +29,17 @@
 
   (chunk-type task state step mode verb act vtext obj otext rel rtext anchor atext
               erel eanchor absent arm question answer turn why risk benefit negotiable unclear
-              partner recalled kept resume taught consent plan plan-at missed wished)
+              partner recalled kept resume taught consent plan plan-at missed wished
+              owner owner-text owner-act owned)
   ;; What a partner answered to a conflict (a session's partner, named in its goals): to an
   ;; etiquette question (obj rel anchor), or to a negotiable evaluation (act obj [anchor]).
   (chunk-type partner-wish wish-of act obj rel anchor answer)
   ;; A placement rule a partner taught (a verb whose act is teach: "The X goes at the left of the Y").
   (chunk-type taught-rule obj1 pos obj2 symb absent taught-by)
+  ;; Whose a thing is: the domain's (belongings ...), or what a partner taught ("The X is
+  ;; mine": an owner word); act is what a pick of the thing becomes (the owner word's :act).
+  ;; Requests name phrase, a slot only belongings have (ACT-R matches any chunk with the slots).
+  (chunk-type belonging obj owner phrase act taught-by)
   (add-dm (begin isa task state listen mode command))
   (goal-focus begin)
 
@@ -66,7 +71,7 @@
    ==>
      =goal> state listen mode command verb =a act =a vtext =s obj nil otext nil rel nil rtext nil
             anchor nil atext nil erel nil eanchor nil absent nil arm nil question nil answer nil
-            recalled nil kept nil consent nil wished nil)
+            recalled nil kept nil consent nil wished nil owner nil owner-text nil owner-act nil owned nil)
 
   (p encode-object
      =goal> isa task state recall obj nil
@@ -92,6 +97,18 @@
      =retrieval> isa word pos answer sense =a
    ==>
      =goal> state listen answer =a)
+
+  (p encode-owner
+     =goal> isa task state recall
+     =retrieval> isa word pos owner sense =s phrase =t act =a
+   ==>
+     =goal> state listen owner =s owner-text =t owner-act =a)
+
+  (p encode-owner-without-act
+     =goal> isa task state recall
+     =retrieval> isa word pos owner sense =s phrase =t act nil
+   ==>
+     =goal> state listen owner =s owner-text =t owner-act nil)
 
   (p unknown-word
      =goal> isa task state recall
@@ -935,6 +952,97 @@
    ==>
      =goal> state done)
 
+  ;; ---- being told a fact: whose a thing is ----------------------------------------------
+  ;; The robot repeats it to itself, weighs it against what it knows (asking when the two
+  ;; disagree), and keeps it as a belonging chunk about this partner.
+  (p say-taught-fact
+     =goal> isa task state understood act teach rel nil - owner nil otext =o owner-text =t
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "The " =o " belongs to the " =t)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step weigh-fact)
+
+  (p weigh-taught-fact
+     =goal> isa task state ready step weigh-fact obj =o
+   ==>
+     +retrieval> isa belonging obj =o - phrase nil taught-by nil
+     =goal> state weighing-fact)
+
+  (p taught-fact-agrees
+     =goal> isa task state weighing-fact owner =w
+     =retrieval> isa belonging owner =w
+   ==>
+     =goal> state ready step keep-fact)
+
+  (p taught-fact-is-new
+     =goal> isa task state weighing-fact
+     ?retrieval> buffer failure
+   ==>
+     =goal> state ready step keep-fact)
+
+  (p taught-fact-differs
+     =goal> isa task state weighing-fact owner =w otext =o
+     =retrieval> isa belonging - owner =w phrase =t
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "I knew the " =o " belongs to the " =t)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step contravene-fact)
+
+  (p contravene-fact
+     =goal> isa task state ready step contravene-fact
+   ==>
+     +retrieval> isa turns-link chain belonging inner-turn-1 nil
+     =goal> state next step fact-dilemma)
+
+  (p taught-fact-accepted
+     =goal> isa task state ready step fact-dilemma answer yes
+   ==>
+     =goal> state ready step keep-fact)
+
+  (p taught-fact-declined
+     =goal> isa task state ready step fact-dilemma - answer yes
+   ==>
+     =goal> state done step declined)
+
+  (p keep-taught-fact
+     =goal> isa task state ready step keep-fact obj =o owner =w owner-text =t - owner-act nil owner-act =a partner =p
+     ?imaginal> state free
+   ==>
+     +imaginal> isa belonging obj =o owner =w phrase =t act =a taught-by =p
+     =goal> state keeping resume ready step remember-rule)
+
+  (p keep-taught-fact-without-act
+     =goal> isa task state ready step keep-fact obj =o owner =w owner-text =t owner-act nil partner =p
+     ?imaginal> state free
+   ==>
+     +imaginal> isa belonging obj =o owner =w phrase =t taught-by =p
+     =goal> state keeping resume ready step remember-rule)
+
+  ;; In a session, before a thing is picked: what this partner said of whose it is, when
+  ;; that asks for another act (the partner's things are handed over, not put away).
+  (p recall-owner
+     =goal> isa task state ready step evaluate act pick - partner nil partner =p obj =o owned nil
+   ==>
+     +retrieval> isa belonging obj =o - phrase nil taught-by =p - act nil
+     =goal> state recall-owner owned t)
+
+  (p owner-asks-another-act
+     =goal> isa task state recall-owner otext =o
+     =retrieval> isa belonging phrase =t act =a
+     ?vocal> state free
+   ==>
+     !bind! =turn (concatenate 'string "You told me the " =o " belongs to the " =t)
+     +vocal> cmd subvocalize string =turn
+     =goal> state echo-wait step evaluate act =a)
+
+  (p owner-not-told
+     =goal> isa task state recall-owner
+     ?retrieval> buffer failure
+   ==>
+     =goal> state ready step evaluate)
+
   ;; ---- a whole goal: the rules as a plan (a verb whose act is arrange) --------------------
   ;; The robot goes through the domain's plan (plan-step chunks: the anchor first, then each
   ;; object after the one it is placed by), telling itself each step, placing what is not on
@@ -1140,9 +1248,9 @@
   (spp (say-task-with-place say-task) :u 10)
   ;; Memory of the partner before the question and before the decision.
   (spp (recall-partner-wish keep-partner-wish rehearse-partner-wish recall-taught-rule no-taught-rule
-        remembered-wish-stands remembered-wish-contradicted
+        remembered-wish-stands remembered-wish-contradicted recall-owner
         recall-partner-consent recall-partner-consent-with keep-partner-consent keep-partner-consent-with) :u 10)
-  (spp (say-taught-rule plan-the-goal) :u 20)
+  (spp (say-taught-rule say-taught-fact plan-the-goal) :u 20)
   (spp plan-goes-on :u 5)
 )
 
@@ -1174,6 +1282,13 @@
   "So I will follow the etiquette")
 (chain taught
   (say "Ok, I will remember it"))
+(chain belonging
+  "What I know is not what I am told"
+  (ask "Sorry, are you sure?"))
+(chain belonging-yes :after belonging :on yes
+  "Ok, I was wrong")
+(chain belonging-no :after belonging :on no
+  "Ok, I will keep what I know")
 (chain remembered-consent
   "So I will do it, as you wanted")
 (chain remembered-refusal
@@ -1238,6 +1353,9 @@
   recall-taught-rule no-taught-rule say-taught-rule weigh-taught-rule taught-rule-agrees taught-rule-is-new
   taught-rule-differs taught-rule-differs-in-anchor contravene-rule taught-rule-accepted taught-rule-declined
   keep-taught-rule remember-taught-rule taught
+  say-taught-fact weigh-taught-fact taught-fact-agrees taught-fact-is-new
+  taught-fact-differs contravene-fact taught-fact-accepted taught-fact-declined keep-taught-fact
+  keep-taught-fact-without-act recall-owner owner-asks-another-act owner-not-told
   recall-partner-consent recall-partner-consent-with partner-consented partner-refused partner-consent-forgotten
   follow-remembered-consent follow-remembered-refusal keep-partner-consent keep-partner-consent-with
   plan-the-goal first-plan-step next-plan-step plan-step-recalled plan-object-in-place plan-object-to-place
@@ -1248,14 +1366,14 @@
   announce-action act hand-over action-done action-failed finished give-up)
 
 (tag conflict
-  remembered-wish-contradicted taught-rule-differs taught-rule-differs-in-anchor recall-partner-consent recall-partner-consent-with heard-unclearly answer-unclear action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
+  taught-fact-differs remembered-wish-contradicted taught-rule-differs taught-rule-differs-in-anchor recall-partner-consent recall-partner-consent-with heard-unclearly answer-unclear action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
   etiquette-differs-in-anchor etiquette-near-elsewhere right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy
   routine-already-on-table routine-unknown-object routine-wrong-relation
   routine-wrong-anchor routine-near-elsewhere)
 
 (tag decision
-  announce-remembered-wish announce-remembered-refusal taught-rule-accepted taught-rule-declined refuse refuse-unpersuaded persuaded discrepancy-unresolved new-command-heard dilemma-yes dilemma-no
+  taught-fact-accepted taught-fact-declined announce-remembered-wish announce-remembered-refusal taught-rule-accepted taught-rule-declined refuse refuse-unpersuaded persuaded discrepancy-unresolved new-command-heard dilemma-yes dilemma-no
   right-arm-ok left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails
   routine-already-on-table routine-unknown-object routine-wrong-relation
   routine-wrong-anchor routine-near-elsewhere routine-failed)

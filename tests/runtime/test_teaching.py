@@ -89,3 +89,70 @@ def test_the_routines_are_not_taught(i6):
     s = i6(inner_speech=False)
     s.command(TEACH_GLASS, protocol_answers(("Yes",)))
     assert not _taught_chunks(s)
+
+
+# ---- a fact: whose a thing is (the household's owner words and belongings) ----------------
+
+@pytest.fixture(scope="module")
+def desk():
+    from compiler.build import load_model
+    from runtime.scene_from_domain import scene_spec
+    from runtime.trial import TrialRunner
+    from tests.runtime.conftest import ROOT
+
+    tables = load_model(ROOT / "domains" / "household")
+    return TrialRunner(tables, scene_spec(tables["DOMAIN"]))
+
+
+@pytest.fixture
+def h1(desk):
+    sessions = []
+
+    def make(**kw):
+        sessions.append(Session(desk, "H1", **kw))
+        return sessions[-1]
+    yield make
+    for s in sessions:
+        s.close()
+
+
+def _on_desk(session, obj):
+    from runtime.session import setting_objects
+    return obj in setting_objects(session.body, session.setting)
+
+
+def test_a_taught_fact_changes_a_later_action(h1):
+    untold = h1()
+    plain = untold.command("Pick the phone", protocol_answers(()))
+    assert plain.success and _on_desk(untold, "phone") and "phone" not in untold.body.handed_over
+
+    told = h1()
+    fact = told.command("The phone is mine", protocol_answers(()))
+    assert _inner(fact)[0] == "The phone belongs to the partner"
+    assert questions(fact) == 0 and fact.success and not fact.actions
+    later = told.command("Pick the phone", protocol_answers(()))
+    assert "You told me the phone belongs to the partner" in _inner(later)
+    assert later.success, later.verdict
+    # handed to the partner, not put away on the desk: the physics says so
+    assert "phone" in told.body.handed_over and not _on_desk(told, "phone")
+
+
+def test_a_fact_against_what_the_robot_knows_raises_the_dialogue(h1):
+    s = h1()
+    fact = s.command("The remote is mine", protocol_answers(("Yes",)))
+    assert _inner(fact)[:3] == ["The remote belongs to the partner", "I knew the remote belongs to the robot",
+                                "What I know is not what I am told"]
+    assert questions(fact) == 1 and fact.success, fact.verdict
+    later = s.command("Pick the remote", protocol_answers(()))
+    assert later.success and "remote" in s.body.handed_over
+
+
+def test_a_fact_the_partner_does_not_stand_by_is_not_kept(h1):
+    s = h1()
+    fact = s.command("The remote is mine", protocol_answers(("No",)))
+    assert questions(fact) == 1 and fact.success
+    assert "Ok, I will keep what I know" in _inner(fact)
+    later = s.command("Pick the remote", protocol_answers(()))
+    assert not any(t.startswith("You told me") for t in _inner(later))
+    assert later.success, later.verdict
+    assert "remote" not in s.body.handed_over and _on_desk(s, "remote")

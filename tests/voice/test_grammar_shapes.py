@@ -175,3 +175,19 @@ def test_a_position_s_phrase_keeps_the_words_the_domain_lists():
     assert not accepts(full.rules, "put the box left the box".split())
     assert accepts(bare.rules, "put box left box".split()) and accepts(bare.rules, "put box on box".split())
     assert set(bare.words) == {"put", "box", "left", "on"}
+
+
+@pytest.fixture(scope="module")
+def desk() -> dict:
+    return load_model(ROOT / "domains" / "household")["DOMAIN"]
+
+
+@pytest.mark.parametrize("text, heard", [
+    ("the phone is mine", True),      # a taught fact: an owner word where a rule has its place
+    ("the remote is yours", True),
+    ("the phone is", False),
+    ("is the phone mine", False),
+    ("the phone is mine at the left of the mat", False),
+])
+def test_a_taught_fact_is_heard(desk, text, heard):
+    assert accepts(speech_grammar(desk).rules, text.split()) is heard
