@@ -474,7 +474,7 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
                 "ABSENT": ("str", _absent_sentence(obj, relation, anchor))}, rule.span, sources))
     for item in check.belongings:
         chunks.append(_chunk(f"BELONGS-{item.obj.name}", "BELONGING", {
-            "OBJ": item.obj.name, "OWNER": item.owner.name, "PHRASE": ("str", item.owner.text.lower())},
+            "THING": item.obj.name, "OWNER": item.owner.name, "PHRASE": ("str", item.owner.text.lower())},
             item.span, sources))
     previous = None
     for obj, span in _plan(check):

@@ -38,8 +38,9 @@
   (chunk-type taught-rule obj1 pos obj2 symb absent taught-by)
   ;; Whose a thing is: the domain's (belongings ...), or what a partner taught ("The X is
   ;; mine": an owner word); act is what a pick of the thing becomes (the owner word's :act).
-  ;; Requests name phrase, a slot only belongings have (ACT-R matches any chunk with the slots).
-  (chunk-type belonging obj owner phrase act taught-by)
+  ;; Requests name phrase, a slot only belongings have (ACT-R matches any chunk with the slots);
+  ;; thing, not obj, so that a belonging never answers a request for where an object is.
+  (chunk-type belonging thing owner phrase act taught-by)
   (add-dm (begin isa task state listen mode command))
   (goal-focus begin)
 
@@ -966,7 +967,7 @@
   (p weigh-taught-fact
      =goal> isa task state ready step weigh-fact obj =o
    ==>
-     +retrieval> isa belonging obj =o - phrase nil taught-by nil
+     +retrieval> isa belonging thing =o - phrase nil taught-by nil
      =goal> state weighing-fact)
 
   (p taught-fact-agrees
@@ -1010,14 +1011,14 @@
      =goal> isa task state ready step keep-fact obj =o owner =w owner-text =t - owner-act nil owner-act =a partner =p
      ?imaginal> state free
    ==>
-     +imaginal> isa belonging obj =o owner =w phrase =t act =a taught-by =p
+     +imaginal> isa belonging thing =o owner =w phrase =t act =a taught-by =p
      =goal> state keeping resume ready step remember-rule)
 
   (p keep-taught-fact-without-act
      =goal> isa task state ready step keep-fact obj =o owner =w owner-text =t owner-act nil partner =p
      ?imaginal> state free
    ==>
-     +imaginal> isa belonging obj =o owner =w phrase =t taught-by =p
+     +imaginal> isa belonging thing =o owner =w phrase =t taught-by =p
      =goal> state keeping resume ready step remember-rule)
 
   ;; In a session, before a thing is picked: what this partner said of whose it is, when
@@ -1025,7 +1026,7 @@
   (p recall-owner
      =goal> isa task state ready step evaluate act pick - partner nil partner =p obj =o owned nil
    ==>
-     +retrieval> isa belonging obj =o - phrase nil taught-by =p - act nil
+     +retrieval> isa belonging thing =o - phrase nil taught-by =p - act nil
      =goal> state recall-owner owned t)
 
   (p owner-asks-another-act

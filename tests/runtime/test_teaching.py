@@ -156,3 +156,12 @@ def test_a_fact_the_partner_does_not_stand_by_is_not_kept(h1):
     assert not any(t.startswith("You told me") for t in _inner(later))
     assert later.success, later.verdict
     assert "remote" not in s.body.handed_over and _on_desk(s, "remote")
+
+
+def test_whose_a_thing_is_is_not_where_it_is(h1):
+    """A belonging chunk never answers the robot's question where a thing is: once it has put
+    the remote on the desk, it knows the remote is there."""
+    s = h1()
+    assert s.command("Pick the remote", protocol_answers(())).success
+    again = s.command("Pick the remote", protocol_answers(("Give me the pen",)))
+    assert "The object is already on the table" in _inner(again)
