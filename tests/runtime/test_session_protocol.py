@@ -92,6 +92,23 @@ def test_a_session_where_the_partner_changes_their_mind():
     assert [a["object"] for a in results[4].actions] == ["phone"]
 
 
+def test_a_session_of_taught_facts():
+    """Session 3 of the household: told whose the phone and the remote are (the remote after a
+    question, the robot having known it as its own), the robot hands them over when asked to
+    pick them; the same session and seed give the same transcript."""
+    tables = load_model(ROOT / "domains" / "household")
+    runner = TrialRunner(tables, scene_spec(tables["DOMAIN"]))
+    session = tables["DOMAIN"]["sessions"][2]
+    results = run_session(runner, session)
+    asked = [sum(line.kind == "overt" and line.text.endswith("?") for line in r.lines) for r in results]
+    assert asked == [0, 0, 1, 0]
+    assert all(r.success for r in results), [r.verdict for r in results if not r.success]
+    assert [r.verdict.reason for r in results[1::2]] == ["handed over", "handed over"]
+    again = run_session(runner, session)
+    assert [[(line.t, line.text) for line in r.lines] for r in again] == [[(line.t, line.text) for line in r.lines]
+                                                                            for r in results]
+
+
 def test_the_sessions_command_reports(tmp_path):
     done = subprocess.run([sys.executable, "-m", "runtime.cli", "sessions", "domains/household",
                            "--json", str(tmp_path / "s.json"), "--report", str(tmp_path / "report")],
