@@ -23,7 +23,7 @@ from voice_data import DATA
 ROOT = Path(__file__).resolve().parents[2]
 DOMAINS = [*sorted(p for p in (ROOT / "domains").iterdir() if p.is_dir()), *sorted((ROOT / "tests" / "data" / "domains").iterdir())]
 # English cannot be read without these; every other word of every grammar is absent from the text.
-FUNCTION_WORDS = {"a", "and", "at", "for", "i", "it", "me", "my", "of", "on", "the", "to", "you"}
+FUNCTION_WORDS = {"a", "and", "at", "for", "i", "is", "it", "me", "my", "of", "on", "the", "there", "to", "you"}
 
 
 def _means(path: Path) -> np.ndarray:
