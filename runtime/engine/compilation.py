@@ -557,7 +557,8 @@ _CLEARED = (2, 6, 10, 14, 18, 22, 26, 30)
 _MODIFIED = (9, 11, 13, 15, 25, 27, 29)
 
 
-def retrieval_reason(i1: int, i2: int, failed: Check | bool | None) -> str:
+def _harvest_reason(i1: int, i2: int, failed: Check | bool | None) -> str | None:
+    """The reasons the retrieval and perceptual styles share, in the order ACT-R tests them."""
     if failed is _r_b_c1:
         return ("when the first production makes a request and the second does not harvest it the second can "
                 "only query for state busy or buffer empty.")
@@ -573,7 +574,12 @@ def retrieval_reason(i1: int, i2: int, failed: Check | bool | None) -> str:
         return "the buffer is explicitly cleared in the second production."
     if i2 in _MODIFIED:
         return "buffer modification actions in second production are not allowed."
-    return "strict harvesting should have prevented the buffer condition from matching in the second production."
+    return None
+
+
+def retrieval_reason(i1: int, i2: int, failed: Check | bool | None) -> str:
+    return _harvest_reason(i1, i2, failed) or (
+        "strict harvesting should have prevented the buffer condition from matching in the second production.")
 
 
 _G_CLEARED = (2, 6, 10, 11, 14, 15, 42, 43, 46, 47)
@@ -804,21 +810,9 @@ MOTOR_TABLE = _table("20 16 M-B-C1;20 0 T;16 20 M-B-C2;16 16 M-B-C2;16 4 T;16 0 
 
 
 def perceptual_reason(i1: int, i2: int, failed: Check | bool | None) -> str:
-    if failed is _r_b_c1:
-        return ("when the first production makes a request and the second does not harvest it the second can "
-                "only query for state busy or buffer empty.")
-    if failed is _r_b_c2:
-        return "the queries in both productions must be the same."
-    if i1 > 30 or i1 in _MODIFIED:
-        return "buffer modification actions in first production are not allowed."
-    if i2 > 30:
-        return "buffer modification actions in second production are not allowed."
-    if i1 in _CLEARED:
-        return "the buffer is explicitly cleared in the first production."
-    if i2 in _CLEARED:
-        return "the buffer is explicitly cleared in the second production."
-    if i2 in _MODIFIED:
-        return "buffer modification actions in second production are not allowed."
+    shared = _harvest_reason(i1, i2, failed)
+    if shared is not None:
+        return shared
     if i2 in (4, 20):
         return "both productions make a request."
     if i1 in (4, 12, 20, 28):
