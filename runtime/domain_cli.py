@@ -28,6 +28,17 @@ def _fail(message: str) -> int:
     return 1
 
 
+def _write_json(path: str, data: Any, kept: str = "") -> bool:
+    """Write `data` as JSON to `path` and say so, or say why not (with what is kept elsewhere)."""
+    try:
+        write_atomic(Path(path), json.dumps(data, indent=1) + "\n")
+    except OSError as error:
+        _fail(f"cannot write {path}: {error.strerror or error}{kept}")
+        return False
+    print(f"wrote {path}")
+    return True
+
+
 def _load(args: argparse.Namespace) -> dict[str, Any]:
     """A domain has a scene; one without a model of its own runs on the shared one."""
     tables = load_model(args.source, getattr(args, "trials", None))
@@ -269,12 +280,8 @@ def experiment(args: argparse.Namespace) -> int:
     if interrupted:
         print(f"{interrupted} trials were interrupted by a fault (\"interrupted\": true in the JSON)")
     kept = f"; every trial is in the journal {journal.path}: rerun with --resume to write it again"
-    if args.json:
-        try:
-            write_atomic(Path(args.json), json.dumps(experiment_json(blocks), indent=1) + "\n")
-        except OSError as error:
-            return _fail(f"cannot write {args.json}: {error.strerror or error}{kept}")
-        print(f"wrote {args.json}")
+    if args.json and not _write_json(args.json, experiment_json(blocks), kept):
+        return 1
     if args.report:
         from runtime.report import write_report
 
@@ -309,12 +316,8 @@ def sessions(args: argparse.Namespace) -> int:
                   f"N {block.n}  Ts {block.ts}  t_d {block.td_mean_ms / 1000:.1f} s  t_e {block.te_mean_ms / 1000:.1f} s"
                   f"  questions {' '.join(map(str, run.questions(block.inner_speech)))}"
                   f"  (per command {first:.2f} asked first, {again:.2f} asked again)")
-    if args.json:
-        try:
-            write_atomic(Path(args.json), json.dumps(sessions_json(runs), indent=1) + "\n")
-        except OSError as error:
-            return _fail(f"cannot write {args.json}: {error.strerror or error}")
-        print(f"wrote {args.json}")
+    if args.json and not _write_json(args.json, sessions_json(runs)):
+        return 1
     if args.report:
         settings = (f"Domain `{args.source}`, seed {args.seed or 0}, {args.mode} execution "
                     f"(`innerspeech sessions {args.source} --seed {args.seed or 0} --mode {args.mode} --report DIR`).")
