@@ -38,16 +38,15 @@ def test_a_domain_with_faults_says_what_no_arm_can_do_and_why(bad_run):
             f"{at}:23:1: glass: {heavy}",
             f"{at}:23:1: glass: pick from the basket: no arm: {heavy}",
             f"{rule}:11:3: glass: place over the knife: no arm: {heavy}",
-            f"{rule}:7:3: napkin: place under the plate: right arm: the right arm cannot reach the target of "
-            "the napkin holding it the way it can grasp it, left arm: the left arm cannot reach the napkin "
-            "without a collision"):
+            f"{rule}:7:3: napkin: place under the plate: right arm: the right arm cannot reach the napkin "
+            "without a collision, left arm: the left arm cannot reach the target of the napkin holding it the "
+            "way it can grasp it"):
         assert line in lines
-    # What only the faults spoil is still done.
-    assert f"{at}:19:1: napkin: pick from the basket: right arm ok, left arm: the left arm cannot reach " \
-           "the napkin without a collision" in lines
+    # What only the faults spoil is still done, by either arm: the base moves the left arm
+    # within reach of the basket at the robot's right.
+    assert f"{at}:19:1: napkin: pick from the basket: right arm ok, left arm ok" in lines
     # The glass stands over the knife: while the knife's place is tried it waits at its start.
-    assert f"{rule}:9:3: knife: place at the right of the plate: right arm ok, left arm: the left arm cannot " \
-           "reach the knife without a collision" in lines
+    assert f"{rule}:9:3: knife: place at the right of the plate: right arm ok, left arm ok" in lines
     assert lines[-1].startswith("6 picks and 6 placements: no arm can do 5: ")
     assert "glass (pick from the basket)" in lines[-1] and "napkin (place under the plate)" in lines[-1]
 
@@ -55,11 +54,18 @@ def test_a_domain_with_faults_says_what_no_arm_can_do_and_why(bad_run):
 def test_the_table_setting_domain_is_probed_arm_by_arm():
     result = probe(load_model(ROOT / "domains" / "table_setting")["DOMAIN"])
     picks = {c.obj: c for c in result.picks}
-    # The basket stands at the robot's right: the left arm reaches none of it.
+    # The basket stands at the robot's right: the right arm reaches it from where the robot
+    # stands, the left arm after the base moves. Only the plate, wider than the hand opens, is
+    # beyond both.
     for obj in ("napkin", "fork", "knife", "spoon", "glass"):
-        assert picks[obj].refusals["right"] is None
-        assert picks[obj].refusals["left"] == f"the left arm cannot reach the {obj} without a collision"
+        assert picks[obj].refusals == {"right": None, "left": None}, obj
+    too_big = "the plate is too big for the hand: 11 cm across, and the hand opens 9 cm"
+    assert picks["plate"].refusals == {"right": too_big, "left": too_big}
     assert not picks["plate"].possible
+    assert result.limits == [f"{ROOT}/domains/table_setting/scene.actr:20:1: plate: {too_big}"]
+    for placement in result.placements:
+        expected = too_big if placement.obj == "plate" else None
+        assert placement.refusals == {"right": expected, "left": expected}, placement.obj
     assert [c.obj for c in result.placements] == ["plate", "napkin", "fork", "knife", "spoon", "glass"]
     spoon = next(c for c in result.placements if c.obj == "spoon")
     # Its anchor, the knife, waits in the basket: its place is still right of the knife's place.

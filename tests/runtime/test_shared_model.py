@@ -13,6 +13,7 @@ from compiler.build import load_model, source_files, source_hash
 from compiler.extend import find_library
 from runtime.body.relations import resolve
 from runtime.body.spec import Target
+from runtime.probe import probe
 from runtime.scaffold import scaffold
 from runtime.scene_from_domain import scene_spec
 from runtime.trial import TrialRunner, TrialSpec
@@ -61,6 +62,11 @@ def test_the_domains_hold_no_production_and_run_on_the_library():
         assert len(tables["PRODUCTIONS"]) >= 100
 
 
+# What the robot thinks before it chooses an arm for "Pick the lid" with the bowl on the table.
+_PICK_THE_LID = ["I have to pick the lid", "Where is the lid?", "I did not pick it before. I can pick it now!",
+                 "What does the etiquette require?", "The lid has to stay on the bowl"]
+
+
 @pytest.mark.parametrize("state", ["ok", "batt-low", "right-ko", "left-ko", "right-hot", "left-hot"])
 def test_every_robot_state_ends_the_task_with_something_said(template, tmp_path, state):
     domain = _domain(template, tmp_path, protocol=f"(context S1 :state {state} :table (bowl))")
@@ -69,18 +75,55 @@ def test_every_robot_state_ends_the_task_with_something_said(template, tmp_path,
     assert _said(result, "overt"), "the partner hears how it ended"
     arms = [a["arm"] for a in result.actions if a["executed"]]
     inner = _said(result, "inner")
-    # The tray is at the robot's right, out of the left arm's reach.
+    # The tray is at the robot's right: the right arm reaches it from where the robot stands,
+    # the left arm once the base has turned and moved towards it.
     if state == "batt-low":
         assert arms == [] and "My battery is low!" in inner
-    elif state == "right-ko":
-        assert arms == [] and "My right arm does not work!" in inner
-        assert _said(result, "overt") == ["Sorry, I cannot do it with any arm"]
-    elif state == "right-hot":
-        assert inner.index("My right arm is overheated!") < inner.index(
-            "The left arm cannot do it, and the right one is only overheated")
-        assert arms == ["right"] and result.success
+    elif state in ("right-ko", "right-hot"):
+        why = {"right-ko": ["My right arm does not work!"],
+               "right-hot": ["My right arm is overheated!", "Using it could damage it"]}[state]
+        assert inner == _PICK_THE_LID + why + ["Maybe I can use the left arm", "I'm using the left arm",
+                                               "I'm trying to pick the lid ..."]
+        assert arms == ["left"] and result.success, result.verdict.reason
+        assert result.actions[-1]["base_moves"], "the left arm reaches the tray only after the base moves"
+        assert _said(result, "overt") == ["Done!"]
     else:
         assert arms == ["right"] and result.success
+
+
+# The side table and its tray 25 cm further to the robot's right, the lid at the tray's far
+# corner: the right arm reaches it after the base moves, the left arm from no stance the base
+# may take (it stays within 20 cm and 80 degrees of where the trial starts).
+_FAR_TRAY = (("(0.29 -0.45)", "(0.29 -0.70)"), ("(0.38 -0.44)", "(0.38 -0.69)"), ("(0.18 -0.39)", "(0.18 -0.74)"))
+
+
+@pytest.mark.parametrize("state", ["right-ko", "right-hot"])
+def test_with_the_lid_beyond_the_left_arms_reach_the_right_arm_decides(template, tmp_path, state):
+    scene = (template / "scene.actr").read_text(encoding="utf-8")
+    for old, new in _FAR_TRAY:
+        assert scene.count(old) >= 1
+        scene = scene.replace(old, new)
+    domain = _domain(template, tmp_path, scene="=" + scene,
+                     protocol=f"(context S1 :state {state} :table (bowl))")
+    lid = next(c for c in probe(load_model(domain)["DOMAIN"]).picks if c.obj == "lid")
+    assert lid.refusals == {"right": None, "left": "the left arm cannot reach the lid without a collision"}
+    result = _run(domain, "S1", "Pick the lid")
+    arms = [a["arm"] for a in result.actions if a["executed"]]
+    inner = _said(result, "inner")
+    if state == "right-ko":
+        # The right arm does not work and the left one cannot reach: no arm can do it.
+        assert inner == _PICK_THE_LID + ["My right arm does not work!", "Maybe I can use the left arm",
+                                         "The left arm cannot do it either"]
+        assert _said(result, "overt") == ["Sorry, I cannot do it with any arm"]
+        assert arms == [] and result.firings[-1][1] == "REFUSE"
+    else:
+        # The left arm cannot reach, and the right one is only overheated: it is used slowly.
+        assert inner == _PICK_THE_LID + ["My right arm is overheated!", "Using it could damage it",
+                                         "Maybe I can use the left arm",
+                                         "The left arm cannot do it, and the right one is only overheated",
+                                         "I'm trying to pick the lid ..."]
+        assert _said(result, "overt") == ["I will use my right arm slowly, it is overheated", "Done!"]
+        assert arms == ["right"] and result.success, result.verdict.reason
 
 
 def test_places_may_be_called_anything(template, tmp_path):
