@@ -48,10 +48,21 @@
   (p hear-word
      =goal> isa task state listen
      =aural-location> isa audio-event location external kind word
+     ?aural-location> attended nil
      ?aural> state free
    ==>
      +aural> event =aural-location
      =goal> state attend)
+
+  ;; A sound arriving while the word before it is still being encoded is stuffed as ACT-R does,
+  ;; with a random one of the unattended sounds, which may be that very word: once it is heard,
+  ;; the next word is the earliest one not heard yet.
+  (p hear-next-word
+     =aural-location> isa audio-event location external kind word
+     ?aural-location> attended t
+     ?aural> state free
+   ==>
+     +aural-location> isa audio-event :attended nil location external onset lowest)
 
   (p recognise-word
      =goal> isa task state attend
