@@ -324,6 +324,20 @@ def _find(items: list[Item], op: str, buffer: str) -> Item | None:
     return next((x for x in items if x[0][0] == op and x[0][1] == buffer), None)
 
 
+def _both(p1s: Rep, p2s: Rep, side: int, op: str, buffer: str) -> tuple[Item | None, Item | None]:
+    """The buffer's item with `op` on one side (0: conditions, 1: actions) of each production."""
+    return _find(p1s[side], op, buffer), _find(p2s[side], op, buffer)
+
+
+def _harvested_query(pair: _Pair, buffer: str, query: Item | None) -> Item | None:
+    """The second production's query of a buffer the first one harvested, without its
+    `buffer empty` test (the harvest made it true), or nothing if that was all it asked."""
+    if query is None or pair.compiler.unharvested(buffer):
+        return query
+    kept = tuple(x for x in query[1] if x != ("=", "BUFFER", "EMPTY"))
+    return (query[0], kept) if kept else None
+
+
 @dataclass
 class _Pair:
     """The two productions being composed and what compilation knows of them."""
@@ -452,10 +466,10 @@ def _listed(*items: Item | None) -> list[Item]:
 
 def compose_goal(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> tuple[list[Item], list[Item]]:
     i1, i2 = pair.usage(buffer)
-    c1, c2 = _find(p1s[0], "=", buffer), _find(p2s[0], "=", buffer)
-    a1m, a2m = _find(p1s[1], "=", buffer), _find(p2s[1], "=", buffer)
-    a1p, a2p = _find(p1s[1], "+", buffer), _find(p2s[1], "+", buffer)
-    a1r, a2r = _find(p1s[1], "*", buffer), _find(p2s[1], "*", buffer)
+    c1, c2 = _both(p1s, p2s, 0, "=", buffer)
+    a1m, a2m = _both(p1s, p2s, 1, "=", buffer)
+    a1p, a2p = _both(p1s, p2s, 1, "+", buffer)
+    a1r, a2r = _both(p1s, p2s, 1, "*", buffer)
     if i1 in (4, 12, 13, 44):
         later = (_union_actions(a1p, a2m) if a1p and a2m else _union_actions(a1p, a2r)
                  if a1p and a2r else a1p)
@@ -470,18 +484,15 @@ def compose_goal(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> tuple[list[Ite
 
 def compose_retrieval(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> tuple[list[Item], list[Item]]:
     i1, i2 = pair.usage(buffer)
-    c1, c2 = _find(p1s[0], "=", buffer), _find(p2s[0], "=", buffer)
-    q1, q2 = _find(p1s[0], "?", buffer), _find(p2s[0], "?", buffer)
-    a1, a2 = _find(p1s[1], "+", buffer), _find(p2s[1], "+", buffer)
+    c1, c2 = _both(p1s, p2s, 0, "=", buffer)
+    q1, q2 = _both(p1s, p2s, 0, "?", buffer)
+    a1, a2 = _both(p1s, p2s, 1, "+", buffer)
     if i1 == 0:
         return _listed(c2, q2), _listed(a2)
     if i1 in (4, 12):
         return _listed(c1), _listed(a1 if i2 in (0, 16) else a2)
     if i1 == 8:
-        if q2 is not None and not pair.compiler.unharvested(buffer):
-            kept = tuple(x for x in q2[1] if x != ("=", "BUFFER", "EMPTY"))
-            q2 = (q2[0], kept) if kept else None
-        return _listed(c1, q2), _listed(a2)
+        return _listed(c1, _harvested_query(pair, buffer, q2)), _listed(a2)
     if i1 == 16:
         return _listed(c2, q1), _listed(a2)
     if i1 == 24:
@@ -630,11 +641,11 @@ check_imaginal_consistency = _consistency({4: "+", 12: "+", 13: "+", 20: "+", 28
 
 def compose_imaginal(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> tuple[list[Item], list[Item]]:
     i1, i2 = pair.usage(buffer)
-    c1, c2 = _find(p1s[0], "=", buffer), _find(p2s[0], "=", buffer)
-    q1, q2 = _find(p1s[0], "?", buffer), _find(p2s[0], "?", buffer)
-    a1m, a2m = _find(p1s[1], "=", buffer), _find(p2s[1], "=", buffer)
-    a1p, a2p = _find(p1s[1], "+", buffer), _find(p2s[1], "+", buffer)
-    a1r, a2r = _find(p1s[1], "*", buffer), _find(p2s[1], "*", buffer)
+    c1, c2 = _both(p1s, p2s, 0, "=", buffer)
+    q1, q2 = _both(p1s, p2s, 0, "?", buffer)
+    a1m, a2m = _both(p1s, p2s, 1, "=", buffer)
+    a1p, a2p = _both(p1s, p2s, 1, "+", buffer)
+    a1r, a2r = _both(p1s, p2s, 1, "*", buffer)
     if i1 in (4, 12, 13, 20, 28, 29):
         later = (_union_actions(a1p, a2m) if a1p and a2m else _union_actions(a1p, a2r)
                  if a1p and a2r else a1p)
@@ -760,18 +771,15 @@ def imaginal_reason(i1: int, i2: int, failed: Check | bool | None) -> str:
 
 def compose_perceptual(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> tuple[list[Item], list[Item]]:
     i1, _ = pair.usage(buffer)
-    c1, c2 = _find(p1s[0], "=", buffer), _find(p2s[0], "=", buffer)
-    q1, q2 = _find(p1s[0], "?", buffer), _find(p2s[0], "?", buffer)
-    a1, a2 = _find(p1s[1], "+", buffer), _find(p2s[1], "+", buffer)
+    c1, c2 = _both(p1s, p2s, 0, "=", buffer)
+    q1, q2 = _both(p1s, p2s, 0, "?", buffer)
+    a1, a2 = _both(p1s, p2s, 1, "+", buffer)
     if i1 == 0:
         return _listed(c2, q2), _listed(a2)
     if i1 in (4, 12):
         return _listed(c1), _listed(a1)
     if i1 == 8:
-        if q2 is not None and not pair.compiler.unharvested(buffer):
-            kept = tuple(x for x in q2[1] if x != ("=", "BUFFER", "EMPTY"))
-            q2 = (q2[0], kept) if kept else None
-        return _listed(_union_conditions(c1, c2, None), q2), _listed(a2)
+        return _listed(_union_conditions(c1, c2, None), _harvested_query(pair, buffer, q2)), _listed(a2)
     if i1 in (16, 24):
         return _listed(_union_conditions(c1, c2, None), q1), _listed(a2)
     if i1 in (20, 28):
@@ -781,8 +789,8 @@ def compose_perceptual(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> tuple[li
 
 def compose_motor(pair: _Pair, buffer: str, p1s: Rep, p2s: Rep) -> tuple[list[Item], list[Item]]:
     i1, _ = pair.usage(buffer)
-    q1, q2 = _find(p1s[0], "?", buffer), _find(p2s[0], "?", buffer)
-    a1, a2 = _find(p1s[1], "+", buffer), _find(p2s[1], "+", buffer)
+    q1, q2 = _both(p1s, p2s, 0, "?", buffer)
+    a1, a2 = _both(p1s, p2s, 1, "+", buffer)
     if i1 in (0, 16):
         return _listed(q2 if i1 == 0 else q1), _listed(a2)
     if i1 in (4, 20):
