@@ -69,8 +69,8 @@ def _scope(model: n.Model, report: Report, extra_types: dict[str, tuple[str, ...
     chunks: dict[str, Span] = {}
     productions: dict[str, Span] = {}
     for item in model.items:
-        if isinstance(item, (n.AddDm, n.DefineChunks)):
-            for chunk in item.chunks:
+        if isinstance(item, (n.AddDm, n.DefineChunks, n.SetBufferChunk)):
+            for chunk in n.defined_chunks(item):
                 if chunk.name is None:
                     continue
                 if chunk.name.name in chunks:
@@ -394,7 +394,30 @@ def _check_spp(item: n.Spp, scope: _Scope, report: Report) -> None:
 
 
 def _check_goal_focus(item: n.GoalFocus, scope: _Scope, report: Report) -> None:
-    _known(scope.chunks, (item.chunk,), report, "goal-focus names an unknown chunk")
+    # ACT-R 7.27 only warns, and the model runs with an empty goal buffer
+    if item.chunk.name not in scope.chunks:
+        report.warn(item.chunk.span, f"{item.chunk.text} is not the name of a chunk in the current model - "
+                                     f"goal-focus failed")
+
+
+def _check_set_buffer_chunk(item: n.SetBufferChunk, scope: _Scope, report: Report) -> None:
+    _check_buffer(item.buffer, report)
+    if item.define is not None:
+        _check_chunk(item.define, scope, report)
+    elif item.chunk is not None:
+        _known(scope.chunks, (item.chunk,), report,
+               "goal-focus-fct names an unknown chunk" if item.focus else "set-buffer-chunk names an unknown chunk")
+
+
+def _check_buffer_usage(item: n.DeclareBufferUsage, scope: _Scope, report: Report) -> None:
+    _check_buffer(item.buffer, report)
+    type_slots = _check_type(item.type, scope, report)
+    if type_slots is None or [s.name for s in item.slots] == [":ALL"]:
+        return
+    for slot in item.slots:
+        if slot.name not in type_slots:
+            report.error(slot.span, f"declare-buffer-usage: slot {slot.text} is not a slot of chunk-type "
+                                    f"{item.type.text}")
 
 
 def _check_base_levels(item: n.SetBaseLevels, scope: _Scope, report: Report) -> None:
@@ -416,6 +439,7 @@ def _check_chunks(item: n.AddDm | n.DefineChunks, scope: _Scope, report: Report)
 # What each model command is checked for, by node type (each check takes its own type's node).
 COMMAND_CHECKS: dict[type[n.Node], Callable[[Any, _Scope, Report], None]] = {
     n.Sgp: _check_sgp, n.Spp: _check_spp, n.GoalFocus: _check_goal_focus,
+    n.SetBufferChunk: _check_set_buffer_chunk, n.DeclareBufferUsage: _check_buffer_usage,
     n.SetBaseLevels: _check_base_levels, n.SetSimilarities: _check_similarities,
     n.AddDm: _check_chunks, n.DefineChunks: _check_chunks,
 }

@@ -134,6 +134,9 @@ COMMAND_TABLES = {
     n.AddDm: (CommandName.ADD_DM.value, lambda node, chunk: tuple(chunk(c) for c in node.chunks)),
     n.DefineChunks: (CommandName.DEFINE_CHUNKS.value, lambda node, chunk: tuple(chunk(c) for c in node.chunks)),
     n.GoalFocus: (CommandName.GOAL_FOCUS.value, lambda node, chunk: node.chunk.name),
+    n.SetBufferChunk: (CommandName.SET_BUFFER_CHUNK.value, lambda node, chunk: (
+        node.buffer.name, node.chunk.name if node.chunk else None, chunk(node.define) if node.define else None,
+        node.focus)),
     n.SetBaseLevels: (CommandName.SET_BASE_LEVELS.value, lambda node, chunk: tuple(
         (e.chunk.name, encode(e.value), _number(e.creation)) for e in node.entries)),
     n.SetAllBaseLevels: (CommandName.SET_ALL_BASE_LEVELS.value, lambda node, chunk: (encode(node.value), _number(node.creation))),
@@ -155,8 +158,8 @@ def chunk_names(model: n.Model) -> dict[int, str]:
     names: dict[int, str] = {}
     counters: dict[str, int] = defaultdict(int)
     for item in model.items:
-        if isinstance(item, (n.AddDm, n.DefineChunks)):
-            for chunk in item.chunks:
+        if isinstance(item, (n.AddDm, n.DefineChunks, n.SetBufferChunk)):
+            for chunk in n.defined_chunks(item):
                 if chunk.name is not None:
                     names[id(chunk)] = chunk.name.name
                 else:

@@ -14,7 +14,7 @@ from dsl.errors import Diagnostic, Span
 from dsl.patterns import (NAME, NUMBER, Alt, AnyDatum, Cursor, ListOf, Many, Of, Opt,
                           Pattern, Seq, ShapeError, Sym, list_end, match_all)
 from dsl.reader import read
-from dsl.sexpr import Datum, SList, String, Symbol, describe
+from dsl.sexpr import Datum, Quote, SList, String, Symbol, describe
 
 MODIFIERS = ("=", "-", "<", ">", "<=", ">=")
 
@@ -316,12 +316,13 @@ def _chunk_type(found: dict[str, Any], span: Span) -> n.Node:
     return n.ChunkType(span, name, parent, [_slot_spec(s) for s in found["slots"]])
 
 
-def chunk_def(items: tuple[Datum, ...], span: Span, end: Span) -> n.ChunkDef:
-    """`(name isa type slot value ...)`, `(name slot value ...)` or `(isa type ...)`."""
+def chunk_def(items: tuple[Datum, ...], span: Span, end: Span, named: bool = True) -> n.ChunkDef:
+    """`(name isa type slot value ...)`, `(name slot value ...)` or `(isa type ...)`; a spec that
+    is not `named` (set-buffer-chunk's) is `(slot value ...)` or `(isa type slot value ...)` only."""
     cur = Cursor(items, end)
     name = None
     first = cur.peek()
-    if isinstance(first, Symbol) and first.name != "ISA":
+    if named and isinstance(first, Symbol) and first.name != "ISA":
         cur.take("a chunk name")
         name = first
     elif first is not None and not isinstance(first, Symbol):
@@ -373,6 +374,48 @@ def _spp(found: list[Datum], span: Span) -> n.Node:
     return n.Spp(span, productions, params)
 
 
+@dataclass
+class LispChunk(Pattern[tuple[Symbol | None, n.ChunkDef | None]]):
+    """A chunk as a model's Lisp hands one to ACT-R's commands: `'name`, `(car (define-chunks
+    spec))` (a chunk made on the spot) or, where `specs` allows, a `'(slot value ...)` spec."""
+
+    specs: bool = False
+    expected: str = "a chunk: 'name or (car (define-chunks (isa type ...)))"
+
+    def match(self, cur: Cursor) -> tuple[Symbol | None, n.ChunkDef | None]:
+        item = cur.take(self.expected)
+        if isinstance(item, Quote) and isinstance(item.datum, Symbol):
+            return item.datum, None
+        if isinstance(item, Quote) and isinstance(item.datum, SList) and self.specs:
+            return None, chunk_def(item.datum.items, item.datum.span, list_end(item.datum), named=False)
+        if isinstance(item, SList) and item.head() in ("CAR", "FIRST") and len(item.items) == 2:
+            inner = item.items[1]
+            if isinstance(inner, SList) and inner.head() == "DEFINE-CHUNKS" and len(inner.items) == 2 \
+                    and isinstance(inner.items[1], SList):
+                spec = inner.items[1]
+                return None, chunk_def(spec.items, spec.span, list_end(spec))
+        raise ShapeError(item.span, f"expected {self.expected}, found {describe(item)}")
+
+
+QUOTED_NAME = Of((Quote,), "a quoted buffer name ('goal)")
+
+
+def _quoted_buffer(found: Quote) -> Symbol:
+    if not isinstance(found.datum, Symbol):
+        raise ShapeError(found.span, f"expected a quoted buffer name ('goal), found {describe(found.datum)}")
+    return found.datum
+
+
+def _set_buffer_chunk(found: dict[str, Any], span: Span) -> n.Node:
+    chunk, define = found["chunk"]
+    return n.SetBufferChunk(span, _quoted_buffer(found["buffer"]), chunk, define, focus=False)
+
+
+def _goal_focus_fct(found: dict[str, Any], span: Span) -> n.Node:
+    chunk, define = found["chunk"]
+    return n.SetBufferChunk(span, Symbol("GOAL", "goal", span), chunk, define, focus=True)
+
+
 MODEL_FORMS: dict[str, AnyForm] = {
     "SGP": Form(PARAM_LIST, lambda f, s: n.Sgp(s, _params(f, s, "sgp")), "(sgp :name value ...)"),
     "SPP": Form(PARAM_LIST, _spp, "(spp production :name value ...)"),
@@ -381,6 +424,14 @@ MODEL_FORMS: dict[str, AnyForm] = {
     "ADD-DM": Form(Many(CHUNK_DEF), lambda f, s: n.AddDm(s, _chunks(f, s)), "(add-dm (name isa type slot value ...) ...)"),
     "DEFINE-CHUNKS": Form(Many(CHUNK_DEF), lambda f, s: n.DefineChunks(s, _chunks(f, s)), "(define-chunks (name ...) ...)"),
     "GOAL-FOCUS": Form(Seq((("chunk", NAME),)), lambda f, s: n.GoalFocus(s, f["chunk"]), "(goal-focus chunk)"),
+    "GOAL-FOCUS-FCT": Form(Seq((("chunk", LispChunk()),)), _goal_focus_fct,
+                           "(goal-focus-fct 'chunk) or (goal-focus-fct (car (define-chunks (isa type ...))))"),
+    "SET-BUFFER-CHUNK": Form(Seq((("buffer", QUOTED_NAME), ("chunk", LispChunk(specs=True)))), _set_buffer_chunk,
+                             "(set-buffer-chunk 'buffer 'chunk), with (car (define-chunks spec)) or '(slot value ...) "
+                             "for the chunk"),
+    "DECLARE-BUFFER-USAGE": Form(Seq((("buffer", NAME), ("type", NAME), ("slots", Many(NAME, least=1)))),
+                                 lambda f, s: n.DeclareBufferUsage(s, f["buffer"], f["type"], f["slots"]),
+                                 "(declare-buffer-usage buffer chunk-type slot ...) or ... chunk-type :all"),
     "SET-BASE-LEVELS": Form(Many(BASE_LEVEL), lambda f, s: n.SetBaseLevels(
         s, [n.BaseLevel(e["_span"], e["chunk"], e["value"], e["creation"]) for e in f]), "(set-base-levels (chunk level [time]) ...)"),
     "SET-ALL-BASE-LEVELS": Form(Seq((("value", NUMBER), ("creation", Opt(NUMBER)))), lambda f, s: n.SetAllBaseLevels(

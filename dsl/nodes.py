@@ -78,6 +78,28 @@ class GoalFocus(Node):
 
 
 @dataclass
+class SetBufferChunk(Node):
+    """`(set-buffer-chunk 'buffer chunk)` and `(goal-focus-fct chunk)` (focus): the chunk named,
+    or one made on the spot from `define` as `(car (define-chunks spec))` or a `'(slot value ...)`
+    spec makes it."""
+
+    buffer: Symbol
+    chunk: Symbol | None
+    define: ChunkDef | None
+    focus: bool
+
+
+@dataclass
+class DeclareBufferUsage(Node):
+    """`(declare-buffer-usage buffer type slot ...)`: slots the model's code, not its productions,
+    puts in the buffer; ACT-R uses it only for its style warnings."""
+
+    buffer: Symbol
+    type: Symbol
+    slots: list[Symbol]
+
+
+@dataclass
 class BaseLevel(Node):
     chunk: Symbol
     value: Datum
@@ -105,6 +127,14 @@ class Similarity(Node):
 @dataclass
 class SetSimilarities(Node):
     entries: list[Similarity]
+
+
+def defined_chunks(item: AddDm | DefineChunks | SetBufferChunk) -> list[ChunkDef]:
+    """The chunks a model command defines: add-dm's and define-chunks' own, or the one a
+    set-buffer-chunk or goal-focus-fct makes on the spot."""
+    if isinstance(item, SetBufferChunk):
+        return [] if item.define is None else [item.define]
+    return item.chunks
 
 
 # ---- productions ----------------------------------------------------------------------

@@ -35,10 +35,12 @@ class Goal(Module):
     buffers = (BufferSpec("GOAL", ":GA"),)
 
     def focus(self, chunk_name: str) -> None:
-        """`(goal-focus NAME)`: the chunk enters the buffer now, ahead of anything else due."""
+        """`(goal-focus NAME)`: the chunk enters the buffer now, ahead of anything else due; a
+        name that is no chunk is only warned about, as ACT-R does."""
         chunk = self.model.chunks.get(chunk_name)
         if chunk is None:
-            raise ModuleError(f"goal-focus: no chunk named {chunk_name}")
+            self.model.warn(f"{chunk_name} is not the name of a chunk in the current model - goal-focus failed")
+            return
         self.set_buffer_chunk("GOAL", chunk, requested=False, priority=MAX)
 
     def request(self, request: Request) -> None:

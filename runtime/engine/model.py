@@ -181,6 +181,20 @@ class Model:
         for spec in args:
             self._define(spec)
 
+    def _set_buffer_chunk(self, args: Any, loc: tuple[int, int] | None) -> None:
+        """set-buffer-chunk (at once, a copy of the chunk) or goal-focus-fct (as goal-focus), on a
+        chunk named or one the command defines on the spot."""
+        buffer, name, spec, focus = args
+        if spec is not None:
+            name = self._define(spec).name
+        if focus:
+            self.goal.focus(name)
+            return
+        chunk = self.chunks.get(name)
+        if chunk is None:
+            raise ModuleError(f"{name} is not the name of a chunk")
+        self.buffers.set_chunk(buffer, chunk)
+
     def _spp_all(self, args: Any, loc: tuple[int, int] | None) -> None:
         for production, params in args:
             self.procedural.spp(production, params)
@@ -257,6 +271,7 @@ _COMMANDS: dict[str, Callable[[Model, Any, tuple[int, int] | None], None]] = {
     CommandName.ADD_DM: Model._add_dm,
     CommandName.DEFINE_CHUNKS: Model._define_chunks,
     CommandName.GOAL_FOCUS: lambda model, args, loc: model.goal.focus(args),
+    CommandName.SET_BUFFER_CHUNK: Model._set_buffer_chunk,
     CommandName.SET_BASE_LEVELS: lambda model, args, loc: model.declarative.set_base_levels(args),
     CommandName.SET_ALL_BASE_LEVELS: lambda model, args, loc: model.declarative.set_all_base_levels(*args),
     CommandName.SET_SIMILARITIES: lambda model, args, loc: model.declarative.set_similarities(args),

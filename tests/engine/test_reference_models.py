@@ -57,6 +57,8 @@ MODELS = {
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
+    "buffer_commands": "set-buffer-chunk and goal-focus-fct with chunks made on the spot (define-chunks, a spec), "
+                       "declare-buffer-usage, goal-focus of a name that is no chunk (ACT-R's warning)",
 }
 NOISY = ["compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
          "noise_recent_partial", "spreading", "procedural_params"]

@@ -1,0 +1,11 @@
+(define-model m
+  (chunk-type task state)
+  (add-dm (a isa chunk))
+  (declare-buffer-usage goal task state colour)
+  (declare-buffer-usage pocket task :all)
+  (declare-buffer-usage goal nothing :all)
+  (set-buffer-chunk 'imaginal 'b)
+  (set-buffer-chunk imaginal 'a)
+  (goal-focus-fct (car (define-chunks (isa nothing))))
+  (goal-focus-fct (cdr (list 1)))
+  (set-buffer-chunk 'imaginal '(isa task state)))
