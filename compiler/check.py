@@ -8,7 +8,7 @@ from typing import Any
 
 from dsl import nodes as n
 from dsl.errors import Diagnostic, Span
-from dsl.sexpr import Datum, Quote, SList, Symbol, describe
+from dsl.sexpr import Datum, Quote, SList, String, Symbol, describe
 from compiler import builtins
 from compiler.lisp_check import Arity, LispChecker, toplevel_functions
 
@@ -386,6 +386,18 @@ def _check_sgp(item: n.Sgp, scope: _Scope, report: Report) -> None:
                                            f"{builtins.SGP_TRACES_OFF[name]} is not printed")
         elif name not in builtins.SGP_PARAMETERS:
             report.error(p.name.span, f"unknown parameter {p.name.text}")
+        elif name in builtins.SGP_HOOKS:
+            _check_hook(p, scope, report)
+
+
+def _check_hook(p: n.Param, scope: _Scope, report: Report) -> None:
+    """A hook is NIL, a string naming a command (known only when the model runs) or one of the
+    files' defuns."""
+    value = p.value
+    if isinstance(value, Symbol) and value.name != "NIL" and value.name not in scope.functions:
+        report.error(value.span, f"parameter {p.name.text} names {value.text}, which is no defun of the model's files")
+    elif not isinstance(value, (Symbol, String)):
+        report.error(value.span, f"parameter {p.name.text} must be a function, string naming a command, or nil")
 
 
 def _check_spp(item: n.Spp, scope: _Scope, report: Report) -> None:

@@ -30,8 +30,10 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from runtime.engine import lisp
 from runtime.engine.buffers import Buffer
 from runtime.engine.chunks import Chunk, MergeKey, is_chunk_value
+from runtime.engine.errors import LispError
 from runtime.engine.module import BufferSpec, Module, ModuleError, Request
 from runtime.engine.params import Parameter, anything
 from runtime.engine.scheduler import MAX, Event, seconds_to_ms
@@ -85,6 +87,7 @@ class Declarative(Module):
 
     def __init__(self) -> None:
         super().__init__()
+        self._sim_cache: dict[tuple[Any, Any, Any], Any] = {}
         self._clear_memory()
 
     def _clear_memory(self) -> None:
@@ -296,12 +299,36 @@ class Declarative(Module):
 
     def similarity(self, a: Any, b: Any) -> float:
         values = self.model.params.values
+        hooked = self._hooked_similarity(values[":SIM-HOOK"], a, b, values[":CACHE-SIM-HOOK-RESULTS"] is True)
+        if hooked is not None:
+            return hooked
         if not (is_chunk_value(a) and is_chunk_value(b)):
             return values[":MS"] if slot_equal(a, b) else values[":MD"]
         found = self.similarities.get((a, b))
         if found is not None:
             return found
         return values[":MS"] if a == b else values[":MD"]
+
+    def _hooked_similarity(self, hook: Any, a: Any, b: Any, cached: bool) -> float | None:
+        """The :sim-hook's number for the pair, None when there is no hook or it gives no number
+        (then the similarities apply). Cached results outlive a reset, as in ACT-R, and belong to
+        the hook that gave them."""
+        if hook is None:
+            return None
+        key = (hook, a, b)
+        if cached and key in self._sim_cache:
+            result = self._sim_cache[key]
+        else:
+            call = ("list", (hook, ("quote", a), ("quote", b)))
+            model = self.model
+            try:
+                result = lisp.evaluate(call, lisp.Env({}, model.globals, model.rng, model.functions,
+                                                      dispatch=model.dispatch))
+            except LispError as exc:
+                raise ModuleError(f":sim-hook: {exc}") from exc
+            if cached:
+                self._sim_cache[key] = result
+        return float(result) if lisp.is_number(result) else None
 
     def mismatch(self, chunk: Chunk, tests: Sequence[tuple[str, str, Any]], mp: float | None = None) -> float:
         """P_i over the request's = and - tests: MP·M for =, MP·:md for a - that holds the value."""

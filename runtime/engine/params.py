@@ -60,6 +60,11 @@ def anything(v: Any) -> bool:
     return True
 
 
+def function_or_nil(v: Any) -> bool:
+    """A hook: NIL, a string naming a command (of a client, say), or a symbol naming a model's function."""
+    return v is None or (isinstance(v, str) and v != "T") or (isinstance(v, tuple) and len(v) == 2 and v[0] == "str")
+
+
 def t_nil_or_int(v: Any) -> bool:
     return t_or_nil(v) or (isinstance(v, int) and not isinstance(v, bool))
 
@@ -74,7 +79,8 @@ _WHAT: dict[Callable[[Any], bool], str] = {number: "a number", number_or_nil: "a
          non_negative: "a non-negative number", positive: "a positive number", positive_int: "a positive integer",
          optimized_learning: "T, NIL or a positive integer", detail: "LOW, MEDIUM or HIGH",
          symbols: "a symbol or a list of symbols", anything: "any value",
-         seed_pair: "a list of two non-negative integers", t_nil_or_int: "T, NIL or an integer"}
+         seed_pair: "a list of two non-negative integers", t_nil_or_int: "T, NIL or an integer",
+         function_or_nil: "a function, string naming a command, or nil"}
 
 
 @dataclass(frozen=True)
@@ -134,6 +140,8 @@ CORE: tuple[Parameter, ...] = (
     Parameter(":MP", None, number_or_nil, "mismatch penalty"),
     Parameter(":MD", -1.0, number, "maximum difference (similarity of different chunks)"),
     Parameter(":MS", 0.0, number, "maximum similarity (of a chunk with itself)"),
+    Parameter(":SIM-HOOK", None, function_or_nil, "a function of two values giving their similarity, or none"),
+    Parameter(":CACHE-SIM-HOOK-RESULTS", None, t_or_nil, "call the similarity hook once per pair of values"),
     Parameter(":ANS", None, number_or_nil, "transient activation noise s"),
     Parameter(":PAS", None, number_or_nil, "permanent activation noise s"),
     Parameter(":DECLARATIVE-NUM-FINSTS", 4, positive_int, "how many chunks are marked recently retrieved"),

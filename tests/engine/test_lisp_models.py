@@ -122,3 +122,17 @@ def test_the_papers_model_matches_lisp_actr_line_for_line(capsys):
     status, out, _ = run(capsys, AUTHORS, *PAPER_WORDS)
     assert status == 0
     assert out.splitlines() == Path(AUTHORS_TRACE).read_text().splitlines()
+
+
+@pytest.mark.parametrize(("cached", "calls"), [(True, 3), (False, 6)])
+def test_the_similarity_hook_is_called_as_often_as_lisp_actr_calls_it(tmp_path, cached, calls):
+    """sim_hook.lisp counts its hook's calls: for its two requests of one size Lisp ACT-R 7.27 made 3
+    with :cache-sim-hook-results and 6 without (its trace is tests/data/reference/sim_hook.trace)."""
+    source = (REFERENCE / "sim_hook.lisp").read_text(encoding="utf-8")
+    if not cached:
+        source = source.replace(":cache-sim-hook-results t", ":cache-sim-hook-results nil")
+    path = tmp_path / "sim_hook.lisp"
+    path.write_text(source, encoding="utf-8")
+    model = Model(load_model(path))
+    model.run(20.0)
+    assert model.globals["*HOOK-CALLS*"] == calls
