@@ -1,0 +1,15 @@
+;; Lisp ACT-R 7.27 driver: a virtual experiment window with text (words, marks, two lines, a
+;; larger font, runs of spaces), buttons (one without a label) and a line; its visicon printed.
+(define-model window-items (sgp :v nil :needs-mouse t))
+(defvar *w* (open-exp-window "Test" :visible nil :width 400 :height 300 :x 10 :y 20))
+(add-text-to-exp-window *w* "Hello, world 42!" :x 50 :y 60)
+(add-text-to-exp-window *w* "A" :x 100 :y 150 :font-size 20 :color 'red)
+(add-text-to-exp-window *w* (format nil "two~%lines") :x 200 :y 100 :width 30)
+(add-text-to-exp-window *w* "  a b  c d ..x" :x 20 :y 200)
+(add-button-to-exp-window *w* :text "OK" :x 300 :y 250)
+(add-button-to-exp-window *w* :text "" :x 5 :y 5 :width 20 :height 10)
+(add-line-to-exp-window *w* '(10 10) '(110 60) 'blue)
+(add-line-to-exp-window *w* '(300 40) '(250 240))
+(install-device *w*)
+(run 0.01)
+(print-visicon)
