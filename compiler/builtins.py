@@ -2,6 +2,8 @@
 the modules use, and the names of the parameters `sgp` and `spp` accept."""
 from __future__ import annotations
 
+from ruletables.vision_types import TYPES as VISION_TYPES, type_slots
+
 # buffer → the queries (?buffer> NAME value) it answers, with their legal values (None = any).
 _STATE = ("FREE", "BUSY", "ERROR")
 _BUFFER = ("EMPTY", "FULL", "REQUESTED", "UNREQUESTED", "FAILURE")
@@ -12,6 +14,9 @@ BUFFERS: dict[str, dict[str, tuple | None]] = {
     "IMAGINAL": dict(_COMMON),
     "AURAL-LOCATION": {**_COMMON, "ATTENDED": (True, None)},
     "AURAL": dict(_COMMON),
+    "VISUAL-LOCATION": {**_COMMON, "ATTENDED": (True, None, "NEW")},
+    "VISUAL": {**_COMMON, "SCENE-CHANGE": (True, None), "SCENE-CHANGE-VALUE": None, "MODALITY": _STATE,
+               "PREPARATION": _STATE, "EXECUTION": _STATE, "PROCESSOR": _STATE, "LAST-COMMAND": None},
     "VOCAL": {**_COMMON, "PREPARATION": _STATE, "PROCESSOR": _STATE, "EXECUTION": _STATE,
               "LAST-COMMAND": None},
     "MOTOR": {**_COMMON, "ARM": None},
@@ -27,6 +32,7 @@ CHUNK_TYPES: dict[str, tuple[str, ...]] = {
     "VOCAL-COMMAND": ("CMD", "STRING"),
     "MOTOR-ACTION": ("CMD", "VERB", "OBJECT", "ARM", "RELATION", "ANCHOR"),
     "MOTOR-RESULT": ("CMD", "STATUS", "CAUSE", "REASON", "ARM", "OBJECT"),
+    **{name: type_slots(name) for name in VISION_TYPES},
 }
 
 # Slots a request to each buffer takes when it names no chunk-type (ACT-R 7 style).
@@ -35,6 +41,8 @@ REQUEST_SLOTS: dict[str, tuple[str, ...]] = {
     "AURAL-LOCATION": CHUNK_TYPES["AUDIO-EVENT"] + (":ATTENDED",),
     "VOCAL": ("CMD", "STRING"),
     "MOTOR": CHUNK_TYPES["MOTOR-ACTION"],
+    "VISUAL-LOCATION": CHUNK_TYPES["VISUAL-LOCATION"] + ("SET-VISLOC-DEFAULT",),
+    "VISUAL": ("CMD", "SCREEN-POS", "SCALE", "OBJECT", "LOCATION", "CLEAR"),
 }
 
 # The buffers of modules whose times ACT-R varies with :randomize-time and this project does not.
@@ -51,7 +59,11 @@ MOD_REQUEST_BUFFERS: tuple[str, ...] = ("GOAL", "IMAGINAL")
 REQUEST_PARAMETERS: dict[str, tuple[str, ...]] = {
     "RETRIEVAL": (":RECENTLY-RETRIEVED", ":MP-VALUE", ":RT-VALUE"),
     "AURAL-LOCATION": (":ATTENDED",),
+    "VISUAL-LOCATION": (":ATTENDED", ":NEAREST", ":CENTER"),
 }
+
+# The parameters a feature of add-visicon-features may carry (its own location slots).
+FEATURE_PARAMETERS: tuple[str, ...] = (":X-SLOT", ":Y-SLOT", ":Z-SLOT")
 
 SGP_PARAMETERS: frozenset[str] = frozenset(
     ":" + name for name in (
@@ -62,13 +74,17 @@ SGP_PARAMETERS: frozenset[str] = frozenset(
         "RT SACT SEED SHOW-FOCUS SOUND-DECAY-TIME STYLE-WARNINGS SUBVOCALIZE-DETECT-DELAY SYLLABLE-RATE "
         "TONE-DETECT-DELAY TONE-RECODE-DELAY TRACE-DETAIL TRACE-FILTER TT UL UNSTUFF-AURAL-LOCATION UT "
         "V VIDT VPFT "
+        # the vision module's
+        "AUTO-ATTEND DELETE-VISICON-CHUNKS FORCE-VISUAL-COMMANDS OPTIMIZE-VISUAL OVERSTUFF-VISUAL-LOCATION "
+        "PIXELS-PER-INCH SCENE-CHANGE-THRESHOLD TRACKING-CLEAR UNSTUFF-VISUAL-LOCATION VIEWING-DISTANCE "
+        "VISUAL-ATTENTION-LATENCY VISUAL-FINST-SPAN VISUAL-MOVEMENT-TOLERANCE VISUAL-NUM-FINSTS VISUAL-ONSET-SPAN "
     ).split())
 
 # ACT-R 7.27 parameters this project does not provide, each with why: a model that sets one is
 # refused rather than run as if the parameter had no effect (docs/actr-features.md).
 _INDIRECT = "compiling indirect actions (:cia) and retaining indirect retrievals (:rir) are not implemented"
 _HOOK = "hook parameters take Lisp functions, which a model may not pass"
-_NO_MODULE = "this project has no vision or manual-motor module"
+_NO_MODULE = "this project has no manual-motor module"
 SGP_REFUSED: dict[str, str] = {
     ":CIA": _INDIRECT, ":RIR": _INDIRECT,
     ":PPM": "partial matching of productions is not implemented",
@@ -80,12 +96,10 @@ SGP_REFUSED: dict[str, str] = {
         "RETRIEVAL-REQUEST-HOOK RETRIEVAL-SET-HOOK RETRIEVED-CHUNK-HOOK REWARD-HOOK REWARD-NOTIFY-HOOK SIM-HOOK "
         "SJI-HOOK SPREADING-HOOK UTILITY-HOOK UTILITY-OFFSETS VISUAL-ENCODING-HOOK W-HOOK").split()},
     **{":" + name: _NO_MODULE for name in (
-        "AUTO-ATTEND CURSOR-FITTS-COEFF CURSOR-NOISE DEFAULT-TARGET-WIDTH DELETE-VISICON-CHUNKS "
-        "FORCE-VISUAL-COMMANDS INCREMENTAL-MOUSE-MOVES KEY-CLOSURE-TIME MIN-FITTS-TIME MOTOR-BURST-TIME "
-        "MOTOR-FEATURE-PREP-TIME MOTOR-INITIATION-TIME OPTIMIZE-VISUAL OVERSTUFF-VISUAL-LOCATION PECK-FITTS-COEFF "
-        "PIXELS-PER-INCH PROCESS-CURSOR SCENE-CHANGE-THRESHOLD STABLE-LOC-NAMES TRACKING-CLEAR "
-        "UNSTUFF-VISUAL-LOCATION VIEWING-DISTANCE VISUAL-ATTENTION-LATENCY VISUAL-FINST-SPAN "
-        "VISUAL-MOVEMENT-TOLERANCE VISUAL-NUM-FINSTS VISUAL-ONSET-SPAN").split()},
+        "CURSOR-FITTS-COEFF CURSOR-NOISE DEFAULT-TARGET-WIDTH "
+        "INCREMENTAL-MOUSE-MOVES KEY-CLOSURE-TIME MIN-FITTS-TIME MOTOR-BURST-TIME "
+        "MOTOR-FEATURE-PREP-TIME MOTOR-INITIATION-TIME PECK-FITTS-COEFF "
+        "PROCESS-CURSOR STABLE-LOC-NAMES").split()},
 }
 
 # Traces this project does not print: a model may set them only to NIL (off, their default).

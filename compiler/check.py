@@ -413,11 +413,38 @@ def _check_chunks(item: n.AddDm | n.DefineChunks, scope: _Scope, report: Report)
         _check_chunk(chunk, scope, report)
 
 
+def _check_features(item: n.VisiconFeatures, scope: _Scope, report: Report) -> None:
+    for feature in item.features:
+        items = feature.items
+        if len(items) % 2:
+            report.error(items[-1].span if items else feature.span,
+                         f"a visicon feature is slot/value pairs; {describe(items[-1]) if items else 'it'} has no value")
+            continue
+        for slot, value in zip(items[::2], items[1::2]):
+            if not isinstance(slot, Symbol):
+                report.error(slot.span, f"expected a slot name in a visicon feature, found {describe(slot)}")
+            elif slot.name.startswith(":") and slot.name not in builtins.FEATURE_PARAMETERS:
+                known = ", ".join(p.lower() for p in builtins.FEATURE_PARAMETERS)
+                report.error(slot.span, f"a visicon feature takes no parameter {slot.text} (known: {known})")
+            elif slot.name == "ISA":
+                types = value.items if isinstance(value, SList) else (value,)
+                for t in types:
+                    if not (isinstance(t, Symbol) and t.name in scope.chunk_types):
+                        report.error(t.span, f"unknown chunk-type {describe(t)} in a visicon feature's isa")
+
+
+def _check_visloc_default(item: n.SetVislocDefault, scope: _Scope, report: Report) -> None:
+    for test in item.tests:
+        if test.slot.name.startswith(":") and test.slot.name not in builtins.REQUEST_PARAMETERS["VISUAL-LOCATION"]:
+            report.error(test.slot.span, f"set-visloc-default takes no request parameter {test.slot.text}")
+
+
 # What each model command is checked for, by node type (each check takes its own type's node).
 COMMAND_CHECKS: dict[type[n.Node], Callable[[Any, _Scope, Report], None]] = {
     n.Sgp: _check_sgp, n.Spp: _check_spp, n.GoalFocus: _check_goal_focus,
     n.SetBaseLevels: _check_base_levels, n.SetSimilarities: _check_similarities,
     n.AddDm: _check_chunks, n.DefineChunks: _check_chunks,
+    n.VisiconFeatures: _check_features, n.SetVislocDefault: _check_visloc_default,
 }
 
 

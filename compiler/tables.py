@@ -140,6 +140,10 @@ COMMAND_TABLES = {
     n.SetSimilarities: (CommandName.SET_SIMILARITIES.value, lambda node, chunk: tuple(
         (e.a.name, e.b.name, encode(e.value)) for e in node.entries)),
     n.Spp: (CommandName.SPP.value, lambda node, chunk: tuple((name.name, _params(node)) for name in node.productions)),
+    n.VisiconFeatures: (CommandName.ADD_VISICON_FEATURES.value, lambda node, chunk: tuple(
+        encode(f) for f in node.features)),
+    n.SetVislocDefault: (CommandName.SET_VISLOC_DEFAULT.value, lambda node, chunk: _tests(node.tests)),
+    n.DeleteAllVisiconFeatures: (CommandName.DELETE_ALL_VISICON_FEATURES.value, lambda node, chunk: ()),
 }
 
 

@@ -14,7 +14,7 @@ from dsl.errors import Diagnostic, Span
 from dsl.patterns import (NAME, NUMBER, Alt, AnyDatum, Cursor, ListOf, Many, Of, Opt,
                           Pattern, Seq, ShapeError, Sym, list_end, match_all)
 from dsl.reader import read
-from dsl.sexpr import Datum, SList, String, Symbol, describe
+from dsl.sexpr import Datum, Quote, SList, String, Symbol, describe
 
 MODIFIERS = ("=", "-", "<", ">", "<=", ">=")
 
@@ -373,6 +373,19 @@ def _spp(found: list[Datum], span: Span) -> n.Node:
     return n.Spp(span, productions, params)
 
 
+def _features(found: list[Datum], span: Span) -> n.Node:
+    features = []
+    for item in found:
+        if not (isinstance(item, Quote) and isinstance(item.datum, SList)):
+            raise ShapeError(item.span, f"expected a quoted feature list '(slot value ...), found {describe(item)}")
+        features.append(item.datum)
+    return n.VisiconFeatures(span, features)
+
+
+def _visloc_default(found: list[Datum], span: Span) -> n.Node:
+    return n.SetVislocDefault(span, _slot_tests(Cursor(tuple(found), span), True))
+
+
 MODEL_FORMS: dict[str, AnyForm] = {
     "SGP": Form(PARAM_LIST, lambda f, s: n.Sgp(s, _params(f, s, "sgp")), "(sgp :name value ...)"),
     "SPP": Form(PARAM_LIST, _spp, "(spp production :name value ...)"),
@@ -387,6 +400,10 @@ MODEL_FORMS: dict[str, AnyForm] = {
         s, f["value"], f["creation"]), "(set-all-base-levels level [time])"),
     "SET-SIMILARITIES": Form(Many(SIMILARITY), lambda f, s: n.SetSimilarities(
         s, [n.Similarity(e["_span"], e["a"], e["b"], e["value"]) for e in f]), "(set-similarities (a b value) ...)"),
+    "ADD-VISICON-FEATURES": Form(Many(AnyDatum()), _features, "(add-visicon-features '(slot value ...) ...)"),
+    "SET-VISLOC-DEFAULT": Form(PARAM_LIST, _visloc_default, "(set-visloc-default {modifier} slot value ...)"),
+    "DELETE-ALL-VISICON-FEATURES": Form(Seq(()), lambda f, s: n.DeleteAllVisiconFeatures(s),
+                                        "(delete-all-visicon-features)"),
 }
 
 # Lisp that ACT-R files carry around a model and that changes nothing the model can see.

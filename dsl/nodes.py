@@ -78,6 +78,25 @@ class GoalFocus(Node):
 
 
 @dataclass
+class VisiconFeatures(Node):
+    """(add-visicon-features '(slot value ...) ...): each feature a quoted slot/value list."""
+
+    features: list[SList]
+
+
+@dataclass
+class SetVislocDefault(Node):
+    """(set-visloc-default {modifier} slot value ...), the spec vision stuffs its buffer by."""
+
+    tests: list[SlotTest]
+
+
+@dataclass
+class DeleteAllVisiconFeatures(Node):
+    pass
+
+
+@dataclass
 class BaseLevel(Node):
     chunk: Symbol
     value: Datum

@@ -46,6 +46,9 @@ class CommandName(StrEnum):
     SET_ALL_BASE_LEVELS = "set-all-base-levels"
     SET_SIMILARITIES = "set-similarities"
     SPP = "spp"
+    ADD_VISICON_FEATURES = "add-visicon-features"
+    SET_VISLOC_DEFAULT = "set-visloc-default"
+    DELETE_ALL_VISICON_FEATURES = "delete-all-visicon-features"
 
 
 class ChunkTypeTable(TypedDict):

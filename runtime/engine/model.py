@@ -27,6 +27,7 @@ from runtime.engine.params import Parameters
 from runtime.engine.procedural import Procedural
 from runtime.engine.scheduler import BREAK, NO_EVENTS, Event, Scheduler, seconds_to_ms
 from runtime.engine.trace import Trace, TraceSink
+from runtime.engine.vision import Vision
 from ruletables import FORMAT
 from ruletables.schema import ChunkTable, CommandName
 from ruletables.bulk import collector_paused
@@ -261,4 +262,18 @@ _COMMANDS: dict[str, Callable[[Model, Any, tuple[int, int] | None], None]] = {
     CommandName.SET_ALL_BASE_LEVELS: lambda model, args, loc: model.declarative.set_all_base_levels(*args),
     CommandName.SET_SIMILARITIES: lambda model, args, loc: model.declarative.set_similarities(args),
     CommandName.SPP: Model._spp_all,
+    CommandName.ADD_VISICON_FEATURES: lambda model, args, loc: _add_features(model, args),
+    CommandName.SET_VISLOC_DEFAULT: lambda model, args, loc: _vision(model).set_visloc_default(list(args)),
+    CommandName.DELETE_ALL_VISICON_FEATURES: lambda model, args, loc: _vision(model).delete_all_visicon_features(),
 }
+
+
+def _add_features(model: Model, features: Any) -> None:
+    _vision(model).add_visicon_features([list(lisp.list_items(f, "add-visicon-features")) for f in features])
+
+
+def _vision(model: Model) -> Vision:
+    vision = model.find(Vision)
+    if vision is None:
+        raise ModuleError("the model has no vision module")
+    return vision
