@@ -50,6 +50,12 @@ SAFE_FORMS: dict[str, tuple[int, int | None]] = {
     "ACT-R-RANDOM": (1, 1),
     "ACT-R-NOISE": (1, 1),
     "TRIGGER-REWARD": (1, 2),
+    # … and the vision module's, which change what the model sees
+    "ADD-VISICON-FEATURES": (0, None),
+    "MODIFY-VISICON-FEATURES": (0, None),
+    "DELETE-VISICON-FEATURES": (0, None),
+    "DELETE-ALL-VISICON-FEATURES": (0, 0),
+    "PRINT-VISICON": (0, 0),
     # what models write around their productions: definitions, local variables, control
     "DEFUN": (2, None),
     "SETF": (2, None),

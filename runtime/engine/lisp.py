@@ -77,10 +77,12 @@ class Env:
     dispatch: Callable[[str, list[Any]], Any] | None = None
     # the running model's trigger-reward (None where no model runs, as at the top level)
     reward: Callable[[Any], None] | None = None
+    # the model's own commands its modules offer to Lisp (add-visicon-features …), by name
+    commands: Mapping[str, Callable[[list[Any]], Any]] = field(default_factory=dict)
 
     def within(self, values: dict[str, Any], depth: int | None = None) -> Env:
         return Env(self.variables, self.globals, self.rng, self.functions, _Frame(values, self.frame),
-                   self.depth if depth is None else depth, self.budget, self.dispatch, self.reward)
+                   self.depth if depth is None else depth, self.budget, self.dispatch, self.reward, self.commands)
 
 
 class _Return(Exception):
@@ -253,7 +255,7 @@ def _apply_defun(fn: Function, values: list[Any], env: Env) -> Any:
         raise LispError(f"{fn.name}: calls nest more than {MAX_DEPTH} deep (an endless recursion?)", fn.name)
     # the body sees only its parameters and the globals, not the caller's locals
     inner = Env(env.variables, env.globals, env.rng, env.functions, None, env.depth + 1, env.budget, env.dispatch,
-                env.reward)
+                env.reward, env.commands)
     frame: dict[str, Any] = dict(zip(fn.required, values))
     inner = inner.within(frame)
     for k, (name, default) in enumerate(fn.optional):
@@ -751,6 +753,13 @@ def _trigger_reward(form: str, values: list[Any], env: Env) -> Any:
     return True
 
 
+def _model_command(form: str, values: list[Any], env: Env) -> Any:
+    command = env.commands.get(form)
+    if command is None:
+        raise LispError(f"{form}: the model has no module that offers it", form)
+    return command(values)
+
+
 def _equalp(a: Any, b: Any) -> bool:
     """EQUALP: numbers by value (1 = 1.0), strings and characters ignoring case, lists item by item."""
     if is_number(a) and is_number(b):
@@ -940,6 +949,11 @@ _FUNCTIONS: dict[str, Callable[[str, list[Any], Env], Any]] = {
     "ACT-R-RANDOM": _random,
     "ACT-R-NOISE": _noise,
     "TRIGGER-REWARD": _trigger_reward,
+    "ADD-VISICON-FEATURES": _model_command,
+    "MODIFY-VISICON-FEATURES": _model_command,
+    "DELETE-VISICON-FEATURES": _model_command,
+    "DELETE-ALL-VISICON-FEATURES": _model_command,
+    "PRINT-VISICON": _model_command,
     "STRINGP": _one(lambda v: _truth(is_tagged(v, "str"))),
     "LISTP": _one(lambda v: _truth(v is None or is_tagged(v, "list"))),
     "CONSP": _one(lambda v: _truth(is_tagged(v, "list"))),

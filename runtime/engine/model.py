@@ -61,6 +61,8 @@ class Model:
         self.params = Parameters()
         self.overrides: list[tuple[str, Any]] = list(sgp)
         self.modules: dict[str, Module] = {}
+        # the commands the modules offer to the model's Lisp, by upper-case name
+        self.commands: dict[str, Callable[[list[Any]], Any]] = {}
         self.goal = Goal()
         self.imaginal = Imaginal()
         self.declarative = Declarative()
@@ -81,6 +83,7 @@ class Model:
             self.buffers.add(Buffer(spec.name, module, spec.activation_param))
         self.modules[module.name] = module
         module.attach(self)
+        self.commands.update(module.lisp_commands())
 
     def module(self, name: str) -> Module:
         try:
@@ -133,7 +136,8 @@ class Model:
         # as Lisp ACT-R's reload does: the file's defuns and globals afresh, before the model
         for expr, loc in self.tables.get("LISP", ()):
             try:
-                lisp.evaluate(expr, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.dispatch))
+                lisp.evaluate(expr, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.dispatch,
+                                             commands=self.commands))
             except lisp.LispError as exc:
                 raise ModelError(f"{self.where(loc)}: {exc}") from None
         for command in self.tables.get("COMMANDS", ()):

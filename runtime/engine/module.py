@@ -140,6 +140,11 @@ class Module:
             return self.error == (value is True)
         raise ModuleError(f"the {self.name} module has no query {query} for ?{buffer.lower()}>")
 
+    def lisp_commands(self) -> dict[str, Callable[[list[Any]], Any]]:
+        """ACT-R commands the module offers to the model's Lisp (`!eval!`, top-level forms), by
+        upper-case name; each takes the evaluated arguments and returns a Lisp value."""
+        return {}
+
     def buffer_cleared(self, buffer: str, chunk: Chunk) -> None:
         """Called whenever one of this module's buffers is cleared (the chunk just left it)."""
 

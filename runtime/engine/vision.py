@@ -16,11 +16,12 @@ location enters the visual buffer and gets a finst (`:visual-num-finsts`,
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
 from runtime.engine.chunks import Chunk
-from runtime.engine.lisp import is_number, is_tagged, lisp_princ
+from runtime.engine.lisp import is_number, is_tagged, lisp_princ, list_items, make_list
 from runtime.engine.module import BufferSpec, Module, ModuleError, Request, register_module
 from runtime.engine.params import Parameter, non_negative, positive, t_or_nil
 from runtime.engine.scheduler import MAX, Event, seconds_to_ms
@@ -236,6 +237,24 @@ class Vision(Module):
         self._update_new()
         self._check_finsts()
         return self.visicon.printed(self.feat_attended)
+
+    def lisp_commands(self) -> dict[str, Callable[[list[Any]], Any]]:
+        def names(found: list[str | None]) -> Any:
+            return make_list(found) if found else None
+
+        return {
+            "ADD-VISICON-FEATURES": lambda args: names(self.add_visicon_features(
+                [list(list_items(f, "add-visicon-features")) for f in args])),
+            "MODIFY-VISICON-FEATURES": lambda args: names(self.modify_visicon_features(
+                [list(list_items(m, "modify-visicon-features")) for m in args])),
+            "DELETE-VISICON-FEATURES": lambda args: names(self.delete_visicon_features(args)),
+            "DELETE-ALL-VISICON-FEATURES": lambda args: self.delete_all_visicon_features() or True,
+            "PRINT-VISICON": lambda args: self._print(),
+        }
+
+    def _print(self) -> None:
+        for line in self.print_visicon().splitlines():
+            self.output(line)
 
     # ------------------------------------------------------------------ proc-display
 

@@ -59,8 +59,11 @@ MODELS = {
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
     "vis_find": "vision: features added, the visual-location buffer stuffed and unstuffed, screen-x highest, "
                 "kind and color, move-attention and the objects that enter the visual buffer",
+    "vis_constraints": "visual-location requests: < > <= >= - on coordinates, lowest/highest, value, kind, color, "
+                       "width, size, distance, :attended nil/t/new, current, :nearest current/current-y/a chunk/"
+                       "clockwise about :center, a failure; ties broken by the seed",
 }
-NOISY = ["compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
+NOISY = ["vis_constraints", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 
