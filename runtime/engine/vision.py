@@ -248,9 +248,13 @@ class Vision(Module):
             "MODIFY-VISICON-FEATURES": lambda args: names(self.modify_visicon_features(
                 [list(list_items(m, "modify-visicon-features")) for m in args])),
             "DELETE-VISICON-FEATURES": lambda args: names(self.delete_visicon_features(args)),
-            "DELETE-ALL-VISICON-FEATURES": lambda args: self.delete_all_visicon_features() or True,
+            "DELETE-ALL-VISICON-FEATURES": self._delete_all,
             "PRINT-VISICON": lambda args: self._print(),
         }
+
+    def _delete_all(self, args: list[Any]) -> bool:
+        self.delete_all_visicon_features()
+        return True
 
     def _print(self) -> None:
         for line in self.print_visicon().splitlines():
