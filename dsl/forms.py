@@ -416,6 +416,19 @@ def _goal_focus_fct(found: dict[str, Any], span: Span) -> n.Node:
     return n.SetBufferChunk(span, Symbol("GOAL", "goal", span), chunk, define, focus=True)
 
 
+def _features(found: list[Datum], span: Span) -> n.Node:
+    features = []
+    for item in found:
+        if not (isinstance(item, Quote) and isinstance(item.datum, SList)):
+            raise ShapeError(item.span, f"expected a quoted feature list '(slot value ...), found {describe(item)}")
+        features.append(item.datum)
+    return n.VisiconFeatures(span, features)
+
+
+def _visloc_default(found: list[Datum], span: Span) -> n.Node:
+    return n.SetVislocDefault(span, _slot_tests(Cursor(tuple(found), span), True))
+
+
 MODEL_FORMS: dict[str, AnyForm] = {
     "SGP": Form(PARAM_LIST, lambda f, s: n.Sgp(s, _params(f, s, "sgp")), "(sgp :name value ...)"),
     "SPP": Form(PARAM_LIST, _spp, "(spp production :name value ...)"),
@@ -438,6 +451,10 @@ MODEL_FORMS: dict[str, AnyForm] = {
         s, f["value"], f["creation"]), "(set-all-base-levels level [time])"),
     "SET-SIMILARITIES": Form(Many(SIMILARITY), lambda f, s: n.SetSimilarities(
         s, [n.Similarity(e["_span"], e["a"], e["b"], e["value"]) for e in f]), "(set-similarities (a b value) ...)"),
+    "ADD-VISICON-FEATURES": Form(Many(AnyDatum()), _features, "(add-visicon-features '(slot value ...) ...)"),
+    "SET-VISLOC-DEFAULT": Form(PARAM_LIST, _visloc_default, "(set-visloc-default {modifier} slot value ...)"),
+    "DELETE-ALL-VISICON-FEATURES": Form(Seq(()), lambda f, s: n.DeleteAllVisiconFeatures(s),
+                                        "(delete-all-visicon-features)"),
 }
 
 # Lisp that ACT-R files carry around a model and that changes nothing the model can see.
