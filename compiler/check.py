@@ -421,6 +421,14 @@ def _check_set_buffer_chunk(item: n.SetBufferChunk, scope: _Scope, report: Repor
                "goal-focus-fct names an unknown chunk" if item.focus else "set-buffer-chunk names an unknown chunk")
 
 
+def _check_schedule_event(item: n.ScheduleEvent, scope: _Scope, report: Report) -> None:
+    """A command's name is known only when the model runs; a function must be the files' own."""
+    if isinstance(item.action, Symbol) and item.action.name not in scope.functions:
+        report.error(item.action.span, f"schedule-event names {item.action.text}, which is no defun of the model's files")
+    if isinstance(item.time.value, (int, float)) and item.time.value < 0:
+        report.error(item.time.span, f"schedule-event: the time {item.time.text} is before the model's start")
+
+
 def _check_buffer_usage(item: n.DeclareBufferUsage, scope: _Scope, report: Report) -> None:
     _check_buffer(item.buffer, report)
     type_slots = _check_type(item.type, scope, report)
@@ -478,6 +486,7 @@ def _check_visloc_default(item: n.SetVislocDefault, scope: _Scope, report: Repor
 COMMAND_CHECKS: dict[type[n.Node], Callable[[Any, _Scope, Report], None]] = {
     n.Sgp: _check_sgp, n.Spp: _check_spp, n.GoalFocus: _check_goal_focus,
     n.SetBufferChunk: _check_set_buffer_chunk, n.DeclareBufferUsage: _check_buffer_usage,
+    n.ScheduleEvent: _check_schedule_event,
     n.SetBaseLevels: _check_base_levels, n.SetSimilarities: _check_similarities,
     n.AddDm: _check_chunks, n.DefineChunks: _check_chunks,
     n.VisiconFeatures: _check_features, n.SetVislocDefault: _check_visloc_default,

@@ -134,6 +134,9 @@ COMMAND_TABLES = {
     n.AddDm: (CommandName.ADD_DM.value, lambda node, chunk: tuple(chunk(c) for c in node.chunks)),
     n.DefineChunks: (CommandName.DEFINE_CHUNKS.value, lambda node, chunk: tuple(chunk(c) for c in node.chunks)),
     n.GoalFocus: (CommandName.GOAL_FOCUS.value, lambda node, chunk: node.chunk.name),
+    n.ScheduleEvent: (CommandName.SCHEDULE_EVENT.value, lambda node, chunk: (
+        encode(node.time), encode(node.action), tuple(encode(x) for x in node.params.items) if node.params else (),
+        node.module, node.priority, node.output, node.details, node.time_in_ms, node.maintenance)),
     n.SetBufferChunk: (CommandName.SET_BUFFER_CHUNK.value, lambda node, chunk: (
         node.buffer.name, node.chunk.name if node.chunk else None, chunk(node.define) if node.define else None,
         node.focus)),

@@ -11,10 +11,10 @@ from typing import Any, Callable, Generic, Protocol, TypeGuard, TypeVar
 
 from dsl import nodes as n
 from dsl.errors import Diagnostic, Span
-from dsl.patterns import (NAME, NUMBER, Alt, AnyDatum, Cursor, ListOf, Many, Of, Opt,
+from dsl.patterns import (NAME, NUMBER, Alt, AnyDatum, Cursor, Keywords, ListOf, Many, Of, Opt,
                           Pattern, Seq, ShapeError, Sym, list_end, match_all)
 from dsl.reader import read
-from dsl.sexpr import Datum, Quote, SList, String, Symbol, describe
+from dsl.sexpr import Datum, Number, Quote, SList, String, Symbol, describe
 
 MODIFIERS = ("=", "-", "<", ">", "<=", ">=")
 
@@ -416,6 +416,52 @@ def _goal_focus_fct(found: dict[str, Any], span: Span) -> n.Node:
     return n.SetBufferChunk(span, Symbol("GOAL", "goal", span), chunk, define, focus=True)
 
 
+SCHEDULE_KEYS: dict[str, Pattern[Any]] = {key: AnyDatum() for key in (":params", ":module", ":priority", ":output", ":details",
+                                              ":time-in-ms", ":maintenance")}
+
+
+def _quoted_symbol(datum: Datum, what: str, allowed: tuple[str, ...] = ()) -> str:
+    """A symbol as Lisp code gives one: 'name (or name itself where it evaluates to itself)."""
+    sym = datum.datum if isinstance(datum, Quote) else datum
+    if not isinstance(sym, Symbol) or (allowed and sym.name not in allowed):
+        raise ShapeError(datum.span, f"expected {what}, found {describe(sym)}")
+    return sym.name
+
+
+def _flag(keys: dict[str, tuple[Symbol, Any]], key: str) -> bool:
+    if key not in keys:
+        return False
+    return _quoted_symbol(keys[key][1], "t or nil", ("T", "NIL")) == "T"
+
+
+def _schedule_event(found: dict[str, Any], span: Span) -> n.Node:
+    action, keys = found["action"], found["keys"]
+    if isinstance(action, Quote):
+        _quoted_symbol(action, "a quoted function name")
+        action = action.datum
+    params = keys[":params"][1] if ":params" in keys else None
+    if isinstance(params, Quote) and isinstance(params.datum, SList):
+        params = params.datum
+    elif params is not None and _quoted_symbol(params, "a quoted list of parameters '(value ...)", ("NIL",)) == "NIL":
+        params = None
+    priority: int | float | str = 0
+    if ":priority" in keys:
+        value = keys[":priority"][1]
+        priority = value.value if isinstance(value, Number) else \
+            _quoted_symbol(value, "a number, :max or :min", (":MAX", ":MIN"))[1:]
+    output: str | None = "LOW"
+    if ":output" in keys:
+        level = _quoted_symbol(keys[":output"][1], "t, nil, low, medium or high", ("T", "NIL", "LOW", "MEDIUM", "HIGH"))
+        output = None if level == "NIL" else "LOW" if level == "T" else level
+    details = keys[":details"][1] if ":details" in keys else None
+    if details is not None and not isinstance(details, String):
+        raise ShapeError(details.span, f"expected a string of details, found {describe(details)}")
+    module = _quoted_symbol(keys[":module"][1], "a quoted module name") if ":module" in keys else "NONE"
+    return n.ScheduleEvent(span, found["time"], action, params, module, priority, output,
+                           details.value if details is not None else None, _flag(keys, ":time-in-ms"),
+                           _flag(keys, ":maintenance"))
+
+
 def _features(found: list[Datum], span: Span) -> n.Node:
     features = []
     for item in found:
@@ -442,6 +488,10 @@ MODEL_FORMS: dict[str, AnyForm] = {
     "SET-BUFFER-CHUNK": Form(Seq((("buffer", QUOTED_NAME), ("chunk", LispChunk(specs=True)))), _set_buffer_chunk,
                              "(set-buffer-chunk 'buffer 'chunk), with (car (define-chunks spec)) or '(slot value ...) "
                              "for the chunk"),
+    "SCHEDULE-EVENT": Form(Seq((("time", NUMBER), ("action", Of((String, Quote), "a command's name or 'function")),
+                                ("keys", Keywords(SCHEDULE_KEYS)))), _schedule_event,
+                           "(schedule-event time \"command\" {:params '(value ...)} {:module 'name} {:priority n} "
+                           "{:output level} {:details \"text\"} {:time-in-ms t} {:maintenance t})"),
     "DECLARE-BUFFER-USAGE": Form(Seq((("buffer", NAME), ("type", NAME), ("slots", Many(NAME, least=1)))),
                                  lambda f, s: n.DeclareBufferUsage(s, f["buffer"], f["type"], f["slots"]),
                                  "(declare-buffer-usage buffer chunk-type slot ...) or ... chunk-type :all"),

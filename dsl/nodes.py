@@ -100,6 +100,22 @@ class DeclareBufferUsage(Node):
 
 
 @dataclass
+class ScheduleEvent(Node):
+    """`(schedule-event time action :params '(...) :module 'm :priority p :output o :details "..."
+    :time-in-ms t :maintenance t)`: `action` a string naming a command or 'a-defun."""
+
+    time: Number
+    action: String | Symbol
+    params: SList | None
+    module: str  # the trace's module column
+    priority: int | float | str  # a number, or "MAX" / "MIN"
+    output: str | None  # LOW MEDIUM HIGH, None for no trace line
+    details: str | None
+    time_in_ms: bool
+    maintenance: bool
+
+
+@dataclass
 class VisiconFeatures(Node):
     """(add-visicon-features '(slot value ...) ...): each feature a quoted slot/value list."""
 

@@ -25,7 +25,7 @@ from runtime.engine.imaginal import Imaginal
 from runtime.engine.module import Module, registered_modules
 from runtime.engine.params import Parameters
 from runtime.engine.procedural import Procedural
-from runtime.engine.scheduler import BREAK, NO_EVENTS, Event, Scheduler, seconds_to_ms
+from runtime.engine.scheduler import BREAK, MAX, MIN, NO_EVENTS, Event, Scheduler, seconds_to_ms
 from runtime.engine.trace import Trace, TraceSink
 from runtime.engine.vision import Vision
 from ruletables import FORMAT
@@ -200,6 +200,24 @@ class Model:
             raise ModuleError(f"{name} is not the name of a chunk")
         self.buffers.set_chunk(buffer, chunk)
 
+    def _schedule_event(self, args: Any, loc: tuple[int, int] | None) -> None:
+        """schedule-event in a model: a command (a string) or one of the model's functions, called
+        with its params at that absolute time; the trace line shows the action and its params
+        unless :details says otherwise."""
+        time, action, params, module, priority, output, details, in_ms, maintenance = args
+        shown = details if details is not None else " ".join(lisp.lisp_princ(v) for v in (action, *params))
+        self.scheduler.schedule_at(round(time) if in_ms else seconds_to_ms(time), self._scheduled_call, action,
+                                   params, loc, module=module, details=shown if output else None,
+                                   priority=_PRIORITIES.get(priority, priority),
+                                   output=output.lower() if output else None, maintenance=maintenance)
+
+    def _scheduled_call(self, action: Any, params: tuple[Any, ...], loc: tuple[int, int] | None) -> None:
+        call = ("list", (action, *(("quote", p) for p in params)))
+        try:
+            lisp.evaluate(call, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.dispatch))
+        except lisp.LispError as exc:
+            raise ModelError(f"{self.where(loc)}: schedule-event: {exc}") from None
+
     def _spp_all(self, args: Any, loc: tuple[int, int] | None) -> None:
         for production, params in args:
             self.procedural.spp(production, params)
@@ -270,6 +288,8 @@ class Model:
             self.trace.event(event.time_ms, event.module, event.details, event.output)
 
 
+_PRIORITIES = {"MAX": MAX, "MIN": MIN}
+
 # What each model command does, by its name in the tables (ruletables.schema.CommandName).
 _COMMANDS: dict[str, Callable[[Model, Any, tuple[int, int] | None], None]] = {
     CommandName.SGP: Model._sgp_all,
@@ -277,6 +297,7 @@ _COMMANDS: dict[str, Callable[[Model, Any, tuple[int, int] | None], None]] = {
     CommandName.DEFINE_CHUNKS: Model._define_chunks,
     CommandName.GOAL_FOCUS: lambda model, args, loc: model.goal.focus(args),
     CommandName.SET_BUFFER_CHUNK: Model._set_buffer_chunk,
+    CommandName.SCHEDULE_EVENT: Model._schedule_event,
     CommandName.SET_BASE_LEVELS: lambda model, args, loc: model.declarative.set_base_levels(args),
     CommandName.SET_ALL_BASE_LEVELS: lambda model, args, loc: model.declarative.set_all_base_levels(*args),
     CommandName.SET_SIMILARITIES: lambda model, args, loc: model.declarative.set_similarities(args),

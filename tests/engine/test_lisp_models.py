@@ -136,3 +136,13 @@ def test_the_similarity_hook_is_called_as_often_as_lisp_actr_calls_it(tmp_path, 
     model = Model(load_model(path))
     model.run(20.0)
     assert model.globals["*HOOK-CALLS*"] == calls
+
+
+def test_scheduled_calls_reach_the_models_function_with_their_params_in_lisp_actrs_order():
+    """schedule_event.lisp's `note` collects what each event passed it; Lisp ACT-R 7.27 printed
+    (NIL (QUIET) (BAR "a string") (3) (FIRST) NIL) for *seen* after the run (the :max event at
+    0.5 s first, the one with no trace line called all the same)."""
+    model = Model(load_model(REFERENCE / "schedule_event.lisp"))
+    model.run(20.0)
+    lst = lambda *items: ("list", items)  # noqa: E731
+    assert model.globals["*SEEN*"] == lst(None, lst("QUIET"), lst("BAR", ("str", "a string")), lst(3), lst("FIRST"), None)

@@ -57,6 +57,8 @@ MODELS = {
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
+    "schedule_event": "schedule-event in a model: a function with :params, :module, :priority (a number, :max), "
+                      ":details, :output levels and nil, :time-in-ms",
     "sim_hook": ":sim-hook (a function of the model's) and :cache-sim-hook-results in a partial-matching retrieval",
     "buffer_commands": "set-buffer-chunk and goal-focus-fct with chunks made on the spot (define-chunks, a spec), "
                        "declare-buffer-usage, goal-focus of a name that is no chunk (ACT-R's warning)",
