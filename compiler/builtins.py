@@ -15,6 +15,8 @@ BUFFERS: dict[str, dict[str, tuple | None]] = {
     "VOCAL": {**_COMMON, "PREPARATION": _STATE, "PROCESSOR": _STATE, "EXECUTION": _STATE,
               "LAST-COMMAND": None},
     "MOTOR": {**_COMMON, "ARM": None},
+    "MANUAL": {**_COMMON, "MODALITY": _STATE, "PREPARATION": _STATE, "PROCESSOR": _STATE, "EXECUTION": _STATE,
+               "LAST-COMMAND": None},
 }
 
 # chunk-type → slots, for the chunk-types the modules create or accept in requests.
@@ -35,6 +37,7 @@ REQUEST_SLOTS: dict[str, tuple[str, ...]] = {
     "AURAL-LOCATION": CHUNK_TYPES["AUDIO-EVENT"] + (":ATTENDED",),
     "VOCAL": ("CMD", "STRING"),
     "MOTOR": CHUNK_TYPES["MOTOR-ACTION"],
+    "MANUAL": ("CMD", "KEY", "HAND", "FINGER", "R", "THETA", "LOC", "OBJECT", "TO-KEY", "OFFSETS", "STYLE", "CLEAR"),
 }
 
 # The buffers of modules whose times ACT-R varies with :randomize-time and this project does not.
@@ -62,13 +65,17 @@ SGP_PARAMETERS: frozenset[str] = frozenset(
         "RT SACT SEED SHOW-FOCUS SOUND-DECAY-TIME STYLE-WARNINGS SUBVOCALIZE-DETECT-DELAY SYLLABLE-RATE "
         "TONE-DETECT-DELAY TONE-RECODE-DELAY TRACE-DETAIL TRACE-FILTER TT UL UNSTUFF-AURAL-LOCATION UT "
         "V VIDT VPFT "
+        # the manual module and the device interface
+        "CURSOR-FITTS-COEFF CURSOR-NOISE DEFAULT-TARGET-WIDTH INCREMENTAL-MOUSE-MOVES KEY-CLOSURE-TIME MIN-FITTS-TIME "
+        "MOTOR-BURST-TIME MOTOR-FEATURE-PREP-TIME MOTOR-INITIATION-TIME PECK-FITTS-COEFF PIXELS-PER-INCH "
+        "PROCESS-CURSOR STABLE-LOC-NAMES VIEWING-DISTANCE "
     ).split())
 
 # ACT-R 7.27 parameters this project does not provide, each with why: a model that sets one is
 # refused rather than run as if the parameter had no effect (docs/actr-features.md).
 _INDIRECT = "compiling indirect actions (:cia) and retaining indirect retrievals (:rir) are not implemented"
 _HOOK = "hook parameters take Lisp functions, which a model may not pass"
-_NO_MODULE = "this project has no vision or manual-motor module"
+_NO_MODULE = "this project has no vision module"
 SGP_REFUSED: dict[str, str] = {
     ":CIA": _INDIRECT, ":RIR": _INDIRECT,
     ":PPM": "partial matching of productions is not implemented",
@@ -80,11 +87,10 @@ SGP_REFUSED: dict[str, str] = {
         "RETRIEVAL-REQUEST-HOOK RETRIEVAL-SET-HOOK RETRIEVED-CHUNK-HOOK REWARD-HOOK REWARD-NOTIFY-HOOK SIM-HOOK "
         "SJI-HOOK SPREADING-HOOK UTILITY-HOOK UTILITY-OFFSETS VISUAL-ENCODING-HOOK W-HOOK").split()},
     **{":" + name: _NO_MODULE for name in (
-        "AUTO-ATTEND CURSOR-FITTS-COEFF CURSOR-NOISE DEFAULT-TARGET-WIDTH DELETE-VISICON-CHUNKS "
-        "FORCE-VISUAL-COMMANDS INCREMENTAL-MOUSE-MOVES KEY-CLOSURE-TIME MIN-FITTS-TIME MOTOR-BURST-TIME "
-        "MOTOR-FEATURE-PREP-TIME MOTOR-INITIATION-TIME OPTIMIZE-VISUAL OVERSTUFF-VISUAL-LOCATION PECK-FITTS-COEFF "
-        "PIXELS-PER-INCH PROCESS-CURSOR SCENE-CHANGE-THRESHOLD STABLE-LOC-NAMES TRACKING-CLEAR "
-        "UNSTUFF-VISUAL-LOCATION VIEWING-DISTANCE VISUAL-ATTENTION-LATENCY VISUAL-FINST-SPAN "
+        "AUTO-ATTEND DELETE-VISICON-CHUNKS "
+        "FORCE-VISUAL-COMMANDS OPTIMIZE-VISUAL OVERSTUFF-VISUAL-LOCATION "
+        "SCENE-CHANGE-THRESHOLD TRACKING-CLEAR "
+        "UNSTUFF-VISUAL-LOCATION VISUAL-ATTENTION-LATENCY VISUAL-FINST-SPAN "
         "VISUAL-MOVEMENT-TOLERANCE VISUAL-NUM-FINSTS VISUAL-ONSET-SPAN").split()},
 }
 

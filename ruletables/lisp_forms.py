@@ -111,6 +111,19 @@ SAFE_FORMS: dict[str, tuple[int, int | None]] = {
     "EXPT": (2, 2),
 }
 
+# ACT-R commands the model's own modules serve (Model.call): devices and hands, callable from a
+# model file's top level and from !eval! as in Lisp ACT-R.
+MODEL_COMMANDS: dict[str, tuple[int, int | None]] = {
+    "INSTALL-DEVICE": (1, 1),
+    "REMOVE-DEVICE": (1, 1),
+    "CURRENT-DEVICES": (1, 1),
+    "START-HAND-AT-MOUSE": (0, 0),
+    "SET-HAND-LOCATION": (3, 4),
+    "SET-CURSOR-POSITION": (2, 3),
+    "GET-MOUSE-COORDINATES": (0, 0),
+}
+SAFE_FORMS.update(MODEL_COMMANDS)
+
 # Forms whose first argument names a global that is assigned rather than evaluated.
 GLOBAL_DEFINERS = ("SETQ", "DEFVAR", "DEFPARAMETER")
 

@@ -2,5 +2,7 @@
 modules; `runtime.engine.model.Model` runs compiled rule tables."""
 
 # The perceptual-motor modules register themselves on import; importing them here gives every
-# model built with the default module set its aural, vocal and motor buffers.
+# model built with the default module set its aural, vocal, motor and manual buffers (the device
+# module before the manual module, which defines its devices there).
 from runtime.engine import audio, motor, speech  # noqa: E402,F401
+from runtime.engine import devices, manual  # noqa: E402,F401

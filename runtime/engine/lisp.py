@@ -23,7 +23,7 @@ import numpy as np
 from runtime.engine.actr_random import ActrRandom
 from runtime.engine.errors import LispError
 from ruletables.codec import is_tagged, lisp_string, make_list
-from ruletables.lisp_forms import SAFE_FORMS, is_global_name
+from ruletables.lisp_forms import MODEL_COMMANDS, SAFE_FORMS, is_global_name
 
 MAX_STEPS = 1_000_000  # forms evaluated by one top-level evaluation
 MAX_DEPTH = 60  # nested calls of a model's own functions (each costs several Python frames)
@@ -940,6 +940,7 @@ _FUNCTIONS: dict[str, Callable[[str, list[Any], Env], Any]] = {
     "ACT-R-RANDOM": _random,
     "ACT-R-NOISE": _noise,
     "TRIGGER-REWARD": _trigger_reward,
+    **{name: lambda form, values, env: _dispatch(form.lower(), values, env) for name in MODEL_COMMANDS},
     "STRINGP": _one(lambda v: _truth(is_tagged(v, "str"))),
     "LISTP": _one(lambda v: _truth(v is None or is_tagged(v, "list"))),
     "CONSP": _one(lambda v: _truth(is_tagged(v, "list"))),

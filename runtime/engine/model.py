@@ -51,6 +51,8 @@ class Model:
         self.functions: dict[str, lisp.Function] = {}
         # how `!eval! ("command" ...)` reaches ACT-R commands (set by innerspeech serve)
         self.dispatch: Callable[[str, list[Any]], Any] | None = None
+        # the ACT-R commands the model's own modules serve (install-device ...), by name
+        self.commands: dict[str, Callable[..., Any]] = {}
         self.chunks = ChunkStore()
         self.buffers = BufferSet(self.chunks)
         self.trace = Trace()
@@ -80,6 +82,7 @@ class Model:
             self.buffers.add(Buffer(spec.name, module, spec.activation_param))
         self.modules[module.name] = module
         module.attach(self)
+        self.commands.update(module.commands())
 
     def module(self, name: str) -> Module:
         try:
@@ -90,6 +93,16 @@ class Model:
     def find(self, kind: type[M]) -> M | None:
         """The model's module of that class (e.g. Audio), if it has one."""
         return next((m for m in self.modules.values() if isinstance(m, kind)), None)
+
+    def call(self, command: str, values: list[Any]) -> Any:
+        """An ACT-R command from the model's Lisp: one its modules serve, else the dispatcher's."""
+        served = self.commands.get(command.lower())
+        if served is not None:
+            return served(*values)
+        if self.dispatch is None:
+            raise lisp.LispError(f'the ACT-R command "{command}" is not available: commands come from the clients of '
+                                 f"innerspeech serve", command)
+        return self.dispatch(command, values)
 
     def where(self, loc: tuple[int, int] | None) -> str:
         """`file:line` of a table location, for messages."""
@@ -132,7 +145,7 @@ class Model:
         # as Lisp ACT-R's reload does: the file's defuns and globals afresh, before the model
         for expr, loc in self.tables.get("LISP", ()):
             try:
-                lisp.evaluate(expr, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.dispatch))
+                lisp.evaluate(expr, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.call))
             except lisp.LispError as exc:
                 raise ModelError(f"{self.where(loc)}: {exc}") from None
         for command in self.tables.get("COMMANDS", ()):

@@ -140,6 +140,12 @@ class Module:
             return self.error == (value is True)
         raise ModuleError(f"the {self.name} module has no query {query} for ?{buffer.lower()}>")
 
+    def commands(self) -> dict[str, Callable[..., Any]]:
+        """ACT-R commands the module serves (`install-device` ...), by lower-case name: called
+        from the model's Lisp and by clients of innerspeech serve with Lisp values (the tables'
+        encoding), answering one."""
+        return {}
+
     def buffer_cleared(self, buffer: str, chunk: Chunk) -> None:
         """Called whenever one of this module's buffers is cleared (the chunk just left it)."""
 

@@ -311,7 +311,7 @@ class Procedural(Module):
     def _evaluate(self, p: Production, expr: Any, b: Bindings) -> Any:
         try:
             return lisp.evaluate(expr, lisp.Env(b, self.model.globals, self.rng, self.model.functions,
-                                                dispatch=self.model.dispatch, reward=self.trigger_reward))
+                                                dispatch=self.model.call, reward=self.trigger_reward))
         except LispError as exc:
             raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from exc
 

@@ -57,8 +57,16 @@ MODELS = {
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
+    "manual_keys": "the manual module on the virtual keyboard: press-key for each hand and finger (punch, "
+                   "peck-recoil), features re-used, punch, peck, peck-recoil, point-hand-at-key, hand-to-home, "
+                   "output-key",
+    "manual_mouse": "hand-to-mouse, move-cursor to location chunks (Fitts's law, approach width), features "
+                    "re-used, click-mouse, a move to where the cursor is (aborted), hand-to-home",
+    "manual_states": "jamming, prepare and execute, clear, processor / execution / last-command queries, "
+                     "the motor timing parameters, an unknown key and command",
+    "manual_noise": ":randomize-time with the manual module, :cursor-noise and :incremental-mouse-moves (seeded)",
 }
-NOISY = ["compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
+NOISY = ["manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 
