@@ -20,6 +20,8 @@ BUFFERS: dict[str, dict[str, tuple | None]] = {
     "VOCAL": {**_COMMON, "PREPARATION": _STATE, "PROCESSOR": _STATE, "EXECUTION": _STATE,
               "LAST-COMMAND": None},
     "MOTOR": {**_COMMON, "ARM": None},
+    "MANUAL": {**_COMMON, "MODALITY": _STATE, "PREPARATION": _STATE, "PROCESSOR": _STATE, "EXECUTION": _STATE,
+               "LAST-COMMAND": None},
 }
 
 # chunk-type → slots, for the chunk-types the modules create or accept in requests.
@@ -43,6 +45,7 @@ REQUEST_SLOTS: dict[str, tuple[str, ...]] = {
     "MOTOR": CHUNK_TYPES["MOTOR-ACTION"],
     "VISUAL-LOCATION": CHUNK_TYPES["VISUAL-LOCATION"] + ("SET-VISLOC-DEFAULT",),
     "VISUAL": ("CMD", "SCREEN-POS", "SCALE", "OBJECT", "LOCATION", "CLEAR"),
+    "MANUAL": ("CMD", "KEY", "HAND", "FINGER", "R", "THETA", "LOC", "OBJECT", "TO-KEY", "OFFSETS", "STYLE", "CLEAR"),
 }
 
 # The buffers of modules whose times ACT-R varies with :randomize-time and this project does not.
@@ -78,6 +81,10 @@ SGP_PARAMETERS: frozenset[str] = frozenset(
         "AUTO-ATTEND DELETE-VISICON-CHUNKS FORCE-VISUAL-COMMANDS OPTIMIZE-VISUAL OVERSTUFF-VISUAL-LOCATION "
         "PIXELS-PER-INCH SCENE-CHANGE-THRESHOLD TRACKING-CLEAR UNSTUFF-VISUAL-LOCATION VIEWING-DISTANCE "
         "VISUAL-ATTENTION-LATENCY VISUAL-FINST-SPAN VISUAL-MOVEMENT-TOLERANCE VISUAL-NUM-FINSTS VISUAL-ONSET-SPAN "
+        # the manual module and the device interface
+        "CURSOR-FITTS-COEFF CURSOR-NOISE DEFAULT-TARGET-WIDTH INCREMENTAL-MOUSE-MOVES KEY-CLOSURE-TIME MIN-FITTS-TIME "
+        "MOTOR-BURST-TIME MOTOR-FEATURE-PREP-TIME MOTOR-INITIATION-TIME PECK-FITTS-COEFF PIXELS-PER-INCH "
+        "PROCESS-CURSOR STABLE-LOC-NAMES VIEWING-DISTANCE "
     ).split())
 
 # The hooks a model may set: each takes a string naming a command or one of the model's defuns.
@@ -87,7 +94,6 @@ SGP_HOOKS: frozenset[str] = frozenset({":SIM-HOOK"})
 # refused rather than run as if the parameter had no effect (docs/actr-features.md).
 _INDIRECT = "compiling indirect actions (:cia) and retaining indirect retrievals (:rir) are not implemented"
 _HOOK = "hook parameters take Lisp functions, which a model may not pass"
-_NO_MODULE = "this project has no manual-motor module"
 SGP_REFUSED: dict[str, str] = {
     ":CIA": _INDIRECT, ":RIR": _INDIRECT,
     ":PPM": "partial matching of productions is not implemented",
@@ -98,11 +104,6 @@ SGP_REFUSED: dict[str, str] = {
         "CHUNK-MERGE-HOOK CONFLICT-SET-HOOK CYCLE-HOOK DCSC-HOOK NOISE-HOOK PARTIAL-MATCHING-HOOK PPM-HOOK "
         "RETRIEVAL-REQUEST-HOOK RETRIEVAL-SET-HOOK RETRIEVED-CHUNK-HOOK REWARD-HOOK REWARD-NOTIFY-HOOK "
         "SJI-HOOK SPREADING-HOOK UTILITY-HOOK UTILITY-OFFSETS VISUAL-ENCODING-HOOK W-HOOK").split()},
-    **{":" + name: _NO_MODULE for name in (
-        "CURSOR-FITTS-COEFF CURSOR-NOISE DEFAULT-TARGET-WIDTH "
-        "INCREMENTAL-MOUSE-MOVES KEY-CLOSURE-TIME MIN-FITTS-TIME MOTOR-BURST-TIME "
-        "MOTOR-FEATURE-PREP-TIME MOTOR-INITIATION-TIME PECK-FITTS-COEFF "
-        "PROCESS-CURSOR STABLE-LOC-NAMES").split()},
 }
 
 # Traces this project does not print: a model may set them only to NIL (off, their default).

@@ -50,12 +50,6 @@ SAFE_FORMS: dict[str, tuple[int, int | None]] = {
     "ACT-R-RANDOM": (1, 1),
     "ACT-R-NOISE": (1, 1),
     "TRIGGER-REWARD": (1, 2),
-    # … and the vision module's, which change what the model sees
-    "ADD-VISICON-FEATURES": (0, None),
-    "MODIFY-VISICON-FEATURES": (0, None),
-    "DELETE-VISICON-FEATURES": (0, None),
-    "DELETE-ALL-VISICON-FEATURES": (0, 0),
-    "PRINT-VISICON": (0, 0),
     # what models write around their productions: definitions, local variables, control
     "DEFUN": (2, None),
     "SETF": (2, None),
@@ -116,6 +110,25 @@ SAFE_FORMS: dict[str, tuple[int, int | None]] = {
     "SQRT": (1, 1),
     "EXPT": (2, 2),
 }
+
+# ACT-R commands the model's own modules serve (Model.call): devices and hands, callable from a
+# model file's top level and from !eval! as in Lisp ACT-R.
+MODEL_COMMANDS: dict[str, tuple[int, int | None]] = {
+    "INSTALL-DEVICE": (1, 1),
+    "REMOVE-DEVICE": (1, 1),
+    "CURRENT-DEVICES": (1, 1),
+    "START-HAND-AT-MOUSE": (0, 0),
+    "SET-HAND-LOCATION": (3, 4),
+    "SET-CURSOR-POSITION": (2, 3),
+    "GET-MOUSE-COORDINATES": (0, 0),
+    # the vision module's, which change what the model sees
+    "ADD-VISICON-FEATURES": (0, None),
+    "MODIFY-VISICON-FEATURES": (0, None),
+    "DELETE-VISICON-FEATURES": (0, None),
+    "DELETE-ALL-VISICON-FEATURES": (0, 0),
+    "PRINT-VISICON": (0, 0),
+}
+SAFE_FORMS.update(MODEL_COMMANDS)
 
 # Forms whose first argument names a global that is assigned rather than evaluated.
 GLOBAL_DEFINERS = ("SETQ", "DEFVAR", "DEFPARAMETER")

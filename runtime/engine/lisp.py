@@ -23,7 +23,7 @@ import numpy as np
 from runtime.engine.actr_random import ActrRandom
 from runtime.engine.errors import LispError
 from ruletables.codec import is_tagged, lisp_string, make_list
-from ruletables.lisp_forms import SAFE_FORMS, is_global_name
+from ruletables.lisp_forms import MODEL_COMMANDS, SAFE_FORMS, is_global_name
 
 MAX_STEPS = 1_000_000  # forms evaluated by one top-level evaluation
 MAX_DEPTH = 60  # nested calls of a model's own functions (each costs several Python frames)
@@ -77,12 +77,10 @@ class Env:
     dispatch: Callable[[str, list[Any]], Any] | None = None
     # the running model's trigger-reward (None where no model runs, as at the top level)
     reward: Callable[[Any], None] | None = None
-    # the model's own commands its modules offer to Lisp (add-visicon-features …), by name
-    commands: Mapping[str, Callable[[list[Any]], Any]] = field(default_factory=dict)
 
     def within(self, values: dict[str, Any], depth: int | None = None) -> Env:
         return Env(self.variables, self.globals, self.rng, self.functions, _Frame(values, self.frame),
-                   self.depth if depth is None else depth, self.budget, self.dispatch, self.reward, self.commands)
+                   self.depth if depth is None else depth, self.budget, self.dispatch, self.reward)
 
 
 class _Return(Exception):
@@ -255,7 +253,7 @@ def _apply_defun(fn: Function, values: list[Any], env: Env) -> Any:
         raise LispError(f"{fn.name}: calls nest more than {MAX_DEPTH} deep (an endless recursion?)", fn.name)
     # the body sees only its parameters and the globals, not the caller's locals
     inner = Env(env.variables, env.globals, env.rng, env.functions, None, env.depth + 1, env.budget, env.dispatch,
-                env.reward, env.commands)
+                env.reward)
     frame: dict[str, Any] = dict(zip(fn.required, values))
     inner = inner.within(frame)
     for k, (name, default) in enumerate(fn.optional):
@@ -753,13 +751,6 @@ def _trigger_reward(form: str, values: list[Any], env: Env) -> Any:
     return True
 
 
-def _model_command(form: str, values: list[Any], env: Env) -> Any:
-    command = env.commands.get(form)
-    if command is None:
-        raise LispError(f"{form}: the model has no module that offers it", form)
-    return command(values)
-
-
 def _equalp(a: Any, b: Any) -> bool:
     """EQUALP: numbers by value (1 = 1.0), strings and characters ignoring case, lists item by item."""
     if is_number(a) and is_number(b):
@@ -949,11 +940,7 @@ _FUNCTIONS: dict[str, Callable[[str, list[Any], Env], Any]] = {
     "ACT-R-RANDOM": _random,
     "ACT-R-NOISE": _noise,
     "TRIGGER-REWARD": _trigger_reward,
-    "ADD-VISICON-FEATURES": _model_command,
-    "MODIFY-VISICON-FEATURES": _model_command,
-    "DELETE-VISICON-FEATURES": _model_command,
-    "DELETE-ALL-VISICON-FEATURES": _model_command,
-    "PRINT-VISICON": _model_command,
+    **{name: lambda form, values, env: _dispatch(form.lower(), values, env) for name in MODEL_COMMANDS},
     "STRINGP": _one(lambda v: _truth(is_tagged(v, "str"))),
     "LISTP": _one(lambda v: _truth(v is None or is_tagged(v, "list"))),
     "CONSP": _one(lambda v: _truth(is_tagged(v, "list"))),

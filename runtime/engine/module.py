@@ -140,9 +140,10 @@ class Module:
             return self.error == (value is True)
         raise ModuleError(f"the {self.name} module has no query {query} for ?{buffer.lower()}>")
 
-    def lisp_commands(self) -> dict[str, Callable[[list[Any]], Any]]:
-        """ACT-R commands the module offers to the model's Lisp (`!eval!`, top-level forms), by
-        upper-case name; each takes the evaluated arguments and returns a Lisp value."""
+    def commands(self) -> dict[str, Callable[..., Any]]:
+        """ACT-R commands the module serves (`install-device` ...), by lower-case name: called
+        from the model's Lisp and by clients of innerspeech serve with Lisp values (the tables'
+        encoding), answering one."""
         return {}
 
     def buffer_cleared(self, buffer: str, chunk: Chunk) -> None:

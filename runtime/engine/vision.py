@@ -114,8 +114,7 @@ class Vision(Module):
         Parameter(":OVERSTUFF-VISUAL-LOCATION", None, t_or_nil, "a new location may replace one stuffed earlier"),
         Parameter(":TRACKING-CLEAR", True, t_or_nil, "a tracking failure clears the attended location"),
         Parameter(":FORCE-VISUAL-COMMANDS", None, t_or_nil, "visicon changes go through the dispatcher"),
-        Parameter(":VIEWING-DISTANCE", 15, positive, "inches from the eyes to the screen"),
-        Parameter(":PIXELS-PER-INCH", 72, positive, "pixels per inch of the screen"),
+        # :viewing-distance and :pixels-per-inch belong to the device module, as in ACT-R
     )
 
     def __init__(self) -> None:
@@ -238,21 +237,21 @@ class Vision(Module):
         self._check_finsts()
         return self.visicon.printed(self.feat_attended)
 
-    def lisp_commands(self) -> dict[str, Callable[[list[Any]], Any]]:
+    def commands(self) -> dict[str, Callable[..., Any]]:
         def names(found: list[str | None]) -> Any:
             return make_list(found) if found else None
 
         return {
-            "ADD-VISICON-FEATURES": lambda args: names(self.add_visicon_features(
+            "add-visicon-features": lambda *args: names(self.add_visicon_features(
                 [list(list_items(f, "add-visicon-features")) for f in args])),
-            "MODIFY-VISICON-FEATURES": lambda args: names(self.modify_visicon_features(
+            "modify-visicon-features": lambda *args: names(self.modify_visicon_features(
                 [list(list_items(m, "modify-visicon-features")) for m in args])),
-            "DELETE-VISICON-FEATURES": lambda args: names(self.delete_visicon_features(args)),
-            "DELETE-ALL-VISICON-FEATURES": self._delete_all,
-            "PRINT-VISICON": lambda args: self._print(),
+            "delete-visicon-features": lambda *args: names(self.delete_visicon_features(list(args))),
+            "delete-all-visicon-features": self._delete_all,
+            "print-visicon": self._print,
         }
 
-    def _delete_all(self, args: list[Any]) -> bool:
+    def _delete_all(self) -> bool:
         self.delete_all_visicon_features()
         return True
 

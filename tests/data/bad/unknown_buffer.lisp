@@ -1,8 +1,8 @@
 (define-model m
   (p p1
      =goal> isa chunk
-     =visual> isa chunk
-     ?manual> state free
+     =temporal> isa chunk
+     ?manuel> state free
      ==>
-     +visual-location> isa chunk
+     +visual-locaton> isa chunk
      =goal>))
