@@ -2,7 +2,11 @@
 the modules use, and the names of the parameters `sgp` and `spp` accept."""
 from __future__ import annotations
 
+from dsl.forms import MODEL_CALLS
+from ruletables.lisp_forms import MODEL_COMMANDS
 from ruletables.vision_types import TYPES as VISION_TYPES, type_slots
+
+MODEL_CALLS.update(MODEL_COMMANDS)
 
 # buffer → the queries (?buffer> NAME value) it answers, with their legal values (None = any).
 _STATE = ("FREE", "BUSY", "ERROR")
@@ -35,6 +39,13 @@ CHUNK_TYPES: dict[str, tuple[str, ...]] = {
     "MOTOR-ACTION": ("CMD", "VERB", "OBJECT", "ARM", "RELATION", "ANCHOR"),
     "MOTOR-RESULT": ("CMD", "STATUS", "CAUSE", "REASON", "ARM", "OBJECT"),
     **{name: type_slots(name) for name in VISION_TYPES},
+    # the manual module's requests, each an ACT-R 7 chunk-type whose cmd is its own name
+    **{name: ("CMD", *slots) for name, slots in (
+        ("MOTOR-COMMAND", ()), ("PREPARE", ("STYLE", "HAND", "FINGER", "R", "THETA")), ("PUNCH", ("HAND", "FINGER")),
+        ("PECK", ("HAND", "FINGER", "R", "THETA")), ("PECK-RECOIL", ("HAND", "FINGER", "R", "THETA")),
+        ("PRESS-KEY", ("KEY",)), ("MOVE-CURSOR", ("OBJECT", "LOC", "HAND")),
+        ("POINT-HAND-AT-KEY", ("HAND", "TO-KEY", "OFFSETS")), ("HAND-TO-HOME", ("HAND",)), ("HAND-TO-MOUSE", ()),
+        ("CLICK-MOUSE", ()), ("EXECUTE", ()))},
 }
 
 # Slots a request to each buffer takes when it names no chunk-type (ACT-R 7 style).

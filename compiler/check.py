@@ -429,6 +429,10 @@ def _check_schedule_event(item: n.ScheduleEvent, scope: _Scope, report: Report) 
         report.error(item.time.span, f"schedule-event: the time {item.time.text} is before the model's start")
 
 
+def _check_model_call(item: n.ModelCall, scope: _Scope, report: Report) -> None:
+    LispChecker(report, "define-model", scope.functions).form(item.datum, frozenset())
+
+
 def _check_buffer_usage(item: n.DeclareBufferUsage, scope: _Scope, report: Report) -> None:
     _check_buffer(item.buffer, report)
     type_slots = _check_type(item.type, scope, report)
@@ -486,7 +490,7 @@ def _check_visloc_default(item: n.SetVislocDefault, scope: _Scope, report: Repor
 COMMAND_CHECKS: dict[type[n.Node], Callable[[Any, _Scope, Report], None]] = {
     n.Sgp: _check_sgp, n.Spp: _check_spp, n.GoalFocus: _check_goal_focus,
     n.SetBufferChunk: _check_set_buffer_chunk, n.DeclareBufferUsage: _check_buffer_usage,
-    n.ScheduleEvent: _check_schedule_event,
+    n.ScheduleEvent: _check_schedule_event, n.ModelCall: _check_model_call,
     n.SetBaseLevels: _check_base_levels, n.SetSimilarities: _check_similarities,
     n.AddDm: _check_chunks, n.DefineChunks: _check_chunks,
     n.VisiconFeatures: _check_features, n.SetVislocDefault: _check_visloc_default,

@@ -134,6 +134,7 @@ COMMAND_TABLES = {
     n.AddDm: (CommandName.ADD_DM.value, lambda node, chunk: tuple(chunk(c) for c in node.chunks)),
     n.DefineChunks: (CommandName.DEFINE_CHUNKS.value, lambda node, chunk: tuple(chunk(c) for c in node.chunks)),
     n.GoalFocus: (CommandName.GOAL_FOCUS.value, lambda node, chunk: node.chunk.name),
+    n.ModelCall: (CommandName.LISP.value, lambda node, chunk: encode(node.datum)),
     n.ScheduleEvent: (CommandName.SCHEDULE_EVENT.value, lambda node, chunk: (
         encode(node.time), encode(node.action), tuple(encode(x) for x in node.params.items) if node.params else (),
         node.module, node.priority, node.output, node.details, node.time_in_ms, node.maintenance)),

@@ -507,6 +507,10 @@ MODEL_FORMS: dict[str, AnyForm] = {
                                         "(delete-all-visicon-features)"),
 }
 
+# ACT-R commands of the model's modules that a model may call among its commands, as Lisp calls
+# (install-device ...); the compiler names them (ruletables.lisp_forms.MODEL_COMMANDS).
+MODEL_CALLS: set[str] = set()
+
 # Lisp that ACT-R files carry around a model and that changes nothing the model can see.
 SKIPPED_TOPLEVEL = ("IN-PACKAGE",)
 
@@ -515,6 +519,8 @@ def _model_item(lst: SList, errors: list[Diagnostic]) -> n.Node | None:
     operator = lst.operator()
     if operator is not None and operator.name in ("P", "P*"):
         return _production(lst, errors)
+    if operator is not None and operator.name in MODEL_CALLS:
+        return n.ModelCall(lst.span, lst)
     form = MODEL_FORMS.get(operator.name) if operator is not None else None
     if operator is None or form is None:
         what = describe(lst.items[0]) if lst.items else "an empty list"

@@ -100,6 +100,14 @@ class DeclareBufferUsage(Node):
 
 
 @dataclass
+class ModelCall(Node):
+    """A Lisp call of an ACT-R command of the model's modules, `(install-device '("motor"
+    "keyboard"))`, made where it stands among the model's commands."""
+
+    datum: SList
+
+
+@dataclass
 class ScheduleEvent(Node):
     """`(schedule-event time action :params '(...) :module 'm :priority p :output o :details "..."
     :time-in-ms t :maintenance t)`: `action` a string naming a command or 'a-defun."""

@@ -44,6 +44,7 @@ class CommandName(StrEnum):
     GOAL_FOCUS = "goal-focus"
     SET_BUFFER_CHUNK = "set-buffer-chunk"
     SCHEDULE_EVENT = "schedule-event"
+    LISP = "lisp"
     SET_BASE_LEVELS = "set-base-levels"
     SET_ALL_BASE_LEVELS = "set-all-base-levels"
     SET_SIMILARITIES = "set-similarities"

@@ -323,7 +323,7 @@ class Declarative(Module):
             model = self.model
             try:
                 result = lisp.evaluate(call, lisp.Env({}, model.globals, model.rng, model.functions,
-                                                      dispatch=model.dispatch))
+                                                      dispatch=model.call))
             except LispError as exc:
                 raise ModuleError(f":sim-hook: {exc}") from exc
             if cached:

@@ -220,10 +220,17 @@ class Model:
                                    priority=_PRIORITIES.get(priority, priority),
                                    output=output.lower() if output else None, maintenance=maintenance)
 
+    def _lisp(self, expr: Any, loc: tuple[int, int] | None) -> None:
+        """A Lisp call among the model's commands (install-device ...), evaluated where it stands."""
+        try:
+            lisp.evaluate(expr, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.call))
+        except lisp.LispError as exc:
+            raise ModelError(f"{self.where(loc)}: {exc}") from None
+
     def _scheduled_call(self, action: Any, params: tuple[Any, ...], loc: tuple[int, int] | None) -> None:
         call = ("list", (action, *(("quote", p) for p in params)))
         try:
-            lisp.evaluate(call, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.dispatch))
+            lisp.evaluate(call, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.call))
         except lisp.LispError as exc:
             raise ModelError(f"{self.where(loc)}: schedule-event: {exc}") from None
 
@@ -307,6 +314,7 @@ _COMMANDS: dict[str, Callable[[Model, Any, tuple[int, int] | None], None]] = {
     CommandName.GOAL_FOCUS: lambda model, args, loc: model.goal.focus(args),
     CommandName.SET_BUFFER_CHUNK: Model._set_buffer_chunk,
     CommandName.SCHEDULE_EVENT: Model._schedule_event,
+    CommandName.LISP: Model._lisp,
     CommandName.SET_BASE_LEVELS: lambda model, args, loc: model.declarative.set_base_levels(args),
     CommandName.SET_ALL_BASE_LEVELS: lambda model, args, loc: model.declarative.set_all_base_levels(*args),
     CommandName.SET_SIMILARITIES: lambda model, args, loc: model.declarative.set_similarities(args),

@@ -57,6 +57,7 @@ MODELS = {
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
+    "model_calls": "install-device called among a model's commands, a manual request written isa press-key",
     "schedule_event": "schedule-event in a model: a function with :params, :module, :priority (a number, :max), "
                       ":details, :output levels and nil, :time-in-ms",
     "sim_hook": ":sim-hook (a function of the model's) and :cache-sim-hook-results in a partial-matching retrieval",
