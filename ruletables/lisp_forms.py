@@ -127,6 +127,21 @@ MODEL_COMMANDS: dict[str, tuple[int, int | None]] = {
     "DELETE-VISICON-FEATURES": (0, None),
     "DELETE-ALL-VISICON-FEATURES": (0, 0),
     "PRINT-VISICON": (0, 0),
+    # the experiment windows' (the AGI)
+    "OPEN-EXP-WINDOW": (1, None),
+    "CLOSE-EXP-WINDOW": (0, 1),
+    "CLOSE-ALL-EXP-WINDOWS": (0, 0),
+    "SELECT-EXP-WINDOW": (0, 1),
+    "CLEAR-EXP-WINDOW": (0, 1),
+    "CREATE-TEXT-FOR-EXP-WINDOW": (2, None),
+    "ADD-TEXT-TO-EXP-WINDOW": (2, None),
+    "CREATE-BUTTON-FOR-EXP-WINDOW": (1, None),
+    "ADD-BUTTON-TO-EXP-WINDOW": (1, None),
+    "CREATE-LINE-FOR-EXP-WINDOW": (3, 4),
+    "ADD-LINE-TO-EXP-WINDOW": (3, 4),
+    "ADD-ITEMS-TO-EXP-WINDOW": (1, None),
+    "REMOVE-ITEMS-FROM-EXP-WINDOW": (1, None),
+    "VISIBLE-VIRTUALS-AVAILABLE?": (0, 0),
 }
 SAFE_FORMS.update(MODEL_COMMANDS)
 

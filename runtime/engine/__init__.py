@@ -6,3 +6,4 @@ modules; `runtime.engine.model.Model` runs compiled rule tables."""
 # buffers (the device module before the manual module, which defines its devices there).
 from runtime.engine import audio, motor, speech, vision  # noqa: E402,F401
 from runtime.engine import devices, manual  # noqa: E402,F401
+from runtime.engine import agi  # noqa: E402,F401  (experiment windows, on the devices and vision)

@@ -146,3 +146,22 @@ def test_scheduled_calls_reach_the_models_function_with_their_params_in_lisp_act
     model.run(20.0)
     lst = lambda *items: ("list", items)  # noqa: E731
     assert model.globals["*SEEN*"] == lst(None, lst("QUIET"), lst("BAR", ("str", "a string")), lst(3), lst("FIRST"), None)
+
+
+def test_the_models_click_runs_the_buttons_action_and_the_window_empties():
+    """agi_button.lisp: the model clicks the window's button with its mouse; the button's action
+    (the file's `clicked`) sets *clicked* and clears the window, as in Lisp ACT-R 7.27 (its trace
+    is tests/data/reference/agi_button.trace: the display changes at the click, 1.066 s)."""
+    from runtime.engine.agi import Agi
+
+    model = Model(load_model(REFERENCE / "agi_button.lisp"))
+    agi = model.find(Agi)
+    assert agi is not None
+    window = agi.windows["Choice"]
+    assert [type(i).__name__ for i in window.added] == ["TextItem", "ButtonItem"]
+    model.run(0.01)
+    assert len(model.modules["VISION"].visicon) == 3  # the word, the button's oval and its label
+    model.run(20.0)
+    assert model.globals["*CLICKED*"] is True
+    assert window.added == []
+    assert len(model.modules["VISION"].visicon) == 0
