@@ -25,6 +25,7 @@ from typing import Any
 
 from runtime.engine.audio import Audio
 from runtime.engine.chunks import Chunk
+from runtime.engine.devices import Devices
 from runtime.engine.slotmath import compare
 from runtime.engine.lisp import lisp_princ, lisp_repr
 from runtime.engine.model import Model
@@ -32,9 +33,18 @@ from runtime.engine.scheduler import BREAK, seconds_to_ms
 from runtime.engine.trace import actr_line
 from runtime.serve.dispatcher import CommandError, Dispatcher
 from runtime.serve.values import decode, encode, from_json, name
+from ruletables.lisp_forms import MODEL_COMMANDS
 
 TRACES = ("model-trace", "command-trace", "warning-trace", "general-trace")
 DEVICES = ("SPEECH", "MICROPHONE")
+# What the model's devices signal (Devices.signal), passed on to the clients that monitor them.
+SIGNALS = {"output-key": "The model's key press on the keyboard. Params: model key",
+           "click-mouse": "The model's mouse click. Params: model (x y z) finger",
+           "move-cursor": "The model's cursor moved. Params: model cursor (x y z)",
+           "delete-cursor": "The model's cursor removed. Params: model cursor"}
+# The commands the current model's own modules serve (Module.commands): devices, hands, the
+# visicon, experiment windows.
+MODULE_COMMANDS = tuple(name.lower() for name in MODEL_COMMANDS)
 
 
 def resolve_path(text: str, root: Path | None) -> Path:
@@ -131,7 +141,26 @@ class Session:
         if speech is not None:
             speech.microphone = self.microphone
             speech.microphone_hooks.append(self._output_speech)
+        devices = model.find(Devices)
+        if devices is not None:
+            for signal in SIGNALS:
+                devices.monitor(signal, lambda *params, signal=signal: self._signal(model, signal, params))
         self.model, self.source = model, path
+
+    def _signal(self, model: Model, signal: str, params: tuple[Any, ...]) -> None:
+        if self.dispatcher.monitored(signal):
+            self.dispatcher.evaluate(signal, model.name, [encode(p) for p in params])
+
+    def module_command(self, command: str, *args: Any) -> list[Any]:
+        """A command of the current model's modules, with the client's values read as Lisp reads
+        them (strings stay strings) and its answer sent back."""
+        served = self.current().commands.get(command)
+        if served is None:
+            raise CommandError(f"{command}: the current model has no module that serves it")
+        try:
+            return [encode(served(*(from_json(a) for a in args)))]
+        except TypeError as exc:
+            raise CommandError(f"{command}: {exc}") from None
 
     def _dispatch(self, model: Model, command: str, values: list[Any]) -> Any:
         """A model's `!eval! ("command" ...)`: as ACT-R's dispatch-eval, a failure is a warning and NIL."""
@@ -166,7 +195,7 @@ class Session:
 
     # ---- running
 
-    def _run(self, what: str, seconds: float, full: bool) -> list[Any]:
+    def _run(self, what: str, seconds: float, full: bool, real_time: Any = None) -> list[Any]:
         model = self.current()
         if seconds < 0:
             raise CommandError(f"{what}: the time must not be negative, not {seconds}")
@@ -178,7 +207,7 @@ class Session:
             keep = model.schedule((end_ms + 1) / 1000, None, module="------", details=None, output=None) \
                 if full else None
             try:
-                reason = model.run(seconds)
+                reason = model.run(seconds, stop=_paced(model) if real_time not in (None, False) else None)
             finally:
                 if keep is not None:
                     keep.cancel()
@@ -187,19 +216,22 @@ class Session:
             return [round(model.time - start, 3), None, reason == BREAK]
 
     def run(self, seconds: Any, real_time: Any = None) -> list[Any]:
-        return self._run("run", self._seconds("run", seconds, real_time), full=False)
+        return self._run("run", self._seconds("run", seconds), full=False, real_time=real_time)
 
     def run_full_time(self, seconds: Any, real_time: Any = None) -> list[Any]:
-        return self._run("run-full-time", self._seconds("run-full-time", seconds, real_time), full=True)
+        return self._run("run-full-time", self._seconds("run-full-time", seconds), full=True, real_time=real_time)
 
     def run_until_time(self, at: Any, real_time: Any = None) -> list[Any]:
-        at_s = self._seconds("run-until-time", at, real_time)
-        return self._run("run-until-time", max(0.0, at_s - self.current().time), full=True)
+        at_s = self._seconds("run-until-time", at)
+        return self._run("run-until-time", max(0.0, at_s - self.current().time), full=True, real_time=real_time)
 
     @staticmethod
-    def _seconds(what: str, value: Any, real_time: Any) -> float:
+    def _model_time_only(what: str, real_time: Any) -> None:
         if real_time not in (None, False):
-            raise CommandError(f"{what}: real-time runs are not supported; model time only")
+            raise CommandError(f"{what}: real-time runs are not supported here; model time only")
+
+    @staticmethod
+    def _seconds(what: str, value: Any) -> float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise CommandError(f"{what}: the time must be a number of seconds, not {value!r}")
         return float(value)
@@ -207,7 +239,7 @@ class Session:
     def run_n_events(self, count: Any, real_time: Any = None) -> list[Any]:
         if isinstance(count, bool) or not isinstance(count, int) or count <= 0:
             raise CommandError(f"run-n-events: the event count must be a whole number above zero, not {count!r}")
-        self._seconds("run-n-events", 0, real_time)
+        self._model_time_only("run-n-events", real_time)
         return self._stopping("run-n-events", lambda n, _next_ms: "Stopped because event limit reached"
                               if n == count else None)
 
@@ -216,7 +248,7 @@ class Session:
         a true answer stops the run (as ACT-R's run-until-condition does)."""
         if not isinstance(condition, str) or self.dispatcher.lookup(condition) is None:
             raise CommandError(f"run-until-condition: condition must be a command name, not {condition!r}")
-        self._seconds("run-until-condition", 0, real_time)
+        self._model_time_only("run-until-condition", real_time)
         model = self.current()
 
         def stop(_count: int, next_ms: int) -> str | None:
@@ -263,8 +295,7 @@ class Session:
         items = [decode(d) for d in device] if isinstance(device, list) else [decode(device)]
         names = [i for i in items if isinstance(i, str)]
         if not names or names[0] not in DEVICES:
-            raise CommandError(f"install-device: only the speech microphone can be installed here "
-                               f"(this engine has no visual or motor devices), not {device!r}")
+            return self.module_command("install-device", device)
         self.microphone = True
         model = self.current()
         speech: Any = model.modules.get("SPEECH")
@@ -515,6 +546,11 @@ class Session:
             raise CommandError(f"act-r-random takes a positive number, not {limit!r}")
         return [self.current().rng.random(limit)]
 
+    def permute_list(self, items: Any) -> list[Any]:
+        if not isinstance(items, list):
+            raise CommandError(f"permute-list takes a list, not {items!r}")
+        return [self.current().rng.permute(items)]
+
     def correlation(self, results: Any, data: Any, output: Any = True) -> list[Any]:
         xs, ys = _paired("correlation", results, data)
         n = len(xs)
@@ -557,7 +593,24 @@ class Session:
             "act-r-output": self.act_r_output, "print-warning": self.print_warning,
             "act-r-random": self.act_r_random, "act-r-running-p": self.running,
             "correlation": self.correlation, "mean-deviation": self.mean_deviation,
+            "permute-list": self.permute_list,
+            **{command: (lambda *args, command=command: self.module_command(command, *args))
+               for command in MODULE_COMMANDS if command != "install-device"},
         }
+
+
+def _paced(model: Model) -> Callable[[int, int], str | None]:
+    """A real-time run: each event waits until as much wall-clock time has passed since the
+    run began as model time will have (ACT-R's real-time mode); the events are the same."""
+    start_ms, start_wall = model.scheduler.now_ms, time.monotonic()
+
+    def wait(_count: int, next_ms: int) -> None:
+        delay = start_wall + (next_ms - start_ms) / 1000 - time.monotonic()
+        if delay > 0:
+            time.sleep(delay)
+        return None
+
+    return wait
 
 
 def _numbers(value: Any) -> list[float]:
@@ -607,4 +660,6 @@ def define_all(dispatcher: Dispatcher, session: Session) -> None:
     for stream in TRACES:
         dispatcher.define(stream, None, f"Output of {stream.split('-')[0]} for monitoring - shouldn't be evaluated.")
     dispatcher.define("output-speech", None, "What the model says, when its microphone hears it. Params: model string")
+    for signal, doc in SIGNALS.items():
+        dispatcher.define(signal, None, doc)
 

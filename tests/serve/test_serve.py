@@ -159,8 +159,16 @@ def test_bad_messages_get_error_replies_and_the_server_goes_on(server, client):
     with pytest.raises(RemoteError, match="does not name a buffer"):
         client.evaluate("buffer-read", "nowhere")
     with pytest.raises(RemoteError, match="real-time runs are not supported"):
-        client.evaluate("run", 1, True)
+        client.evaluate("run-n-events", 3, True)
     assert client.evaluate("get-time") == [0]
+
+
+def test_a_real_time_run_takes_as_long_on_the_clock_as_in_the_model(client):
+    gather(client)
+    started = time.monotonic()
+    assert client.evaluate("run", 1, True) == [1.0, None, False]
+    assert time.monotonic() - started >= 0.9  # each event waited for the clock to reach its time
+    assert client.evaluate("get-time", True) == [1000]
 
 
 def test_a_client_command_that_raises_is_an_error_reply(client):
