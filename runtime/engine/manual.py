@@ -224,7 +224,7 @@ class HandPly(Ply):
             manual.schedule_s(self.exec_s, manual.set_hand_device, hand, self.device, output=None, priority=1)
         r, theta = self.feature("R"), self.feature("THETA")
         manual.schedule_s(self.exec_s, manual.place_hand, hand, self.updated_pos,
-                          details=f"MOVE-A-HAND {hand} {single_text(r)} {single_text(theta)}")
+                          details=f"MOVE-A-HAND {hand} {single_text(r)} {single_text(theta)}", output="high")
 
 
 @dataclass(eq=False)

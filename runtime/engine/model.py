@@ -210,15 +210,21 @@ class Model:
         self.buffers.set_chunk(buffer, chunk)
 
     def _schedule_event(self, args: Any, loc: tuple[int, int] | None) -> None:
-        """schedule-event in a model: a command (a string) or one of the model's functions, called
-        with its params at that absolute time; the trace line shows the action and its params
-        unless :details says otherwise."""
         time, action, params, module, priority, output, details, in_ms, maintenance = args
+        self.schedule_call(round(time) if in_ms else seconds_to_ms(time), action, params, module=module,
+                           priority=_PRIORITIES.get(priority, priority), output=output, details=details,
+                           maintenance=maintenance, loc=loc)
+
+    def schedule_call(self, at_ms: int, action: Any, params: tuple[Any, ...] = (), *, module: str = "NONE",
+                      priority: float = 0, output: str | None = "LOW", details: str | None = None,
+                      maintenance: bool = False, loc: tuple[int, int] | None = None) -> Event:
+        """ACT-R's schedule-event: a command (a string) or one of the model's functions, called
+        with its params at that absolute time; the trace line shows the action and its params
+        unless `details` says otherwise, at the `output` level (None: no line)."""
         shown = details if details is not None else " ".join(lisp.lisp_princ(v) for v in (action, *params))
-        self.scheduler.schedule_at(round(time) if in_ms else seconds_to_ms(time), self._scheduled_call, action,
-                                   params, loc, module=module, details=shown if output else None,
-                                   priority=_PRIORITIES.get(priority, priority),
-                                   output=output.lower() if output else None, maintenance=maintenance)
+        return self.scheduler.schedule_at(at_ms, self._scheduled_call, action, params, loc, module=module,
+                                          details=shown if output else None, priority=priority,
+                                          output=output.lower() if output else None, maintenance=maintenance)
 
     def _lisp(self, expr: Any, loc: tuple[int, int] | None) -> None:
         """A Lisp call among the model's commands (install-device ...), evaluated where it stands."""

@@ -148,7 +148,7 @@ class PmModule(Module):
             else movement.differences(last)
         prep_s = self.randomize(single(self.feature_prep_s() * features))
         self.last_prep = movement
-        self.schedule_s(prep_s, self._prepared, details=f"PREPARATION-COMPLETE {movement.label}")
+        self.schedule_s(prep_s, self._prepared, details=f"PREPARATION-COMPLETE {movement.label}", output="high")
 
     def update_prepared(self) -> None:
         """A prepared movement is queued: where it leaves the hand is where the next starts."""
@@ -171,13 +171,14 @@ class PmModule(Module):
 
     def _perform(self, movement: Movement) -> None:
         self.schedule_s(self.initiation_s(), self.change, None, FREE,
-                        details=f"INITIATION-COMPLETE {movement.label}")
+                        details=f"INITIATION-COMPLETE {movement.label}", output="high")
         self.change(processor=BUSY, execution=BUSY)
         self.init_stamp_ms = self.now_ms
         movement.exec_s = movement.exec_time(self)
         movement.finish_s = movement.finish_time(self)
         movement.output_events(self)
-        self.schedule_s(movement.finish_s, self._finished, details=f"FINISH-MOVEMENT {movement.label}")
+        self.schedule_s(movement.finish_s, self._finished, details=f"FINISH-MOVEMENT {movement.label}",
+                        output="high")
 
     def _finished(self) -> None:
         self.change(execution=FREE)

@@ -727,7 +727,7 @@ class Vision(Module):
                 return
             scale = request.get("SCALE")
             self.schedule_ms(0, self._move_attention, where, scale,
-                             details=f"Move-attention {where} {lisp_princ(scale)}")
+                             details=f"Move-attention {where} {lisp_princ(scale)}", output="high")
         elif cmd == "CLEAR-ALL-FINSTS":
             self.schedule_ms(0, self.finsts.clear, details="CLEAR-ALL-FINSTS")
         elif cmd == "CLEAR-SCENE-CHANGE":

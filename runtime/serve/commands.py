@@ -29,7 +29,7 @@ from runtime.engine.devices import Devices
 from runtime.engine.slotmath import compare
 from runtime.engine.lisp import lisp_princ, lisp_repr
 from runtime.engine.model import Model
-from runtime.engine.scheduler import BREAK, seconds_to_ms
+from runtime.engine.scheduler import BREAK, MAX, MIN, seconds_to_ms
 from runtime.engine.trace import actr_line
 from runtime.serve.dispatcher import CommandError, Dispatcher
 from runtime.serve.values import decode, encode, from_json, name
@@ -546,6 +546,45 @@ class Session:
             raise CommandError(f"act-r-random takes a positive number, not {limit!r}")
         return [self.current().rng.random(limit)]
 
+    def _schedule(self, what: str, at_ms: int, action: Any, options: Any) -> list[Any]:
+        """schedule-event and its relatives from a client: `action` a command's name, the options
+        as actr.py sends them, (name value) pairs."""
+        model = self.current()
+        if not isinstance(action, str):
+            raise CommandError(f"{what}: the action must be a command's name, not {action!r}")
+        given = {str(k).lower(): v for k, v in (options or [])}
+        params = given.get("params") or []
+        if not isinstance(params, list):
+            raise CommandError(f"{what}: params must be a list, not {params!r}")
+        module = given.get("module") or ":NONE"
+        priority = given.get("priority") or 0
+        if isinstance(priority, str):
+            priority = {":MAX": MAX, ":MIN": MIN}.get(priority.upper(), 0)
+        output = given.get("output", True)
+        level = None if output in (None, False) else "LOW" if output is True else str(output).upper().lstrip(":")
+        details = given.get("details")
+        event = model.schedule_call(at_ms, ("str", action), tuple(from_json(p) for p in params),
+                                    module=str(module).upper().lstrip(":"), priority=priority, output=level,
+                                    details=details if isinstance(details, str) else None,
+                                    maintenance=given.get("maintenance") not in (None, False))
+        return [event.seq]
+
+    def _event_time(self, what: str, value: Any, options: Any) -> int:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise CommandError(f"{what}: the time must be a number, not {value!r}")
+        in_ms = dict((str(k).lower(), v) for k, v in (options or [])).get("time-in-ms") not in (None, False)
+        return round(value) if in_ms else seconds_to_ms(value)
+
+    def schedule_event(self, at: Any, action: Any, options: Any = None) -> list[Any]:
+        return self._schedule("schedule-event", self._event_time("schedule-event", at, options), action, options)
+
+    def schedule_event_relative(self, delay: Any, action: Any, options: Any = None) -> list[Any]:
+        delay_ms = self._event_time("schedule-event-relative", delay, options)
+        return self._schedule("schedule-event-relative", self.current().scheduler.now_ms + delay_ms, action, options)
+
+    def schedule_event_now(self, action: Any, options: Any = None) -> list[Any]:
+        return self._schedule("schedule-event-now", self.current().scheduler.now_ms, action, options)
+
     def permute_list(self, items: Any) -> list[Any]:
         if not isinstance(items, list):
             raise CommandError(f"permute-list takes a list, not {items!r}")
@@ -593,7 +632,8 @@ class Session:
             "act-r-output": self.act_r_output, "print-warning": self.print_warning,
             "act-r-random": self.act_r_random, "act-r-running-p": self.running,
             "correlation": self.correlation, "mean-deviation": self.mean_deviation,
-            "permute-list": self.permute_list,
+            "permute-list": self.permute_list, "schedule-event": self.schedule_event,
+            "schedule-event-relative": self.schedule_event_relative, "schedule-event-now": self.schedule_event_now,
             **{command: (lambda *args, command=command: self.module_command(command, *args))
                for command in MODULE_COMMANDS if command != "install-device"},
         }

@@ -1,0 +1,17 @@
+;; Lisp ACT-R 7.27: the task tests/serve/test_serve_agi.py builds over innerspeech serve, built
+;; in Lisp; prints each key with its time and the button's clicks with theirs.
+(defvar *events* nil)
+(defun key-pressed (model key) (declare (ignore model)) (push (list "key" key (get-time)) *events*))
+(defun clicked (&rest args) (push (list "click" args (get-time)) *events*))
+(load-act-r-model (merge-pathnames "key_task.lisp" *load-truename*))
+(reset)
+(let ((w (open-exp-window "Keys" :visible nil :width 300 :height 300 :x 0 :y 0)))
+  (add-text-to-exp-window w "k" :x 40 :y 40)
+  (add-button-to-exp-window w :text "done" :x 150 :y 200 :action (list 'clicked "done"))
+  (add-act-r-command "key-pressed" 'key-pressed)
+  (monitor-act-r-command "output-key" "key-pressed")
+  (install-device w)
+  (run 10)
+  (remove-act-r-command-monitor "output-key" "key-pressed")
+  (remove-act-r-command "key-pressed")
+  (format t "~&EVENTS ~s~%" (reverse *events*)))
