@@ -2,7 +2,8 @@
 build theirs through actr.py: the model reads the window's letter and types it, then clicks the
 window's button with the mouse. The key, the click and their times, and the model's trace, are
 what Lisp ACT-R 7.27 gives for the same task (tests/data/agi/key_task_driver.lisp builds it in
-Lisp; key_task.trace is its trace: the key at 395 ms, the click at 1957 ms)."""
+Lisp; key_task.LEVEL.trace are its traces at :trace-detail low, medium and high: the key at
+395 ms, the click at 1957 ms)."""
 from __future__ import annotations
 
 import threading
@@ -18,8 +19,19 @@ AGI = ROOT / "tests" / "data" / "agi"
 
 
 @pytest.fixture
-def client():
-    srv = make_server(None, "127.0.0.1", 0, ROOT / "tests" / "data", 0)
+def root(tmp_path, request) -> Path:
+    """An ACT-R folder with key_task.lisp at the trace detail the test asks for (low by default)."""
+    level = getattr(request, "param", "low")
+    (tmp_path / "agi").mkdir()
+    source = (AGI / "key_task.lisp").read_text(encoding="utf-8")
+    (tmp_path / "agi" / "key_task.lisp").write_text(source.replace(":trace-detail low", f":trace-detail {level}"),
+                                                   encoding="utf-8")
+    return tmp_path
+
+
+@pytest.fixture
+def client(root):
+    srv = make_server(None, "127.0.0.1", 0, root, 0)
     srv.bind()
     thread = threading.Thread(target=srv.serve_forever, daemon=True)
     thread.start()
@@ -48,14 +60,16 @@ def build_task(client: Client) -> list:
     return events
 
 
-def test_the_models_key_and_click_reach_the_task_when_lisp_actr_makes_them(client):
+@pytest.mark.parametrize("root", ["low", "medium", "high"], indirect=True)
+def test_the_models_key_and_click_reach_the_task_when_lisp_actr_makes_them(client, root, request):
+    level = request.node.callspec.params["root"]
     events = build_task(client)
     lines: list[str] = []
     client.add_command("trace-line", lambda text: lines.append(text[:-1]))
     client.call("monitor", "model-trace", "trace-line")
     client.evaluate("run", 10)
     assert events == [("key", "k", 395), ("click", ["done"], 1957)]
-    assert lines == (AGI / "key_task.trace").read_text(encoding="utf-8").splitlines()
+    assert lines == (AGI / f"key_task.{level}.trace").read_text(encoding="utf-8").splitlines()
 
 
 def test_the_window_shows_its_items_in_the_visicon_and_clearing_it_empties_the_visicon(client):
