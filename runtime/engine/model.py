@@ -140,7 +140,8 @@ class Model:
         self.params.reset()
         self.globals.clear()
         self.functions.clear()
-        self.rng.seed(self.seed)
+        # the random stream goes on across a reset, as in Lisp ACT-R: only a model's own
+        # `sgp :seed`, replayed below, starts it again (the run's seed applied when it was built)
         for module in self.modules.values():
             module.reset()
         # as Lisp ACT-R's reload does: the file's defuns and globals afresh, before the model

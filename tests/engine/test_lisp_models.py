@@ -165,3 +165,23 @@ def test_the_models_click_runs_the_buttons_action_and_the_window_empties():
     assert model.globals["*CLICKED*"] is True
     assert window.added == []
     assert len(model.modules["VISION"].visicon) == 0
+
+
+def test_a_reset_goes_on_with_the_random_stream_unless_the_model_sets_its_seed(tmp_path):
+    """Lisp ACT-R 7.27: (define-model b (sgp :seed (1 0))), then (act-r-random 1000) twice gives
+    (417 997), and again after (reset); without :seed a reset goes on with the stream, so a task
+    that resets between trials (ACT-R's tutorial tasks) gets new letters each trial."""
+    seeded = tmp_path / "seeded.lisp"
+    seeded.write_text("(define-model b (sgp :v nil :seed (1 0)))", encoding="utf-8")
+    model = Model(load_model(seeded))
+    assert [model.rng.random(1000), model.rng.random(1000)] == [417, 997]
+    model.reset()
+    assert [model.rng.random(1000), model.rng.random(1000)] == [417, 997]
+    plain = tmp_path / "plain.lisp"
+    plain.write_text("(define-model a (sgp :v nil))", encoding="utf-8")
+    model = Model(load_model(plain), seed=7)
+    first = [model.rng.random(1000) for _ in range(4)]
+    model = Model(load_model(plain), seed=7)
+    assert [model.rng.random(1000), model.rng.random(1000)] == first[:2]
+    model.reset()
+    assert [model.rng.random(1000), model.rng.random(1000)] == first[2:]
