@@ -86,7 +86,7 @@ SGP_PARAMETERS: frozenset[str] = frozenset(
         "EPL ER ESC GA IMAGINAL-ACTIVATION IMAGINAL-DELAY IU LE LF LHST MAS MD MODEL-WARNINGS MP MS NCNAR "
         "NEEDS-MOUSE NSJI NU OL OVERSTUFF-AURAL-LOCATION PAS PCT RANDOMIZE-TIME RETRIEVAL-ACTIVATION RHST "
         "RT SACT SEED SHOW-FOCUS SIM-HOOK CACHE-SIM-HOOK-RESULTS SOUND-DECAY-TIME STYLE-WARNINGS SUBVOCALIZE-DETECT-DELAY SYLLABLE-RATE "
-        "TONE-DETECT-DELAY TONE-RECODE-DELAY TRACE-DETAIL TRACE-FILTER TT UL UNSTUFF-AURAL-LOCATION UT "
+        "TONE-DETECT-DELAY TONE-RECODE-DELAY TRACE-DETAIL TRACE-FILTER TT UL ULT UNSTUFF-AURAL-LOCATION UT "
         "V VIDT VPFT "
         # the vision module's
         "AUTO-ATTEND DELETE-VISICON-CHUNKS FORCE-VISUAL-COMMANDS OPTIMIZE-VISUAL OVERSTUFF-VISUAL-LOCATION "
@@ -120,7 +120,7 @@ SGP_REFUSED: dict[str, str] = {
 # Traces this project does not print: a model may set them only to NIL (off, their default).
 SGP_TRACES_OFF: dict[str, str] = {
     ":ACT": "the activation trace", ":CRT": "the conflict-resolution trace", ":CST": "the conflict-set trace",
-    ":ULT": "the utility-learning trace", ":UTRACE": "the utility trace",
+    ":UTRACE": "the utility trace",
 }
 
 SPP_PARAMETERS: frozenset[str] = frozenset({":U", ":REWARD", ":AT", ":FIXED-UTILITY", ":NAME"})

@@ -124,7 +124,7 @@ CORE: tuple[Parameter, ...] = (
     Parameter(":RHST", True, t_or_nil),
     Parameter(":VPFT", None, t_or_nil, "vary production firing times by :randomize-time"),
     Parameter(":UTRACE", None, t_or_nil),
-    Parameter(":ULT", None, t_or_nil, "the utility-learning trace (not printed)"),
+    Parameter(":ULT", None, t_or_nil, "the utility-learning trace"),
     # production compilation
     Parameter(":EPL", None, t_or_nil, "production compilation"),
     Parameter(":PCT", None, t_or_nil, "the production-compilation trace"),

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from runtime.engine import lisp
+from runtime.engine.actr_random import single
 from runtime.engine.buffers import Buffer, harvested
 from runtime.engine.compilation import Compilation, production_text
 from runtime.engine.errors import LispError, ModuleError, ProductionError
@@ -564,15 +565,37 @@ class Procedural(Module):
         if not (values[":ESC"] and values[":UL"]):
             self.model.warn("Trigger-reward can only be used if utility learning is enabled.")
             return
+        traced = self.param(":ULT") is True
         if isinstance(amount, bool) or not isinstance(amount, (int, float)):
+            if traced:
+                self.model.output("  Non-numeric reward clears utility learning history.")
             self._fired_since_reward = []  # ACT-R: a non-numeric reward clears the history
             return
         alpha = self.param(":ALPHA")
         now = self.now_ms
+        if traced:
+            self.model.output(f" Utility updates with Reward = {_f(amount)}   alpha = {_f(alpha)}")
         for p, selected_ms in self._fired_since_reward:
-            if not p.fixed:
-                p.utility += alpha * (amount - (now - selected_ms) / 1000 - p.utility)
+            if p.fixed:
+                if traced:
+                    self.model.output(f"  Updating of production {p.name} skipped because it has a fixed utility")
+                continue
+            # in single floats, as Lisp computes with the model's numbers
+            since = single((now - selected_ms) / 1000)
+            r = single(amount - since)
+            if traced:
+                self.model.output(f"  Updating utility of production {p.name}")
+                self.model.output(f"   U(n-1) = {_f(p.utility)}   R(n) = {_f(r)} "
+                                  f"[{_f(amount)} - {_f(since)} seconds since selection]")
+            p.utility = single(p.utility + single(alpha * single(r - p.utility)))
+            if traced:
+                self.model.output(f"   U(n) = {_f(p.utility)}")
         self._fired_since_reward = []
+
+
+def _f(x: float) -> str:
+    """Lisp's ~f of a number: as a float, however it was given."""
+    return lisp.lisp_princ(float(x))
 
 
 def _fixed(value: Any) -> str:

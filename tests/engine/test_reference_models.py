@@ -57,6 +57,8 @@ MODELS = {
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
+    "utility_trace": ":ult: rewards from productions and trigger-reward, a fixed utility skipped, a non-numeric "
+                     "reward; utilities learned in single floats",
     "agi_button": "an experiment window from a model file: text and a button (its action a defun), install-device "
                   "of the window with :needs-mouse, the model reading, moving the mouse and clicking, the window "
                   "cleared by the action",
