@@ -57,6 +57,8 @@ MODELS = {
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
+    "compile_vision": "production compilation with the visual, visual-location and manual buffers: an experiment "
+                      "window's words read, keys retrieved and pressed, compiled productions firing",
     "utility_trace": ":ult: rewards from productions and trigger-reward, a fixed utility skipped, a non-numeric "
                      "reward; utilities learned in single floats",
     "agi_button": "an experiment window from a model file: text and a button (its action a defun), install-device "
