@@ -22,6 +22,7 @@ from typing import Any
 from runtime.engine import lisp
 from runtime.engine.devices import DeviceList, DeviceType, Devices, Interface, plain
 from runtime.engine.module import Module, register_module
+from runtime.engine.speech import Speech
 from runtime.engine.window_items import ButtonItem, Item, LineItem, TextItem, Window, lisp_round
 from ruletables.codec import is_tagged, lisp_string, make_list
 
@@ -147,6 +148,9 @@ class Agi(Module):
                                                       and d[2].casefold() == "mouse" for d in devices.installed):
                 devices.install(("motor", "cursor", "mouse"))
                 self.model.call("set-cursor-position", [window.x, window.y])
+        speech = self.model.find(Speech)
+        if speech is not None:  # Lisp installs the microphone with the window
+            speech.microphone = True
         vision = self._vision()
         if vision is not None:
             vision.center = (window.x + lisp_round(window.width / 2), window.y + lisp_round(window.height / 2))

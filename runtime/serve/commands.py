@@ -381,6 +381,24 @@ class Session:
             self.say("command-trace", "\n".join(lines))
         return [names]
 
+    def set_buffer_chunk(self, buffer: Any, chunk: Any, requested: Any = True) -> list[Any]:
+        """ACT-R's set-buffer-chunk: a copy of the chunk in the buffer now (the old one cleared)."""
+        held = self.current().buffers.set_chunk(self._buffer_name(buffer), self._chunk(chunk),
+                                                requested=requested not in (None, False))
+        return [held.name]
+
+    def chunk_p(self, chunk: Any) -> list[Any]:
+        model = self.current()
+        found = decode(chunk)
+        return [isinstance(found, str) and model.chunks.get(model.chunks.canonical(found)) is not None]
+
+    def copy_chunk(self, chunk: Any) -> list[Any]:
+        return [self.current().chunks.copy(self._chunk(chunk)).name]
+
+    def model_output(self, text: Any) -> list[Any]:
+        self.current().output(text if isinstance(text, str) else lisp_princ(decode(text)))
+        return [None]
+
     def clear_buffer(self, buffer: Any) -> list[Any]:
         cleared = self.current().buffers.clear(self._buffer_name(buffer))
         return [cleared.name if cleared else None]
@@ -633,6 +651,8 @@ class Session:
             "act-r-random": self.act_r_random, "act-r-running-p": self.running,
             "correlation": self.correlation, "mean-deviation": self.mean_deviation,
             "permute-list": self.permute_list, "schedule-event": self.schedule_event,
+            "set-buffer-chunk": self.set_buffer_chunk, "chunk-p": self.chunk_p, "copy-chunk": self.copy_chunk,
+            "model-output": self.model_output,
             "schedule-event-relative": self.schedule_event_relative, "schedule-event-now": self.schedule_event_now,
             **{command: (lambda *args, command=command: self.module_command(command, *args))
                for command in MODULE_COMMANDS if command != "install-device"},
