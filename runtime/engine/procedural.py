@@ -140,6 +140,8 @@ class Procedural(Module):
         self.firings = 0  # productions fired since reset, for statistics
         self.definition_warnings: list[str] = []  # what ACT-R warns of as it defines the productions
         self.last_fired: Production | None = None  # for fault reports: what ran last
+        # who hears of each trigger-reward (innerspeech serve: the clients monitoring it)
+        self.reward_listeners: list[Callable[[Any], None]] = []
         self._lhs_trace = True
         self._rhs_high: str | None = "high"
         self._rhs_medium: str | None = "medium"
@@ -554,6 +556,8 @@ class Procedural(Module):
 
     def trigger_reward(self, amount: Any) -> None:
         """ACT-R's trigger-reward: the reward propagates (utility module, first at this moment)."""
+        for listener in self.reward_listeners:
+            listener(amount)
         self.model.scheduler.schedule_at(self.now_ms, self.reward, amount, module="UTILITY",
                                          details=f"PROPAGATE-REWARD {lisp.lisp_princ(amount)}", priority=MAX,
                                          output="medium")

@@ -46,6 +46,9 @@ class Event:
     output: str | None = "low"
     maintenance: bool = False
     cancelled: bool = False
+    # ACT-R's :precondition: asked whenever the event comes to the front of the queue; false,
+    # it is dropped unrun without moving the clock (how an unneeded check leaves a run free to end)
+    precondition: Callable[[], bool] | None = None
 
     def cancel(self) -> None:
         self.cancelled = True
@@ -160,7 +163,7 @@ class Scheduler:
                     return NO_EVENTS
                 entry = queue[0]
                 event = entry[3]
-                if event.cancelled:
+                if event.cancelled or (event.precondition is not None and not event.precondition()):
                     pop(queue)
                     continue
                 if limit_ms is not None and entry[0] > limit_ms:

@@ -573,14 +573,18 @@ class Vision(Module):
         if self.unstuff_event is not None:
             self.unstuff_event.cancel()
         self.unstuff_event = self.schedule_ms(delay, self._unstuff, feature, output=None, maintenance=True)
+        self.unstuff_event.precondition = lambda: self._still_stuffed(feature)
+
+    def _still_stuffed(self, feature: Feature) -> bool:
+        """Lisp's check-unstuff-buffer: the buffer still holds the location stuffed for `feature`."""
+        held = self.model.buffers.chunk(LOCATION)
+        copy = self._unmodified(held) if held is not None else None
+        return copy is not None and copy.feature is feature and not self.model.buffers[LOCATION].requested
 
     def _unstuff(self, feature: Feature) -> None:
         self.unstuff_event = None
-        held = self.model.buffers.chunk(LOCATION)
-        copy = self._unmodified(held) if held is not None else None
-        if copy is None or copy.feature is not feature or self.model.buffers[LOCATION].requested:
-            return
-        self.schedule_ms(0, self._erase, details=f"ERASE-BUFFER {LOCATION}")
+        if self._still_stuffed(feature):
+            self.schedule_ms(0, self._erase, details=f"ERASE-BUFFER {LOCATION}")
 
     def _erase(self) -> None:
         buffer = self.model.buffers[LOCATION]
@@ -711,6 +715,8 @@ class Vision(Module):
 
     def _visual_request(self, request: Request) -> None:
         cmd = request.get("CMD")
+        if cmd is None and request.isa is not None:  # `isa move-attention`: the chunk-type's default cmd
+            cmd = dict(self._defaults(request.isa)).get("CMD")
         if request.isa == "CLEAR" or cmd == "CLEAR" or request.get("CLEAR") not in (None,):
             self.schedule_ms(0, self._clear, details="CLEAR")
             self._last("CLEAR")

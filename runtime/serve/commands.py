@@ -141,11 +141,17 @@ class Session:
         if speech is not None:
             speech.microphone = self.microphone
             speech.microphone_hooks.append(self._output_speech)
+        model.procedural.reward_listeners.append(lambda amount: self._rewarded(model, amount))
         devices = model.find(Devices)
         if devices is not None:
             for signal in SIGNALS:
                 devices.monitor(signal, lambda *params, signal=signal: self._signal(model, signal, params))
         self.model, self.source = model, path
+
+    def _rewarded(self, model: Model, amount: Any) -> None:
+        # the model's own trigger-reward, told to the clients monitoring the command
+        if self.dispatcher.monitored("trigger-reward"):
+            self.dispatcher.evaluate("trigger-reward", model.name, [encode(amount)], run=False)
 
     def _signal(self, model: Model, signal: str, params: tuple[Any, ...]) -> None:
         if self.dispatcher.monitored(signal):
@@ -381,11 +387,55 @@ class Session:
             self.say("command-trace", "\n".join(lines))
         return [names]
 
+    def _chunk_or_spec(self, chunk: Any) -> Chunk:
+        """A chunk's name, or a (slot value ...) spec that makes one, as set-buffer-chunk takes it."""
+        if not isinstance(chunk, list):
+            return self._chunk(chunk)
+        model = self.current()
+        slots = self._mods("set-buffer-chunk", tuple(chunk))
+        return model.chunks.add(Chunk(model.chunks.new_name("CHUNK"), None, slots))
+
     def set_buffer_chunk(self, buffer: Any, chunk: Any, requested: Any = True) -> list[Any]:
         """ACT-R's set-buffer-chunk: a copy of the chunk in the buffer now (the old one cleared)."""
-        held = self.current().buffers.set_chunk(self._buffer_name(buffer), self._chunk(chunk),
+        held = self.current().buffers.set_chunk(self._buffer_name(buffer), self._chunk_or_spec(chunk),
                                                 requested=requested not in (None, False))
         return [held.name]
+
+    def schedule_set_buffer_chunk(self, buffer: Any, chunk: Any, at: Any, options: Any = None) -> list[Any]:
+        model = self.current()
+        given = {str(k).lower(): v for k, v in (options or [])}
+        name_ = self._buffer_name(buffer)
+        source = self._chunk_or_spec(chunk)
+        requested = given.get("requested", True) not in (None, False)
+        delay_ms = self._event_time("schedule-set-buffer-chunk", at, options)
+        details = f"SET-BUFFER-CHUNK {name_} {source.name}" + ("" if requested else " NIL")
+        level = given.get("output", "low")
+        output = None if level in (None, False) else "low" if level is True else str(level).lower().lstrip(":")
+        event = model.scheduler.schedule_at(model.scheduler.now_ms + delay_ms, model.buffers.set_chunk, name_,
+                                            source, requested, module=str(given.get("module") or ":NONE").upper().lstrip(":"),
+                                            details=details if output else None, output=output)
+        return [event.seq]
+
+    def spp(self, *params: Any) -> list[Any]:
+        """ACT-R's spp from a client: (production :param value ...) sets, (production :param ...)
+        answers each production's values."""
+        model = self.current()
+        names, rest = [], list(params)
+        while rest and not (isinstance(rest[0], str) and rest[0].startswith(":")):
+            names.append(rest.pop(0))
+        productions = self._productions(tuple(names))
+        if all(isinstance(k, str) and k.startswith(":") for k in rest):
+            return [[[_production_value(p, decode(k)) for k in rest] for p in productions]]
+        if len(rest) % 2:
+            raise CommandError(f"spp: a parameter without a value in {rest!r}")
+        settings = tuple((decode(k), decode(v)) for k, v in zip(rest[::2], rest[1::2]))
+        for p in productions:
+            model.procedural.spp(p.name, settings)
+        return [True]
+
+    def trigger_reward(self, reward: Any, maintenance: Any = None) -> list[Any]:
+        self.current().procedural.trigger_reward(decode(reward))
+        return [True]
 
     def chunk_p(self, chunk: Any) -> list[Any]:
         model = self.current()
@@ -652,11 +702,21 @@ class Session:
             "correlation": self.correlation, "mean-deviation": self.mean_deviation,
             "permute-list": self.permute_list, "schedule-event": self.schedule_event,
             "set-buffer-chunk": self.set_buffer_chunk, "chunk-p": self.chunk_p, "copy-chunk": self.copy_chunk,
-            "model-output": self.model_output,
+            "model-output": self.model_output, "schedule-set-buffer-chunk": self.schedule_set_buffer_chunk,
+            "spp": self.spp, "trigger-reward": self.trigger_reward,
             "schedule-event-relative": self.schedule_event_relative, "schedule-event-now": self.schedule_event_now,
             **{command: (lambda *args, command=command: self.module_command(command, *args))
                for command in MODULE_COMMANDS if command != "install-device"},
         }
+
+
+def _production_value(p: Any, key: Any) -> Any:
+    """One production parameter as spp answers it."""
+    values = {":U": p.utility, ":UTILITY": p.utility, ":REWARD": p.reward, ":AT": p.action_time,
+              ":FIXED-UTILITY": True if p.fixed else None, ":NAME": p.name}
+    if key not in values:
+        raise CommandError(f"spp: unknown production parameter {key}")
+    return encode(values[key])
 
 
 def _paced(model: Model) -> Callable[[int, int], str | None]:

@@ -245,7 +245,9 @@ class Dispatcher:
 
     # ---- evaluation
 
-    def evaluate(self, name: Any, model: str | None, params: list[Any]) -> list[Any]:
+    def evaluate(self, name: Any, model: str | None, params: list[Any], run: bool = True) -> list[Any]:
+        """Call the command and its monitors; `run=False` only tells the monitors (the command
+        was carried out already, inside the model)."""
         if not isinstance(name, str):
             raise CommandError(f"{name!r} given but command names must be strings.")
         command = self.lookup(name)
@@ -256,7 +258,7 @@ class Dispatcher:
         for monitor in before:
             self._notify(monitor, command, model, [name, params, None, None])
         try:
-            values = self._run(command, model, params)
+            values = self._run(command, model, params) if run else [True]
         except CommandError as exc:
             for monitor in after:
                 self._notify(monitor, command, model, [name, params, None, str(exc)])

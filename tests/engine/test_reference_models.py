@@ -57,6 +57,8 @@ MODELS = {
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
+    "vis_isa": "vision requests written isa visual-location and isa move-attention (the chunk-type's cmd); the "
+               "unneeded unstuff check dropped so the run ends when the model is done",
     "compile_vision": "production compilation with the visual, visual-location and manual buffers: an experiment "
                       "window's words read, keys retrieved and pressed, compiled productions firing",
     "utility_trace": ":ult: rewards from productions and trigger-reward, a fixed utility skipped, a non-numeric "
