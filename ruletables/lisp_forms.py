@@ -139,6 +139,7 @@ MODEL_COMMANDS: dict[str, tuple[int, int | None]] = {
     "ADD-BUTTON-TO-EXP-WINDOW": (1, None),
     "CREATE-LINE-FOR-EXP-WINDOW": (3, 4),
     "ADD-LINE-TO-EXP-WINDOW": (3, 4),
+    "MODIFY-LINE-FOR-EXP-WINDOW": (3, 4),
     "ADD-ITEMS-TO-EXP-WINDOW": (1, None),
     "REMOVE-ITEMS-FROM-EXP-WINDOW": (1, None),
     "VISIBLE-VIRTUALS-AVAILABLE?": (0, 0),

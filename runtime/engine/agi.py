@@ -307,6 +307,42 @@ class Agi(Module):
         (x1, y1), (x2, y2) = ([lisp_round(v) for v in p] for p in points)
         return self._created(window, LineItem(self._new_id("VV"), x1, y1, x2, y2, _color(color, "BLACK")))
 
+    def _keyed(self, key: Any) -> Item | None:
+        """The item an item key (title id) names, in whichever window it was made."""
+        found = plain(key)
+        window = self.windows.get(found[0]) if isinstance(found, list) and len(found) == 2 else None
+        return self._item(window, key) if window is not None else None
+
+    def modify_line(self, key: Any, start: Any, end: Any, color: Any = None) -> Any:
+        """modify-line-for-exp-window: new ends (either may be NIL) and colour; a line in the
+        visicon has its feature modified in place, as Lisp passes it to modify-visicon-features."""
+        line = self._keyed(key)
+        if not isinstance(line, LineItem):
+            self.model.warn(f"Could not modify line {lisp.lisp_repr(key)} because it does not refer to an existing "
+                            f"interface item.")
+            return None
+        points: list[list[int] | None] = []
+        for point, which in ((start, "start"), (end, "end")):
+            found = plain(point)
+            if isinstance(found, list) and len(found) == 2 and all(_number(v) for v in found):
+                points.append([lisp_round(v) for v in found])
+            else:
+                if point is not None:
+                    self.model.warn(f"Invalid {which}-point {lisp.lisp_repr(point)} specified for "
+                                    f"modify-line-for-exp-window.")
+                points.append(None)
+        if points[0] is not None:
+            line.x, line.y = points[0]
+        if points[1] is not None:
+            line.width, line.height = points[1]
+        if color is not None:
+            line.color = _color(color, line.color)
+        names = self.features.get(id(line))
+        vision = self._vision()
+        if names and names[0] is not None and vision is not None:
+            vision.modify_visicon_features([[names[0], *line.features()[0][2:]]])
+        return key
+
     def add_items(self, reference: Any, *keys: Any) -> Any:
         window = self._window(reference)
         if window is None:
@@ -363,6 +399,6 @@ class Agi(Module):
             "add-text-to-exp-window": self._create_and_add(self.create_text),
             "add-button-to-exp-window": self._create_and_add(self.create_button),
             "add-line-to-exp-window": self._create_and_add(self.create_line),
-            "add-items-to-exp-window": self.add_items, "remove-items-from-exp-window": self.remove_items,
+            "modify-line-for-exp-window": self.modify_line, "add-items-to-exp-window": self.add_items, "remove-items-from-exp-window": self.remove_items,
             "visible-virtuals-available?": lambda: None,  # no display handler: windows are virtual
         }
