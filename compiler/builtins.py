@@ -108,7 +108,6 @@ _INDIRECT = "compiling indirect actions (:cia) and retaining indirect retrievals
 _HOOK = "hook parameters take Lisp functions, which a model may not pass"
 SGP_REFUSED: dict[str, str] = {
     ":CIA": _INDIRECT, ":RIR": _INDIRECT,
-    ":PPM": "partial matching of productions is not implemented",
     ":USE-TREE": "the decision tree of conflict resolution is not implemented",
     ":DECLARATIVE-STUFFING": "stuffing the retrieval buffer is not implemented",
     **{":" + name: _HOOK for name in (
@@ -118,10 +117,12 @@ SGP_REFUSED: dict[str, str] = {
         "SJI-HOOK SPREADING-HOOK UTILITY-HOOK UTILITY-OFFSETS VISUAL-ENCODING-HOOK W-HOOK").split()},
 }
 
-# Traces this project does not print: a model may set them only to NIL (off, their default).
-SGP_TRACES_OFF: dict[str, str] = {
-    ":ACT": "the activation trace", ":CRT": "the conflict-resolution trace", ":CST": "the conflict-set trace",
-    ":UTRACE": "the utility trace",
+# What this project does not have, where the parameter's default (NIL) turns it off: a model may
+# set these only to NIL (traces not printed, partial matching of productions not done).
+SGP_NIL_ONLY: dict[str, str] = {
+    ":ACT": "the activation trace is not printed", ":CRT": "the conflict-resolution trace is not printed",
+    ":CST": "the conflict-set trace is not printed", ":UTRACE": "the utility trace is not printed",
+    ":PPM": "partial matching of productions is not implemented",
 }
 
 SPP_PARAMETERS: frozenset[str] = frozenset({":U", ":REWARD", ":AT", ":FIXED-UTILITY", ":NAME"})

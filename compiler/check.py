@@ -380,10 +380,10 @@ def _check_sgp(item: n.Sgp, scope: _Scope, report: Report) -> None:
         name = p.name.name
         if name in builtins.SGP_REFUSED:
             report.error(p.name.span, f"parameter {p.name.text} is not supported: {builtins.SGP_REFUSED[name]}")
-        elif name in builtins.SGP_TRACES_OFF:
+        elif name in builtins.SGP_NIL_ONLY:
             if not (isinstance(p.value, Symbol) and p.value.name == "NIL"):
                 report.error(p.value.span, f"parameter {p.name.text} can only be nil here: "
-                                           f"{builtins.SGP_TRACES_OFF[name]} is not printed")
+                                           f"{builtins.SGP_NIL_ONLY[name]}")
         elif name not in builtins.SGP_PARAMETERS:
             report.error(p.name.span, f"unknown parameter {p.name.text}")
         elif name in builtins.SGP_HOOKS:

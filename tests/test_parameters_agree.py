@@ -6,7 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from compiler.build import load_model
-from compiler.builtins import SGP_PARAMETERS, SGP_REFUSED, SGP_TRACES_OFF
+from compiler.builtins import SGP_PARAMETERS, SGP_REFUSED, SGP_NIL_ONLY
 from runtime.engine.model import Model
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -14,5 +14,5 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def test_checker_and_runtime_know_the_same_parameters():
     model = Model(load_model(ROOT / "examples" / "count.lisp"))
-    assert set(model.params.names()) == SGP_PARAMETERS | set(SGP_TRACES_OFF)
+    assert set(model.params.names()) == SGP_PARAMETERS | set(SGP_NIL_ONLY)
     assert not set(model.params.names()) & set(SGP_REFUSED)
