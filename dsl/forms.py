@@ -13,7 +13,7 @@ from dsl import nodes as n
 from dsl.errors import Diagnostic, Span
 from dsl.patterns import (NAME, NUMBER, Alt, AnyDatum, Cursor, Keywords, ListOf, Many, Of, Opt,
                           Pattern, Seq, ShapeError, Sym, list_end, match_all)
-from dsl.reader import read
+from dsl.reader import read_recovering
 from dsl.sexpr import Datum, Number, Quote, SList, String, Symbol, describe
 
 MODIFIERS = ("=", "-", "<", ">", "<=", ">=")
@@ -613,12 +613,12 @@ def unknown_hint(head: str | None) -> str:
 def parse(text: str, file: str = "<string>") -> tuple[n.ModelFile, list[Diagnostic]]:
     """Read and shape a whole file.
 
-    Syntax errors raise DiagnosticError (nothing can be shaped without the data). Shape errors
-    and warnings are returned beside the forms that did shape, so that later checks still run
-    over the rest of the file and one pass reports every error.
+    Syntax errors raise DiagnosticError (nothing can be shaped without the data), except forms
+    left open at the end, which are closed there and reported with the rest. Shape errors and
+    warnings are returned beside the forms that did shape, so that later checks still run over
+    the rest of the file and one pass reports every error.
     """
-    data = read(text, file)
-    diagnostics: list[Diagnostic] = []
+    data, diagnostics = read_recovering(text, file)
     warnings: list[Diagnostic] = []
     items = []
     for datum in data:

@@ -268,6 +268,9 @@ def _number(text: str) -> int | float:
     return float(text.replace("d", "e").replace("D", "e"))
 
 
+_UNCLOSED = "unclosed '(':"
+
+
 class _Recovery:
     """on_error callback for lark: records each error and repairs the input to go on."""
 
@@ -323,7 +326,7 @@ class _Recovery:
             where = f"line {end_line}, column {end_column}"
             self.diagnostics.append(Diagnostic(
                 _at(self.file, opener),
-                f"unclosed '(': this form is still open at the end of the file ({where})"))
+                f"{_UNCLOSED} this form is still open at the end of the file ({where})"))
             for _ in opened:
                 parser.feed_token(Token("RPAR", ")"))
             return True
@@ -343,6 +346,16 @@ def _char_hint(char: str) -> str:
 
 def read(text: str, file: str = "<string>") -> list[Datum]:
     """Read every datum in `text`; raise DiagnosticError listing all syntax errors."""
+    data, unclosed = read_recovering(text, file)
+    if unclosed:
+        raise DiagnosticError(unclosed, {file: text})
+    return data
+
+
+def read_recovering(text: str, file: str = "<string>") -> tuple[list[Datum], list[Diagnostic]]:
+    """As `read`, except that forms left open at the end of the file (the only syntax errors
+    whose repair, closing them there, leaves nothing of the text out) are reported beside the
+    data, so that the forms can still be shaped and checked and the file's other errors found."""
     recovery = _Recovery(file, text)
     depth = _depth.set(_Depth())
     reading = _Reading(file)
@@ -364,13 +377,14 @@ def read(text: str, file: str = "<string>") -> list[Datum]:
     finally:
         _depth.reset(depth)
         _reading.reset(state)
-    if recovery.diagnostics:
+    unclosed = [d for d in recovery.diagnostics if d.message.startswith(_UNCLOSED)]
+    if len(unclosed) < len(recovery.diagnostics):
         raise DiagnosticError(recovery.diagnostics, {file: text})
     if reading.diagnostics:
-        raise DiagnosticError(reading.diagnostics, {file: text})
+        raise DiagnosticError(recovery.diagnostics + reading.diagnostics, {file: text})
     # lark types parse() as giving a tree; with the builder inline it gives what `start` built
     assert isinstance(data, list)
-    return data
+    return data, unclosed
 
 
 @lru_cache(maxsize=1)

@@ -28,7 +28,6 @@ REPO = Path(__file__).resolve().parents[2]
 # Each of the tutorial's model files, and what this project does not yet have for the ones that
 # do not check (each an error the checker positions).
 NOT_YET = {
-    "unit1/broken-addition.lisp": "the exercise's unclosed define-model (Lisp cannot read it either)",
     "unit8/bst-ppm-model.lisp": ":ppm (partial matching of productions)",
     "unit8/categorize-model.lisp": ":act (the activation trace) and :ppm",
     "unit8/simple-ppm-model.lisp": ":cst (the conflict-set trace)",
@@ -49,6 +48,8 @@ def check(path: Path) -> subprocess.CompletedProcess:
 def test_the_tutorials_model_file_checks(name):
     result = check(TUTORIAL / name)
     assert "Traceback" not in result.stderr
+    if name == "unit1/broken-addition.lisp":
+        pytest.skip("the exercise's errors: test_the_broken_addition_exercise_has_its_errors_positioned")
     if name in NOT_YET:
         assert result.returncode == 1, f"{name} now checks: take it off NOT_YET"
         assert f"{name.split('/')[1]}:" in result.stderr  # its errors positioned, file:line:col
@@ -58,6 +59,18 @@ def test_the_tutorials_model_file_checks(name):
 
 def test_the_tutorial_has_the_31_model_files_of_units_1_to_8():
     assert len(MODEL_FILES) == 31
+
+
+def test_the_broken_addition_exercise_has_its_errors_positioned():
+    """Lisp ACT-R cannot read the exercise (its define-model is never closed); the checker says so
+    and, closing it at the end, finds the exercise's other mistakes too."""
+    result = check(TUTORIAL / "unit1" / "broken-addition.lisp")
+    assert result.returncode == 1
+    lines = [line.split("tutorial/unit1/")[1] for line in result.stderr.splitlines() if "tutorial/unit1/" in line]
+    assert lines[0].startswith("broken-addition.lisp:4:1: unclosed '(': this form is still open at the end of the file")
+    assert any(line.startswith("broken-addition.lisp:32:4: expected a buffer action") for line in lines)  # `=goal`
+    assert any(line.startswith("broken-addition.lisp:71:4: duplicate production name increment-sum") for line in lines)
+    assert any(line.startswith("broken-addition.lisp:46:7: warning: slot summ is not in chunk-type add") for line in lines)
 
 
 def test_tutor_model_checks_with_lisps_warning():
