@@ -86,7 +86,7 @@ SGP_PARAMETERS: frozenset[str] = frozenset(
         "DECLARATIVE-NUM-FINSTS DIGIT-DETECT-DELAY DIGIT-DURATION DIGIT-RECODE-DELAY DO-NOT-HARVEST DO-NOT-QUERY EGS "
         "EPL ER ESC GA IMAGINAL-ACTIVATION IMAGINAL-DELAY IU LE LF LHST MAS MD MODEL-WARNINGS MP MS NCNAR "
         "NEEDS-MOUSE NSJI NU OL OVERSTUFF-AURAL-LOCATION PAS PCT RANDOMIZE-TIME RETRIEVAL-ACTIVATION RHST "
-        "RT SACT SEED SHOW-FOCUS SIM-HOOK CACHE-SIM-HOOK-RESULTS SOUND-DECAY-TIME STYLE-WARNINGS SUBVOCALIZE-DETECT-DELAY SYLLABLE-RATE "
+        "RT SACT SEED SHOW-FOCUS CST SIM-HOOK CACHE-SIM-HOOK-RESULTS SOUND-DECAY-TIME STYLE-WARNINGS SUBVOCALIZE-DETECT-DELAY SYLLABLE-RATE "
         "TONE-DETECT-DELAY TONE-RECODE-DELAY TRACE-DETAIL TRACE-FILTER TT UL ULT UNSTUFF-AURAL-LOCATION UT "
         "V VIDT VPFT "
         # the vision module's
@@ -121,7 +121,7 @@ SGP_REFUSED: dict[str, str] = {
 # set these only to NIL (traces not printed, partial matching of productions not done).
 SGP_NIL_ONLY: dict[str, str] = {
     ":ACT": "the activation trace is not printed", ":CRT": "the conflict-resolution trace is not printed",
-    ":CST": "the conflict-set trace is not printed", ":UTRACE": "the utility trace is not printed",
+":UTRACE": "the utility trace is not printed",
     ":PPM": "partial matching of productions is not implemented",
 }
 

@@ -119,7 +119,7 @@ CORE: tuple[Parameter, ...] = (
     Parameter(":DO-NOT-QUERY", ("list", ("GOAL", "RETRIEVAL")), symbols,
               "buffers a request to which adds no implicit ?buffer> state free"),
     Parameter(":CRT", None, t_or_nil),
-    Parameter(":CST", None, t_or_nil),
+    Parameter(":CST", None, t_or_nil, "the conflict-set trace"),
     Parameter(":LHST", True, t_or_nil),
     Parameter(":RHST", True, t_or_nil),
     Parameter(":VPFT", None, t_or_nil, "vary production firing times by :randomize-time"),

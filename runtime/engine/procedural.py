@@ -28,6 +28,7 @@ from runtime.engine import lisp
 from runtime.engine.actr_random import single
 from runtime.engine.buffers import Buffer, harvested
 from runtime.engine.compilation import Compilation, production_text
+from runtime.engine.conflict_set import instantiation_text, parameters_text
 from runtime.engine.errors import LispError, ModuleError, ProductionError
 from runtime.engine.module import Module, Request
 from runtime.engine.scheduler import MAX, MIN, Event, Waiting, seconds_to_ms
@@ -347,6 +348,7 @@ class Procedural(Module):
         best: list[tuple[Production, Bindings]] = []
         best_u = -math.inf
         disabled = self.disabled
+        traced_set = values[":CST"] is True and self.model.trace.enabled
         for p in self.candidates():
             if disabled and p.name in disabled:
                 continue
@@ -355,6 +357,9 @@ class Procedural(Module):
                 continue
             u = p.utility + self.rng.noise(egs) if egs else p.utility
             p.last_utility = u
+            if traced_set:
+                self.model.output(instantiation_text(p.name, p.doc, p.lhs, p.rhs, b))
+                self.model.output(parameters_text(p.name, u, p.utility))
             if threshold is not None and u < threshold:
                 continue
             if not best or u > best_u:

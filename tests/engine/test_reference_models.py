@@ -57,6 +57,8 @@ MODELS = {
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
+    "conflict_set": ":cst: each matching production instantiated, its noisy utility and :u; requests, queries, "
+                     "modifiers, strings, !bind!, !eval!, !output!, a chunk request, a clear",
     "vis_isa": "vision requests written isa visual-location and isa move-attention (the chunk-type's cmd); the "
                "unneeded unstuff check dropped so the run ends when the model is done",
     "compile_vision": "production compilation with the visual, visual-location and manual buffers: an experiment "
@@ -86,7 +88,7 @@ MODELS = {
                      "the motor timing parameters, an unknown key and command",
     "manual_noise": ":randomize-time with the manual module, :cursor-noise and :incremental-mouse-moves (seeded)",
 }
-NOISY = ["vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
+NOISY = ["conflict_set", "vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 

@@ -1,0 +1,69 @@
+"""`:cst`, ACT-R's conflict-set trace: at each conflict resolution, every production that matches,
+printed instantiated (the values its variables matched put in, as print-instantiation prints
+it) with its utility and :u (as `spp` prints them)."""
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from typing import Any
+
+from runtime.engine.lisp import lisp_repr
+from ruletables.codec import is_tagged
+from ruletables.schema import Action, ActionKind, Condition, ConditionKind
+
+_MARKERS: dict[str, str] = {ConditionKind.MATCH: "=", ConditionKind.QUERY: "?", ActionKind.MODIFY: "=", ActionKind.REQUEST: "+",
+            ActionKind.REQUEST_CHUNK: "+", ActionKind.CLEAR: "-", ActionKind.OVERWRITE: "@",
+            ActionKind.MOD_REQUEST: "*"}
+
+
+def instantiated(value: Any, bindings: Mapping[str, Any]) -> Any:
+    """`value` with the variables the production matched replaced; others (!bind!'s) kept."""
+    if is_tagged(value, "var"):
+        return bindings.get(value[1], value)
+    if is_tagged(value, "list") or is_tagged(value, "quote"):
+        inner = value[1]
+        return (value[0], tuple(instantiated(v, bindings) for v in inner) if isinstance(inner, tuple)
+                else instantiated(inner, bindings))
+    return value
+
+
+def _slot_lines(tests: Iterable[tuple[str, str, Any]], b: Mapping[str, Any]) -> list[str]:
+    return [f"       {slot} {lisp_repr(instantiated(v, b))}" if op == "=" else
+            f"    {op:<2} {slot} {lisp_repr(instantiated(v, b))}" for op, slot, v in tests]
+
+
+def _item_lines(item: Mapping[str, Any], b: Mapping[str, Any]) -> list[str]:
+    """One condition or action (their table dicts), as print-production-text prints it."""
+    kind = item["kind"]
+    if kind in _MARKERS:
+        head = f"   {_MARKERS[kind]}{item['buffer']}>"
+        if kind == ActionKind.REQUEST_CHUNK:
+            return [f"{head} {lisp_repr(instantiated(item['chunk'], b))}"]
+        tests = item.get("tests") or tuple(("=", s, v) for s, v in item.get("slots", ()))
+        return [head] + _slot_lines(tests, b)
+    if kind == ActionKind.OUTPUT:
+        args = item["args"]
+        shown = ("list", args) if isinstance(args, tuple) and not is_tagged(args) else args
+        return [f"   !OUTPUT! {lisp_repr(instantiated(shown, b))}"]
+    if kind == ActionKind.STOP:
+        return ["   !STOP!"]
+    expr = lisp_repr(instantiated(item["expr"], b))
+    if kind in (ConditionKind.BIND, ActionKind.BIND):
+        return [f"   !BIND! ={item['var']} {expr}"]
+    return [f"   !EVAL! {expr}"]
+
+
+def instantiation_text(name: str, doc: str | None, lhs: Iterable[Condition], rhs: Iterable[Action],
+                       bindings: Mapping[str, Any]) -> str:
+    lines = [f"(P {name}"] + ([f"  {lisp_repr(('str', doc))}"] if doc else [])
+    for item in lhs:
+        lines += _item_lines(dict(item), bindings)
+    lines.append(" ==>")
+    for action in rhs:
+        lines += _item_lines(dict(action), bindings)
+    lines.append(")")
+    return "\n".join(lines)
+
+
+def parameters_text(name: str, utility: float, u: float) -> str:
+    """spp's print of :utility and :u (~6,3F)."""
+    return f"Parameters for production {name}:\n :UTILITY {utility:6.3f}\n :U {u:6.3f}"
