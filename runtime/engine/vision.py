@@ -757,7 +757,7 @@ class Vision(Module):
 
     def _clear(self) -> None:
         self.prep = True
-        self.schedule_ms(50, self._cleared, details="CHANGE-STATE :LAST NONE :PREP FREE :PROC FREE")
+        self.schedule_ms(50, self._cleared, details="CHANGE-STATE LAST NONE PREP FREE PROC FREE")
         self.attended = None
         self.marker = _Marker()
         self.loc_failure = self.attend_failure = False

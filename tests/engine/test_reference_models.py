@@ -62,8 +62,11 @@ MODELS = {
     "vis_constraints": "visual-location requests: < > <= >= - on coordinates, lowest/highest, value, kind, color, "
                        "width, size, distance, :attended nil/t/new, current, :nearest current/current-y/a chunk/"
                        "clockwise about :center, a failure; ties broken by the seed",
+    "vis_attend": "vision: :visual-num-finsts running out, re-encoding when the attended feature changes and "
+                  "when it goes away (state error), a scene change, +visual> cmd clear, state and last-command "
+                  "queries, visicon commands from !eval! and a top-level form",
 }
-NOISY = ["vis_constraints", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
+NOISY = ["vis_constraints", "vis_attend", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 
