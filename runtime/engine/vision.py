@@ -142,8 +142,8 @@ class Vision(Module):
         self.blocked = False
         self.display_event: Event | None = None
         self.unstuff_event: Event | None = None
-        self._copies: dict[str, _Copy] = {}  # location chunks (and their buffer copies) by name
-        self._objects: dict[str, Feature] = {}  # object chunks by name
+        # the feature each location and object chunk (and each buffer copy of one) stands for
+        self._copies: dict[str, _Copy] = {}
 
     def reset(self) -> None:
         super().reset()
@@ -501,21 +501,29 @@ class Vision(Module):
 
     # ------------------------------------------------------------------ the visual-location buffer
 
-    def _put_location(self, feature: Feature, requested: bool, overwrite: bool) -> None:
+    def _record(self, chunk: Chunk, feature: Feature) -> None:
+        self._copies[chunk.name] = _Copy(feature, dict(chunk.slots), feature.tstamp)
+
+    def _put(self, buffer: str, chunk: Chunk, feature: Feature, requested: bool, overwrite: bool) -> None:
+        """The chunk into the buffer; the copy the buffer holds stands for the same feature."""
         buffers = self.model.buffers
         if overwrite:
-            buffers.overwrite(LOCATION, feature.loc)
-            held = buffers.chunk(LOCATION)
+            buffers.overwrite(buffer, chunk)
+            held = buffers.chunk(buffer)
             assert held is not None
         else:
-            held = buffers.set_chunk(LOCATION, feature.loc, requested)
-        self._copies[held.name] = _Copy(feature, dict(held.slots), feature.tstamp)
+            held = buffers.set_chunk(buffer, chunk, requested)
+        self._record(held, feature)
+
+    def _schedule_put(self, buffer: str, chunk: Chunk, feature: Feature, requested: bool,
+                      overwrite: bool = False) -> None:
+        verb = "OVERWRITE-BUFFER-CHUNK" if overwrite else "SET-BUFFER-CHUNK"
+        self._record(chunk, feature)
+        self.schedule_ms(0, self._put, buffer, chunk, feature, requested, overwrite,
+                         details=f"{verb} {buffer} {chunk.name}" + ("" if requested else " NIL"), priority=10)
 
     def _schedule_location(self, feature: Feature, requested: bool, overwrite: bool = False) -> None:
-        verb = "OVERWRITE-BUFFER-CHUNK" if overwrite else "SET-BUFFER-CHUNK"
-        self._copies.setdefault(feature.loc.name, _Copy(feature, dict(feature.loc.slots), feature.tstamp))
-        self.schedule_ms(0, self._put_location, feature, requested, overwrite,
-                         details=f"{verb} {LOCATION} {feature.loc.name}" + ("" if requested else " NIL"), priority=10)
+        self._schedule_put(LOCATION, feature.loc, feature, requested, overwrite)
         self._lock()
 
     def _unmodified(self, chunk: Chunk) -> _Copy | None:
@@ -530,7 +538,7 @@ class Vision(Module):
             self.loc_failure = False
             self._schedule_location(feature, requested=True)
             if self.param(":AUTO-ATTEND"):
-                self.schedule_ms(0, self._auto_attend, details=f"automatically attending {feature.loc.name}")
+                self.schedule_ms(0, self._auto_attend, details=f"automatically attending {feature.name}")
             return
         buffer = self.model.buffers[LOCATION]
         if buffer.chunk is None:
@@ -575,6 +583,15 @@ class Vision(Module):
             self.unstuff_event.cancel()
         self.unstuff_event = self.schedule_ms(delay, self._unstuff, feature, output=None, maintenance=True)
 
+    def buffer_cleared(self, buffer: str, chunk: Chunk) -> None:
+        # ACT-R checks unstuffing as the event's precondition, so a cleared buffer's unstuffing
+        # never happens (nor moves the clock)
+        event = self.unstuff_event
+        copy = self._copies.get(chunk.name)
+        if buffer == LOCATION and event is not None and copy is not None and copy.feature is event.args[0]:
+            event.cancel()
+            self.unstuff_event = None
+
     def _unstuff(self, feature: Feature) -> None:
         self.unstuff_event = None
         held = self.model.buffers.chunk(LOCATION)
@@ -614,9 +631,9 @@ class Vision(Module):
         obj = self._object_at(location)
         self._set_marker(location)
         self.attended = obj
-        if obj is not None:
-            self.set_buffer_chunk(VISUAL, obj, requested=requested, priority=10)
-            feature = self._objects[obj.name]
+        feature = self._feature_of(obj.name) if obj is not None else None
+        if obj is not None and feature is not None:
+            self._schedule_put(VISUAL, obj, feature, requested)
             self._add_finst(feature)
             return
         buffer = self.model.buffers[VISUAL]
@@ -638,7 +655,7 @@ class Vision(Module):
         obj_type = next((value for slot, value in best.obj_spec if slot == ISA), None)
         obj = self.model.chunks.create(obj_type, slots)
         obj.slots["SCREEN-POS"] = loc.name
-        self._objects[obj.name] = best
+        self._record(obj, best)
         return obj
 
     def _within_move(self, xyz: tuple[Any, Any, Any]) -> list[Feature]:
@@ -666,7 +683,7 @@ class Vision(Module):
         if self.moving or self.exec:
             return
         attended = self.attended
-        feature = self._objects.get(attended.name) if attended is not None else None
+        feature = self._feature_of(attended.name) if attended is not None else None
         gone = attended is not None and (feature is None or feature not in self.visicon)
         appeared = self.marker.chunk is not None and attended is None and self.marker.xyz is not None \
             and bool(self._within_move(self.marker.xyz))
@@ -749,7 +766,7 @@ class Vision(Module):
         self.scene_change = None
 
     def _assign_finst(self, name: str) -> None:
-        feature = self._objects.get(name) or self._feature_of(name)
+        feature = self._feature_of(name)
         if feature is None:
             self.model.warn(f"{name} does not name an object or feature in the current visicon. No finst created.")
             return

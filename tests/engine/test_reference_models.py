@@ -65,8 +65,11 @@ MODELS = {
     "vis_attend": "vision: :visual-num-finsts running out, re-encoding when the attended feature changes and "
                   "when it goes away (state error), a scene change, +visual> cmd clear, state and last-command "
                   "queries, visicon commands from !eval! and a top-level form",
+    "vis_stuff": "vision: set-visloc-default (command and request), :overstuff-visual-location, "
+                 ":unstuff-visual-location after a time, re-encoding when a feature appears where attention rests, "
+                 ":auto-attend, assign-finst, :randomize-time on the attention latency (seeded)",
 }
-NOISY = ["vis_constraints", "vis_attend", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
+NOISY = ["vis_constraints", "vis_attend", "vis_stuff", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 
