@@ -84,6 +84,10 @@ class ChunkStore:
     def create(self, type_: str | None, slots: dict[str, Any], prefix: str | None = None) -> Chunk:
         return self.add(Chunk(self.new_name(prefix or type_ or "CHUNK"), type_, slots))
 
+    def discard(self, name: str) -> None:
+        """Forget a chunk made in vain; its name stays used, as ACT-R's counters keep it."""
+        self.chunks.pop(name, None)
+
     def get(self, name: str) -> Chunk | None:
         return self.chunks.get(self.aliases.get(name, name))
 

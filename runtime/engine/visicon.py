@@ -132,11 +132,14 @@ def build_feature(store: ChunkStore, items: Sequence[Any], loc_slots: Sequence[s
             obj_spec.append((s[0], s[1]))
     entry_slots = {s[0]: (s[2] if len(s) == 3 and s[2] is not None else s[1] if len(s) > 1 else None)
                    for s in chunk_specs if s[0] != ISA}
-    if not (has_x and has_y):
-        raise FeatureError("did not contain a valid feature")
     loc_type = next((v for slot, v in loc_spec if slot == ISA), None)
     loc = store.create(loc_type, {slot: v for slot, v in loc_spec if slot != ISA})
     entry = store.create(None, {slot: v for slot, v in entry_slots.items() if v is not None}, "VISICON-ID")
+    if not (has_x and has_y):
+        # Lisp makes both chunks before it checks the coordinates, so their names are used up
+        store.discard(loc.name)
+        store.discard(entry.name)
+        raise FeatureError("did not contain a valid feature")
     for chunk in (loc, entry):
         if not is_number(chunk.get(slots[2])):
             chunk.slots[slots[2]] = view_dist

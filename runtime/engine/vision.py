@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from runtime.engine.chunks import Chunk
-from runtime.engine.lisp import is_number, is_tagged, lisp_princ, list_items, make_list
+from runtime.engine.lisp import is_number, is_tagged, lisp_princ, lisp_repr, list_items, make_list
 from runtime.engine.module import BufferSpec, Module, ModuleError, Request, register_module
 from runtime.engine.params import Parameter, non_negative, positive, t_or_nil
 from runtime.engine.scheduler import MAX, Event, seconds_to_ms
@@ -180,7 +180,7 @@ class Vision(Module):
                 feature = build_feature(self.model.chunks, items, self._loc_slots, self.view_dist(), self._is_type,
                                         self._defaults)
             except FeatureError as exc:
-                self.model.warn(f"Visicon feature {lisp_princ(_lisp_list(items))} {exc} and was not created.")
+                self.model.warn(f"Visicon feature {lisp_repr(_lisp_list(items))} {exc} and was not created.")
                 names.append(None)
                 continue
             self.visicon.pending.append((":add", feature))
@@ -221,7 +221,7 @@ class Vision(Module):
                         first = values[axis][1][0] if is_tagged(values[axis], "list") and values[axis][1] else values[axis]
                         bad = bad or not is_number(first)
             if bad or feature is None:
-                self.model.warn(f"Provided update {lisp_princ(_lisp_list(mod))} does not contain a valid visual "
+                self.model.warn(f"Provided update {lisp_repr(_lisp_list(mod))} does not contain a valid visual "
                                 f"feature modification.")
                 out.append(None)
                 continue
@@ -598,7 +598,7 @@ class Vision(Module):
         copy = self._unmodified(held) if held is not None else None
         if copy is None or copy.feature is not feature or self.model.buffers[LOCATION].requested:
             return
-        self.schedule_ms(0, self._erase, details=f"ERASE-BUFFER {LOCATION}")
+        self.schedule_ms(0, self._erase, details=f"ERASE-BUFFER {LOCATION}", output="high")
 
     def _erase(self) -> None:
         buffer = self.model.buffers[LOCATION]

@@ -25,11 +25,13 @@ from typing import Any
 
 from runtime.engine.audio import Audio
 from runtime.engine.chunks import Chunk
+from runtime.engine.errors import ModuleError
 from runtime.engine.slotmath import compare
 from runtime.engine.lisp import lisp_princ, lisp_repr
 from runtime.engine.model import Model
 from runtime.engine.scheduler import BREAK, seconds_to_ms
 from runtime.engine.trace import actr_line
+from runtime.engine.vision import Vision
 from runtime.serve.dispatcher import CommandError, Dispatcher
 from runtime.serve.values import decode, encode, from_json, name
 
@@ -309,6 +311,54 @@ class Session:
         self._audio().new_tone_sound(frequency, seconds, self._onset(onset, time_in_ms))
         return [True]
 
+    # ---- the visicon (ACT-R's vision commands; a feature's values are decoded as the wire encodes them)
+
+    def _vision(self) -> Vision:
+        vision = self.current().find(Vision)
+        if vision is None:
+            raise CommandError("the model has no vision module")
+        return vision
+
+    @staticmethod
+    def _lists(what: str, items: tuple[Any, ...]) -> list[list[Any]]:
+        if not all(isinstance(item, list) for item in items):
+            raise CommandError(f"{what} takes lists of slots and values, not {list(items)!r}")
+        return [[decode(v) for v in item] for item in items]
+
+    def add_visicon_features(self, *features: Any) -> list[Any]:
+        return [self._vision().add_visicon_features(self._lists("add-visicon-features", features))]
+
+    def modify_visicon_features(self, *mods: Any) -> list[Any]:
+        return [self._vision().modify_visicon_features(self._lists("modify-visicon-features", mods))]
+
+    def delete_visicon_features(self, *names: Any) -> list[Any]:
+        return [self._vision().delete_visicon_features([decode(n) for n in names])]
+
+    def delete_all_visicon_features(self) -> list[Any]:
+        self._vision().delete_all_visicon_features()
+        return [True]
+
+    def set_visloc_default(self, *spec: Any) -> list[Any]:
+        items = [decode(v) for v in spec]
+        tests = []
+        while items:
+            op = items.pop(0) if isinstance(items[0], str) and items[0] in ("=", "-", "<", ">", "<=", ">=") else "="
+            if len(items) < 2 or not isinstance(items[0], str):
+                raise CommandError(f"set-visloc-default: a slot without a value in {list(spec)!r}")
+            tests.append((op, items.pop(0), items.pop(0)))
+        try:
+            self._vision().set_visloc_default(tests)
+        except ModuleError as exc:
+            raise CommandError(f"set-visloc-default: {exc}") from None
+        return [True]
+
+    def print_visicon(self) -> list[Any]:
+        self.say("command-trace", self._vision().print_visicon())
+        return [None]
+
+    def printed_visicon(self) -> list[Any]:
+        return [self._vision().print_visicon() + "\n"]
+
     # ---- buffers and chunks
 
     def goal_focus(self, chunk: Any = None) -> list[Any]:
@@ -557,6 +607,11 @@ class Session:
             "act-r-output": self.act_r_output, "print-warning": self.print_warning,
             "act-r-random": self.act_r_random, "act-r-running-p": self.running,
             "correlation": self.correlation, "mean-deviation": self.mean_deviation,
+            "add-visicon-features": self.add_visicon_features, "modify-visicon-features": self.modify_visicon_features,
+            "delete-visicon-features": self.delete_visicon_features,
+            "delete-all-visicon-features": self.delete_all_visicon_features,
+            "set-visloc-default": self.set_visloc_default, "print-visicon": self.print_visicon,
+            "printed-visicon": self.printed_visicon,
         }
 
 

@@ -378,3 +378,24 @@ def test_the_papers_demo_over_the_protocol(client):
     assert [t for t, _ in heard][:4] == [5275, 7275, 9075, 11025]
     assert heard[4] in ((14875, "Would you like I do that action anyway?"), (14825, "Would you like I do that action anyway?"))
     assert client.evaluate("chunk-slot-value", client.evaluate("buffer-read", "goal")[0], "state") == ["ATTENDING-CONF"]
+
+
+def test_the_visicon_over_the_protocol_as_actr_py_calls_it(client):
+    # actr.add_visicon_features / modify / delete / print_visicon, features as the wire encodes them
+    client.evaluate("load-act-r-model", str(REFERENCE / "vis_print.lisp"))
+    printed = []
+    client.add_command("printed", lambda text: printed.append(text))
+    client.call("monitor", "command-trace", "printed")
+    assert client.evaluate("add-visicon-features", ["screen-x", 1, "screen-y", 2]) == [["VISICON-ID4"]]
+    assert client.evaluate("run", 1)[0] == 0.5  # the stuffed location is erased at 0.5, then nothing is left
+    client.evaluate("print-visicon")
+    assert "".join(printed) == (REFERENCE / "vis_print.visicon").read_text()
+    assert client.evaluate("modify-visicon-features", ["visicon-id4", "value", "'moved'"]) == [["VISICON-ID4"]]
+    assert client.evaluate("delete-visicon-features", "visicon-id0", "nothing") == [["VISICON-ID0", None]]
+    assert client.evaluate("set-visloc-default", "kind", "text", ":attended", "nil") == [True]
+    client.evaluate("run", 1)
+    text = client.evaluate("printed-visicon")[0]
+    assert '"moved"' in text and "VISUAL-LOCATION0" not in text
+    assert client.evaluate("delete-all-visicon-features") == [True]
+    client.evaluate("run", 1)
+    assert client.evaluate("printed-visicon")[0].splitlines()[0].split() == ["Name", "Att", "Loc"]

@@ -1,0 +1,129 @@
+"""The vision module driven from Python (the interface the experiment window uses) and from its
+model commands: features made, changed and deleted as Lisp ACT-R 7.27 makes them — the names it
+gives, the warnings it prints, the visicon print-visicon shows (tests/data/reference/vis_*.visicon,
+printed by Lisp for the same calls) — and the checker's diagnostics for the visual buffers."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from compiler.build import compile_sources, load_model
+from dsl.errors import DiagnosticError
+from runtime.engine.model import Model
+from runtime.engine.trace import ActrTextSink
+from runtime.engine.vision import Vision, spec_from
+
+REFERENCE = Path(__file__).resolve().parents[2] / "tests" / "data" / "reference"
+
+
+class _Lines:
+    def __init__(self) -> None:
+        self.lines: list[str] = []
+
+    def write(self, text: str) -> int:
+        self.lines.extend(line for line in text.splitlines() if line)
+        return len(text)
+
+    def flush(self) -> None:
+        pass
+
+
+def _model(name: str) -> tuple[Model, Vision, _Lines]:
+    out = _Lines()
+    model = Model(load_model(REFERENCE / f"{name}.lisp"), sinks=[ActrTextSink(out)])
+    vision = model.find(Vision)
+    assert vision is not None
+    return model, vision, out
+
+
+def _visicon(name: str) -> str:
+    return (REFERENCE / f"{name}.visicon").read_text()
+
+
+def test_print_visicon_as_lisp_prints_it():
+    # Lisp: (add-visicon-features '(screen-x 1 screen-y 2)) → (VISICON-ID4), (run 1), (print-visicon)
+    model, vision, _ = _model("vis_print")
+    assert vision.add_visicon_features([["SCREEN-X", 1, "SCREEN-Y", 2]]) == ["VISICON-ID4"]
+    model.run(1)
+    assert vision.print_visicon() + "\n" == _visicon("vis_print")
+
+
+def test_features_changed_and_deleted_from_outside_as_lisp_does():
+    # the Lisp calls that printed vis_changes.visicon, one for one
+    model, vision, out = _model("vis_changes")
+    assert out.lines[:2] == [
+        '#|Warning: Visicon feature (SCREEN-X 10) did not contain a valid feature and was not created. |#',
+        '#|Warning: Visicon feature (SCREEN-X 10 SCREEN-Y "a") did not contain a valid feature and was not created. |#']
+    oval = ["ISA", ("list", ("VISUAL-LOCATION", "OVAL")), "SCREEN-X", 50, "SCREEN-Y", 60,
+            "COLOR", ("list", ("RED", "BLUE")), "WIDTH", 10, "HEIGHT", 10]
+    assert vision.add_visicon_features([["SCREEN-X", 1, "SCREEN-Y", 2], ["A", "B", "C"], oval]) == \
+        ["VISICON-ID3", None, "VISICON-ID4"]
+    assert vision.modify_visicon_features([["VISICON-ID9", "SCREEN-X", 4], ["VISICON-ID3", "KIND", "X"],
+                                           ["VISICON-ID3", "SCREEN-X", 30, "VALUE", ("str", "y")],
+                                           ["VISICON-ID4", "COLOR", ("list", ("GREEN", "YELLOW")), "SCREEN-Y", 5]]) \
+        == [None, None, "VISICON-ID3", "VISICON-ID4"]
+    assert vision.delete_visicon_features(["VISICON-ID2", "NOTHING"]) == ["VISICON-ID2", None]
+    assert out.lines[2:] == [
+        '#|Warning: Visicon feature (A B C) did not contain a valid feature and was not created. |#',
+        '#|Warning: Provided update (VISICON-ID9 SCREEN-X 4) does not contain a valid visual feature modification. |#',
+        '#|Warning: Provided update (VISICON-ID3 KIND X) does not contain a valid visual feature modification. |#',
+        '#|Warning: Feature NOTHING is not a valid feature name and cannot be removed. |#']
+    model.run(1)
+    assert vision.print_visicon() + "\n" == _visicon("vis_changes")
+    # the object an attended feature becomes holds the object values (YELLOW), its location the others
+    [oval_feature] = [f for f in vision.visicon if f.name == "VISICON-ID4"]
+    assert oval_feature.loc.get("COLOR") == "GREEN" and oval_feature.entry.get("COLOR") == "YELLOW"
+    assert ("COLOR", "YELLOW") in oval_feature.obj_spec
+
+
+def test_delete_all_empties_the_visicon_at_the_next_display_and_reset_forgets_it():
+    model, vision, _ = _model("vis_print")
+    model.run(0.1)
+    assert len(vision.visicon) == 4
+    vision.delete_all_visicon_features()
+    assert len(vision.visicon) == 4  # the change waits for the module's proc-display
+    model.run(0.1)
+    assert len(vision.visicon) == 0 and model.buffers.chunk("VISUAL-LOCATION") is not None
+    model.reset()
+    model.run(0.1)
+    assert len(vision.visicon) == 4  # the model's own features again, nothing left over
+
+
+def test_a_location_request_over_many_features_picks_the_extreme():
+    model, vision, _ = _model("vis_print")
+    vision.add_visicon_features([["SCREEN-X", x, "SCREEN-Y", 500 - x, "KIND", "DOT"] for x in range(0, 400, 7)])
+    model.run(0.1)
+    spec = [("=", "KIND", "DOT"), ("=", "SCREEN-Y", "LOWEST")]
+    [found] = vision.find_locations(spec_from(spec))
+    assert found.xyz()[:2] == (399, 101)
+
+
+BAD = """(clear-all)
+(define-model bad
+  (add-visicon-features '(isa (visual-location blob) screen-x 1 screen-y 2) '(screen-x 1 screen-y) '(:w-slot a screen-x 1))
+  (set-visloc-default :farthest t)
+  (p one
+     ?visual> scene-change maybe
+     ?visual-location> attended sometimes
+     ==>
+     +visual-location> :closest t
+     +visual> cmd move-attention screen-pos here))
+"""
+
+
+def test_the_checker_positions_every_error_in_vision_forms_and_requests(tmp_path):
+    source = tmp_path / "bad.lisp"
+    source.write_text(BAD)
+    with pytest.raises(DiagnosticError) as caught:
+        compile_sources([source])
+    found = sorted((d.span.line, d.span.column, d.message) for d in caught.value.diagnostics if d.is_error)
+    assert [(line, col) for line, col, _ in found] == [(3, 48), (3, 90), (3, 102), (4, 23), (6, 28), (7, 33), (9, 24)]
+    messages = [m for _, _, m in found]
+    assert "blob in a visicon feature's isa" in messages[0]
+    assert "no value" in messages[1]
+    assert "takes no parameter :w-slot" in messages[2]
+    assert "set-visloc-default takes no request parameter :farthest" in messages[3]
+    assert "?visual> scene-change takes one of: t nil" in messages[4]
+    assert "?visual-location> attended takes one of: t nil new" in messages[5]
+    assert "takes no request parameter :closest" in messages[6]
