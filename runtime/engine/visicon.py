@@ -15,6 +15,7 @@ decides which of several equal features a random draw picks.
 """
 from __future__ import annotations
 
+import bisect
 import math
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
@@ -40,6 +41,7 @@ class Feature:
     loc_slots: tuple[str, str, str] = LOC_SLOTS
     tstamp: int = 0  # when the feature entered the visicon (ms)
     new: bool = False  # attended NEW: entered less than :visual-onset-span ago and not attended yet
+    shown: bool = False  # in the visicon now (kept by Visicon, so membership costs no search)
 
     @property
     def name(self) -> str:
@@ -159,14 +161,18 @@ def objs_extreme(items: Iterable[T], key: Callable[[T], Any], lowest: bool) -> l
         if best is None or (value < best if lowest else value > best):
             best, out = value, [item]
         elif value == best:
-            out.insert(0, item)
+            out.append(item)
+    out.reverse()  # Lisp pushes each tie onto the front
     return out
 
 
 def matching(features: Iterable[Feature], tests: Sequence[tuple[str, str, Any]],
              compare: Callable[[str, Any, Any], bool]) -> list[Feature]:
     """The features whose visicon chunk passes every test, in reverse order (find-matching-chunks)."""
-    out = [f for f in features if all(compare(op, f.entry.get(slot), value) for op, slot, value in tests)]
+    if tests:
+        out = [f for f in features if all(compare(op, f.entry.slots.get(slot), value) for op, slot, value in tests)]
+    else:
+        out = list(features)
     out.reverse()
     return out
 
@@ -210,15 +216,20 @@ class Visicon:
         return len(self.features)
 
     def __contains__(self, feature: object) -> bool:
-        return any(f is feature for f in self.features)
+        return isinstance(feature, Feature) and feature.shown
 
     def insert(self, feature: Feature) -> None:
-        key = feature.sort_key()
-        at = next((i for i, f in enumerate(self.features) if key < f.sort_key()), len(self.features))
-        self.features.insert(at, feature)
+        bisect.insort(self.features, feature, key=Feature.sort_key)
+        feature.shown = True
 
     def remove(self, feature: Feature) -> None:
         self.features = [f for f in self.features if f is not feature]
+        feature.shown = False
+
+    def clear(self) -> None:
+        for f in self.features:
+            f.shown = False
+        self.features = []
 
     def named(self, name: str) -> Feature | None:
         found = next((f for f in self.features if f.name == name), None)

@@ -312,7 +312,7 @@ class Vision(Module):
                     deleted.append(f)
                     if self.feat_attended(f) is True:
                         transfer.insert(0, f)
-                visicon.features = []
+                visicon.clear()
                 added, updates = [], []
             else:
                 updates.append(item)
