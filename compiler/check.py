@@ -465,7 +465,7 @@ _ON_A_BUFFER = (n.BufferTest, n.BufferQuery, n.Modify, n.Request, n.Clear, n.Ove
 
 
 def _check_randomized_modules(model: n.Model, report: Report) -> None:
-    """:randomize-time varies the times of the procedural, imaginal, aural and vocal modules: a
+    """:randomize-time varies the times of the procedural, imaginal, aural, visual and vocal modules: a
     model that also uses the motor buffer (the robot's body, whose times ACT-R's manual module
     would vary) is refused, not run unvaried."""
     used = {node.buffer.name for p in model.items if isinstance(p, n.Production)
@@ -479,7 +479,7 @@ def _check_randomized_modules(model: n.Model, report: Report) -> None:
                 if p.name.name == ":RANDOMIZE-TIME" and not (isinstance(p.value, Symbol) and p.value.name == "NIL"):
                     report.error(p.name.span, f"{p.name.text} is not supported with the "
                                               f"{', '.join(b.lower() for b in fixed)} buffer(s): it varies production (:vpft), "
-                                              f"imaginal (:vidt), aural and vocal times here")
+                                              f"imaginal (:vidt), aural, visual and vocal times here")
 
 
 def _set_params(model: n.Model, name: str) -> list[n.Param]:
@@ -502,7 +502,7 @@ def _check_compiled_buffers(model: n.Model, report: Report) -> None:
     if others:
         report.error(settings[0].name.span, f"{settings[0].name.text} is not supported with the "
                                             f"{', '.join(b.lower() for b in others)} buffer(s): production "
-                                            f"compilation composes the goal, imaginal, retrieval, aural and vocal buffers only")
+                                            f"compilation composes the goal, imaginal, retrieval, aural, visual and vocal buffers only")
     for p in productions:
         for node in (*p.lhs, *p.rhs):
             if isinstance(node, (n.EvalForm, n.BindForm)) and node.safe:

@@ -538,7 +538,8 @@ class Vision(Module):
             self.loc_failure = False
             self._schedule_location(feature, requested=True)
             if self.param(":AUTO-ATTEND"):
-                self.schedule_ms(0, self._auto_attend, details=f"automatically attending {feature.name}")
+                self.schedule_ms(0, self._auto_attend, details=f"automatically attending {feature.name}",
+                                 output="high")
             return
         buffer = self.model.buffers[LOCATION]
         if buffer.chunk is None:
@@ -745,7 +746,7 @@ class Vision(Module):
                 return
             scale = request.get("SCALE")
             self.schedule_ms(0, self._move_attention, where, scale,
-                             details=f"Move-attention {where} {lisp_princ(scale)}")
+                             details=f"Move-attention {where} {lisp_princ(scale)}", output="high")
         elif cmd == "CLEAR-ALL-FINSTS":
             self.schedule_ms(0, self.finsts.clear, details="CLEAR-ALL-FINSTS")
         elif cmd == "CLEAR-SCENE-CHANGE":
@@ -774,7 +775,8 @@ class Vision(Module):
 
     def _clear(self) -> None:
         self.prep = True
-        self.schedule_ms(50, self._cleared, details="CHANGE-STATE LAST NONE PREP FREE PROC FREE")
+        self.schedule_ms(50, self._cleared, details="CHANGE-STATE LAST NONE PREP FREE PROC FREE",
+                         output="high")
         self.attended = None
         self.marker = _Marker()
         self.loc_failure = self.attend_failure = False

@@ -55,6 +55,8 @@ MODELS = {
     "compile_edges": "production compilation: an indirect request (invalid), retrieval modifications "
                      "(a style's reason in each direction), the buffer's variable in an action",
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
+    "compile_vision": "production compilation of the perceptual style with the visual and visual-location buffers, "
+                      "with utility learning and noise (seeded)",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
     "vis_find": "vision: features added, the visual-location buffer stuffed and unstuffed, screen-x highest, "
@@ -69,7 +71,7 @@ MODELS = {
                  ":unstuff-visual-location after a time, re-encoding when a feature appears where attention rests, "
                  ":auto-attend, assign-finst, :randomize-time on the attention latency (seeded)",
 }
-NOISY = ["vis_constraints", "vis_attend", "vis_stuff", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
+NOISY = ["compile_vision", "vis_constraints", "vis_attend", "vis_stuff", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 

@@ -1,8 +1,8 @@
 (define-model m
   (p p1
      =goal> isa chunk
-     =visual> isa chunk
+     =temporal> isa chunk
      ?manual> state free
      ==>
-     +visual-location> isa chunk
+     +imaginal-action> isa chunk
      =goal>))
