@@ -49,6 +49,7 @@ bench: $(BIN)/innerspeech
 	$(BIN)/python bench/body.py
 	$(BIN)/python bench/experiment.py
 	$(BIN)/python bench/serve.py
+	$(BIN)/python bench/vision.py
 	$(BIN)/python bench/sweep.py
 
 clean:

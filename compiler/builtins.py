@@ -109,4 +109,9 @@ SGP_TRACES_OFF: dict[str, str] = {
     ":ULT": "the utility-learning trace", ":UTRACE": "the utility trace",
 }
 
+# Parameters a model may set only to T (their default): the alternative is not built.
+SGP_ONLY_T: dict[str, str] = {
+    ":OPTIMIZE-VISUAL": "text is seen as words; sub-letter features are not built (as in ACT-R 7.27, which warns)",
+}
+
 SPP_PARAMETERS: frozenset[str] = frozenset({":U", ":REWARD", ":AT", ":FIXED-UTILITY", ":NAME"})

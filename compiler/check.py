@@ -384,6 +384,9 @@ def _check_sgp(item: n.Sgp, scope: _Scope, report: Report) -> None:
             if not (isinstance(p.value, Symbol) and p.value.name == "NIL"):
                 report.error(p.value.span, f"parameter {p.name.text} can only be nil here: "
                                            f"{builtins.SGP_TRACES_OFF[name]} is not printed")
+        elif name in builtins.SGP_ONLY_T:
+            if not (isinstance(p.value, Symbol) and p.value.name == "T"):
+                report.error(p.value.span, f"parameter {p.name.text} can only be t here: {builtins.SGP_ONLY_T[name]}")
         elif name not in builtins.SGP_PARAMETERS:
             report.error(p.name.span, f"unknown parameter {p.name.text}")
 
