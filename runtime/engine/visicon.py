@@ -150,6 +150,73 @@ def build_feature(store: ChunkStore, items: Sequence[Any], loc_slots: Sequence[s
     return Feature(entry, loc, obj_spec or [(ISA, "VISUAL-OBJECT")], (slots[0], slots[1], slots[2]))
 
 
+# ------------------------------------------------------------------------------ text
+
+WORD, SPACE, MISC = "word", "space", "misc"
+
+
+def chop_string(text: str, word_chars: Iterable[str] = ()) -> list[str | int]:
+    """ACT-R's chop-string: a line as words and runs of other marks (strings) and the number of
+    spaces between them (integers), as vision.lisp carves it."""
+    if not text:
+        return []
+    extra = set(word_chars)
+
+    def state(c: str) -> str:
+        if c.isalnum() or c in extra:
+            return WORD
+        return SPACE if c == " " or not c.isprintable() else MISC
+
+    old = state(text[0])
+    word, count = "", 0
+    out: list[str | int] = []
+    for c in text:
+        now = state(c)
+        if now == old and now in (WORD, MISC):
+            word += c
+            count = 0
+        elif old in (WORD, MISC) and now != old:
+            out.append(word)
+            word = c if now != SPACE else ""
+        elif old == SPACE and now != old:
+            out.append(count + 1)
+            word += c
+        else:
+            count += 1
+        old = now
+    if word:
+        out.append(word)
+    if out and isinstance(out[0], int):
+        out[0] -= 1
+    return out
+
+
+def string_features(text: str, start_x: int, y: float, width_of: Callable[[str], int], height: float,
+                    line_height: float = 0, x_off: int = 0, y_off: int = 0, loc_slots: Sequence[str] = LOC_SLOTS,
+                    word_chars: Iterable[str] = (), x_of: Callable[[str, int], Any] | None = None) -> list[list[Any]]:
+    """ACT-R's build-string-feats: one text feature per word of each line, centred on the word,
+    in the flat form add-visicon-features takes — what a window shows for a text item."""
+    features: list[list[Any]] = []
+    if not text:
+        return features
+    space = width_of(" ")
+    chars = tuple(word_chars)
+    for line in text.split("\n"):
+        x = x_of(line, start_x) if x_of is not None else start_x
+        x = x if is_number(x) else start_x
+        for word in chop_string(line, chars):
+            if isinstance(word, str):
+                width = width_of(word)
+                features.append([ISA, ("list", ("VISUAL-LOCATION", "TEXT")), loc_slots[1], y + y_off, "HEIGHT", height,
+                                 "VALUE", ("list", ("TEXT", ("str", word))), "WIDTH", width,
+                                 loc_slots[0], x + x_off + round(width / 2)])
+                x += width
+            else:
+                x += word * space
+        y += line_height
+    return features
+
+
 # ------------------------------------------------------------------------------ searching
 
 def objs_extreme(items: Iterable[T], key: Callable[[T], Any], lowest: bool) -> list[T]:

@@ -29,6 +29,7 @@ from runtime.engine.slotmath import compare
 from ruletables.vision_types import ISA, TYPES, type_defaults
 from runtime.engine.visicon import (Feature, FeatureError, Visicon, angle_between, angle_from_view,
                                     build_feature, distance, matching, objs_extreme, same_values, size_of,
+                                    string_features,
                                     xyz_of)
 
 LOCATION, VISUAL = "VISUAL-LOCATION", "VISUAL"
@@ -137,6 +138,7 @@ class Vision(Module):
         self.scene_change: tuple[float, int] | None = None
         self.default_spec = DEFAULT_SPEC
         self.center = (0, 0)
+        self.word_chars: list[str] = []
         self.updated: list[Feature] = []  # features the last proc-display modified
         self.locks = 0
         self.blocked = False
@@ -232,6 +234,20 @@ class Vision(Module):
 
     def set_visloc_default(self, items: list[tuple[str, str, Any]]) -> None:
         self.default_spec = spec_from(items)
+
+    def add_word_characters(self, chars: list[str]) -> list[str]:
+        """ACT-R's add-word-characters: marks that text items count as part of a word."""
+        for c in chars:
+            if len(c) == 1 and c not in self.word_chars:
+                self.word_chars.insert(0, c)
+        return list(self.word_chars)
+
+    def string_features(self, text: str, start_x: int, y: float, width_of: Callable[[str], int], height: float,
+                        line_height: float = 0, x_off: int = 0, y_off: int = 0,
+                        x_of: Callable[[str, int], Any] | None = None) -> list[list[Any]]:
+        """The features of a text item (build-string-feats), in the model's location slots."""
+        return string_features(text, start_x, y, width_of, height, line_height, x_off, y_off, self._loc_slots,
+                               self.word_chars, x_of)
 
     def print_visicon(self) -> str:
         self._update_new()

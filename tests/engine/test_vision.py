@@ -127,3 +127,19 @@ def test_the_checker_positions_every_error_in_vision_forms_and_requests(tmp_path
     assert "?visual> scene-change takes one of: t nil" in messages[4]
     assert "?visual-location> attended takes one of: t nil new" in messages[5]
     assert "takes no request parameter :closest" in messages[6]
+
+
+def test_text_becomes_the_features_lisp_builds_for_it():
+    # Lisp: (add-word-characters "-") then (build-string-feats :text (format nil "  Hello, wo-rld!  x~%second  line")
+    #   :start-x 10 :y-pos 50 :width-fct (lambda (s) (* 7 (length s))) :height 12 :line-height 20 :x-off 3 :y-off 4)
+    _, vision, _ = _model("vis_print")
+    vision.add_word_characters(["-"])
+    features = vision.string_features("  Hello, wo-rld!  x\nsecond  line", 10, 50, lambda s: 7 * len(s), 12,
+                                      line_height=20, x_off=3, y_off=4)
+    text = ("list", ("VISUAL-LOCATION", "TEXT"))
+    assert [(f[3], f[7][1][1][1], f[9], f[11]) for f in features] == [
+        (54, "Hello", 35, 45), (54, ",", 7, 66), (54, "wo-rld", 42, 97), (54, "!", 7, 122), (54, "x", 7, 143),
+        (74, "second", 42, 34), (74, "line", 28, 83)]
+    assert all(f[:3] == ["ISA", text, "SCREEN-Y"] and f[4:6] == ["HEIGHT", 12] and f[10] == "SCREEN-X"
+               for f in features)
+    assert vision.string_features("", 0, 0, len, 10) == []
