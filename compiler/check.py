@@ -289,6 +289,10 @@ def _check_request(action: n.Request, c: _Production) -> None:
     for test in action.tests:
         if test.slot.name.startswith(":") and test.slot.name not in builtins.REQUEST_PARAMETERS.get(action.buffer.name, ()):
             c.report.error(test.slot.span, f"{where} takes no request parameter {test.slot.text}")
+        elif test.slot.name.startswith(":") and test.op != "=":
+            # ACT-R 7.27 refuses the production: "Request parameters may not use a modifier other than ="
+            c.report.error(test.span, f"request parameter {test.slot.text} may not use a modifier other than = "
+                                      f"(found {test.op}), as ACT-R refuses it")
         c.use_all(test.value, where)
 
 

@@ -107,7 +107,7 @@ BAD = """(clear-all)
      ?visual> scene-change maybe
      ?visual-location> attended sometimes
      ==>
-     +visual-location> :closest t
+     +visual-location> :closest t - :attended new
      +visual> cmd move-attention screen-pos here))
 """
 
@@ -118,7 +118,7 @@ def test_the_checker_positions_every_error_in_vision_forms_and_requests(tmp_path
     with pytest.raises(DiagnosticError) as caught:
         compile_sources([source])
     found = sorted((d.span.line, d.span.column, d.message) for d in caught.value.diagnostics if d.is_error)
-    assert [(line, col) for line, col, _ in found] == [(3, 48), (3, 90), (3, 102), (4, 23), (6, 28), (7, 33), (9, 24)]
+    assert [(line, col) for line, col, _ in found] == [(3, 48), (3, 90), (3, 102), (4, 23), (6, 28), (7, 33), (9, 24), (9, 37)]
     messages = [m for _, _, m in found]
     assert "blob in a visicon feature's isa" in messages[0]
     assert "no value" in messages[1]
@@ -127,6 +127,7 @@ def test_the_checker_positions_every_error_in_vision_forms_and_requests(tmp_path
     assert "?visual> scene-change takes one of: t nil" in messages[4]
     assert "?visual-location> attended takes one of: t nil new" in messages[5]
     assert "takes no request parameter :closest" in messages[6]
+    assert "request parameter :attended may not use a modifier other than = (found -)" in messages[7]
 
 
 def test_text_becomes_the_features_lisp_builds_for_it():
