@@ -12,7 +12,8 @@ clockwise, counterclockwise or a location, about `:center`); a random draw from 
 generator breaks ties, in Lisp's draw order. `+visual> cmd move-attention screen-pos =loc`
 takes `:visual-attention-latency` (varied by `:randomize-time`), then the object at that
 location enters the visual buffer and gets a finst (`:visual-num-finsts`,
-`:visual-finst-span`). Times are whole milliseconds, as ACT-R keeps them.
+`:visual-finst-span`); `cmd start-tracking` keeps both buffers on the attended feature as
+it moves. Times are whole milliseconds, as ACT-R keeps them.
 """
 from __future__ import annotations
 
@@ -139,6 +140,8 @@ class Vision(Module):
         self.default_spec = DEFAULT_SPEC
         self.center = (0, 0)
         self.word_chars: list[str] = []
+        self.tracked: Feature | None = None  # the feature start-tracking follows
+        self.tracked_loc: str | None = None  # the location chunk last put in the buffer for it
         self.updated: list[Feature] = []  # features the last proc-display modified
         self.locks = 0
         self.blocked = False
@@ -353,6 +356,8 @@ class Vision(Module):
                 finst.feature = twin
         n = len(added)
         self.scene_change = (0 if old + n == 0 else (len(deleted) + n + len(changed)) / (old + n), self.now_ms)
+        if self.tracked is not None:
+            self._update_tracking(from_display=True)
         self._update_new()
         self._check_finsts()
         self._update_attended_loc()
@@ -582,7 +587,7 @@ class Vision(Module):
         if not (held is None or (self.param(":OVERSTUFF-VISUAL-LOCATION") and self._unmodified(held) is not None
                                  and not buffer.requested)):
             return
-        if self.locks:
+        if self.locks or self.tracked is not None:
             return
         found = self.find_locations(self.default_spec)
         if not found:
@@ -624,10 +629,12 @@ class Vision(Module):
     # ------------------------------------------------------------------ attention
 
     def _move_attention(self, location: str, scale: Any) -> None:
-        if self.exec:
+        if self.exec and self.tracked is None:
             self.model.warn(f"Attention shift requested at {lisp_princ(self.now)} while one was already in progress.")
             return
         self.moving = True
+        if self.tracked is not None:
+            self._stop_tracking()
         self.attended = None
         self._set_marker(location)
         self.scale = scale
@@ -697,7 +704,7 @@ class Vision(Module):
         return self.rng.pick(objs_extreme(scored, lambda f: distance(f.xyz(), xyz), lowest=True))
 
     def _update_attended_loc(self) -> None:
-        if self.moving or self.exec:
+        if self.tracked is not None or self.moving or self.exec:
             return
         attended = self.attended
         feature = self._feature_of(attended.name) if attended is not None else None
@@ -715,6 +722,108 @@ class Vision(Module):
                                       self.param(":RANDOMIZE-TIME"))
         self.schedule_ms(delay, self._encoding_complete, marker, self.scale, False,
                          details=f"Encoding-complete {marker} {lisp_princ(self.scale)}", output="medium")
+
+    # ------------------------------------------------------------------ tracking
+
+    def _start_tracking(self) -> None:
+        current = self.attended
+        feature = self._feature_of(current.name) if current is not None else None
+        if current is None:
+            self.model.warn("Request to track object but nothing is currently being attended.")
+        elif feature is None:
+            self.model.warn("Last attended object does not have a visicon entry and cannot be tracked.")
+        elif feature not in self.visicon:
+            self.model.warn("Last attended object no longer in the visicon and cannot be tracked.")
+        else:
+            self.exec = True
+            self.tracked, self.tracked_loc = feature, None
+            self._update_tracking(from_display=False)
+
+    def _stop_tracking(self) -> None:
+        self.tracked = self.tracked_loc = None
+        self.exec = False
+
+    def _tracking_failed(self) -> None:
+        self.schedule_ms(0, self.model.buffers.clear, VISUAL, details=f"CLEAR-BUFFER {VISUAL}", output="high",
+                         priority=13)
+        self.exec = self.proc = False
+        self.attended = None
+        self.attend_failure = True
+        self.tracked = None
+        if self.param(":TRACKING-CLEAR"):
+            self.marker = _Marker()
+        buffer = self.model.buffers[VISUAL]
+        if buffer.chunk is None:
+            buffer.failure = True
+
+    def _update_tracking(self, from_display: bool) -> None:
+        """The tracked feature moved or changed: both buffers follow it, as far as they hold its chunks."""
+        tracked = self.tracked
+        if tracked is None or tracked not in self.visicon:
+            self._tracking_failed()
+            return
+        buffers = self.model.buffers
+        loc_chunk, obj_chunk = buffers.chunk(LOCATION), buffers.chunk(VISUAL)
+        obj_is_tracked = obj_chunk is not None and self._feature_of(obj_chunk.name) is tracked
+        old_loc = self.tracked_loc
+        if old_loc is None and loc_chunk is not None and self._feature_of(loc_chunk.name) is tracked:
+            old_loc = loc_chunk.name
+        new_obj = self._object_of(tracked)
+        self._add_finst(tracked)
+        loc_is_old = loc_chunk is not None and loc_chunk.name == old_loc
+        if loc_chunk is None:
+            self._track_put(LOCATION, tracked.loc, tracked, 15, from_display)
+            if obj_chunk is None:
+                self._track_put(VISUAL, new_obj, tracked, 14)
+            elif obj_is_tracked:
+                self._track_mod(VISUAL, new_obj, obj_chunk, 14)
+            self._track_update_loc(obj_chunk is None or obj_is_tracked)
+        elif loc_is_old:
+            self._track_mod(LOCATION, tracked.loc, loc_chunk, 15)
+            if obj_chunk is None:
+                self._track_put(VISUAL, new_obj, tracked, 14)
+            elif obj_is_tracked:
+                self._track_mod(VISUAL, new_obj, obj_chunk, 14)
+            if obj_chunk is None or obj_is_tracked:
+                self._track_update_loc(True)
+        elif obj_chunk is None or obj_is_tracked:
+            if new_obj.get("SCREEN-POS") is None:
+                new_obj.slots["SCREEN-POS"] = tracked.loc.name
+            if obj_chunk is None:
+                self._track_put(VISUAL, new_obj, tracked, 14)
+            else:
+                self._track_mod(VISUAL, new_obj, obj_chunk, 14)
+        self.marker = _Marker(tracked.entry.name, tracked.xyz())
+
+    def _object_of(self, feature: Feature) -> Chunk:
+        slots = {slot: value for slot, value in feature.obj_spec if slot != ISA}
+        obj = self.model.chunks.create(next((v for s, v in feature.obj_spec if s == ISA), None), slots)
+        self._record(obj, feature)
+        return obj
+
+    def _track_put(self, buffer: str, chunk: Chunk, feature: Feature, priority: int, lock: bool = False) -> None:
+        self._record(chunk, feature)
+        self.schedule_ms(0, self._put, buffer, chunk, feature, False, False,
+                         details=f"SET-BUFFER-CHUNK {buffer} {chunk.name} NIL", priority=priority, output="high")
+        if lock:
+            self.locks += 1
+            self.schedule_ms(0, self._unlock, priority=14, output=None, maintenance=True)
+
+    def _track_mod(self, buffer: str, source: Chunk, held: Chunk, priority: int) -> None:
+        """Make the buffer's chunk hold what `source` holds (chunk-difference-to-chunk-spec)."""
+        slots = [*source.slots.items(), *((s, None) for s in held.slots if s not in source.slots)]
+        self.schedule_ms(0, self.model.buffers.modify, buffer, tuple(slots), details=f"MOD-BUFFER-CHUNK {buffer}",
+                         priority=priority, output="high")
+
+    def _track_update_loc(self, modify: bool) -> None:
+        self.schedule_ms(0, self._tracked_loc_chunk, modify, priority=13, output=None)
+
+    def _tracked_loc_chunk(self, modify: bool) -> None:
+        held = self.model.buffers.chunk(LOCATION)
+        self.tracked_loc = held.name if held is not None else None
+        self.marker = _Marker(self.tracked_loc, self.marker.xyz)
+        if modify and self.model.buffers.chunk(VISUAL) is not None:
+            self.model.buffers.modify(VISUAL, (("SCREEN-POS", self.tracked_loc),))
 
     # ------------------------------------------------------------------ requests
 
@@ -775,7 +884,7 @@ class Vision(Module):
             what = "OBJECT" if request.get("OBJECT") else "LOCATION"
             self.schedule_ms(0, self._assign_finst, target, details=f"assign-finst {what} {target}", output="medium")
         elif cmd == "START-TRACKING":
-            raise ModuleError("start-tracking is not implemented by this vision module")
+            self.schedule_ms(0, self._start_tracking, details="START-TRACKING", output="medium")
         else:
             self.model.warn(f"Invalid command {lisp_princ(cmd)} sent to the visual buffer")
 
@@ -797,6 +906,7 @@ class Vision(Module):
         self.marker = _Marker()
         self.loc_failure = self.attend_failure = False
         self.scene_change = None
+        self._stop_tracking()
 
     def _cleared(self) -> None:
         self.last_command = "NONE"

@@ -67,6 +67,8 @@ MODELS = {
     "vis_attend": "vision: :visual-num-finsts running out, re-encoding when the attended feature changes and "
                   "when it goes away (state error), a scene change, +visual> cmd clear, state and last-command "
                   "queries, visicon commands from !eval! and a top-level form",
+    "vis_track": "vision: start-tracking, the tracked feature moved (both buffers follow it), the module busy "
+                 "while tracking, the tracked feature deleted (tracking fails, state error)",
     "vis_stuff": "vision: set-visloc-default (command and request), :overstuff-visual-location, "
                  ":unstuff-visual-location after a time, re-encoding when a feature appears where attention rests, "
                  ":auto-attend, assign-finst, :randomize-time on the attention latency (seeded)",
