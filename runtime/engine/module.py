@@ -86,6 +86,8 @@ class Module:
     parameters: ClassVar[tuple[Parameter, ...]] = ()
     # slot names the module's chunks use beyond ACT-R's own (no "undefined slots" warning for them)
     slots: ClassVar[tuple[str, ...]] = ()
+    # whether `request_selected` is called when a production that requests to it is selected
+    warned_on_selection: ClassVar[bool] = False
     # the model that took the module; set once by `attach`, before any other method runs
     model: Model
     # `schedule` in whole milliseconds (set by `attach`): the way every event of the module
@@ -112,6 +114,10 @@ class Module:
     def request(self, request: Request) -> None:
         """Handle a `+buffer>` request for one of this module's buffers."""
         raise ModuleError(f"the {self.name} module takes no requests (+{request.buffer.lower()}>)")
+
+    def request_selected(self, buffer: str) -> None:
+        """A production that will request to `buffer` was just selected (ACT-R's module warning,
+        which a module heeds by setting `warned_on_selection`); its request follows when it fires."""
 
     def mod_request(self, buffer: str, slots: tuple[tuple[str, Any], ...]) -> None:
         """Handle a `*buffer>` modification request (the slots with their values)."""

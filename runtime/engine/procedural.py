@@ -121,6 +121,8 @@ class Production:
     fixed: bool = False  # :fixed-utility — utility learning leaves it alone
     doc: str | None = None
     last_utility: float | None = None  # its utility (noise included) when it last matched
+    # (module, buffer) of each +request whose module asks to hear of it at selection (ACT-R's module warning)
+    warned: list[tuple[Module, str]] = field(default_factory=list)
 
 
 class Procedural(Module):
@@ -209,9 +211,12 @@ class Procedural(Module):
         queried = {q[0] for q in lhs.queries}
         unqueried = list(dict.fromkeys(a["buffer"] for a in table["rhs"] if a["kind"] in _ASKS
                                        and a["buffer"] not in queried))
+        warned = [(module, buffer) for buffer in dict.fromkeys(
+                      a["buffer"] for a in table["rhs"] if a["kind"] in (ActionKind.REQUEST, ActionKind.REQUEST_CHUNK))
+                  if (module := self.model.buffers[buffer].module).warned_on_selection]
         return Production(table["name"], order, where, table["lhs"], table["rhs"], lhs.matches, lhs.var_tests,
                           lhs.queries, lhs.code, lhs.reads, lhs.tested, kept, key, requested, unqueried,
-                          queries=list(lhs.queries), reads=list(lhs.reads), doc=table.get("doc"))
+                          queries=list(lhs.queries), reads=list(lhs.reads), doc=table.get("doc"), warned=warned)
 
     def _buffer(self, name: str, where: str) -> Buffer:
         if name not in self.model.buffers:
@@ -404,6 +409,8 @@ class Procedural(Module):
 
     def _selected(self, p: Production, b: Bindings) -> None:
         self.busy = True
+        for module, buffer in p.warned:
+            module.request_selected(buffer)
         sched = self.schedule_ms
         if self._lhs_trace and self.model.trace.active("high"):
             for what, buffer in p.reads:

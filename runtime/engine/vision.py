@@ -25,7 +25,7 @@ from runtime.engine.chunks import Chunk
 from runtime.engine.lisp import is_number, is_tagged, lisp_princ, lisp_repr, list_items, make_list
 from runtime.engine.module import BufferSpec, Module, ModuleError, Request, register_module
 from runtime.engine.params import Parameter, non_negative, positive, t_or_nil
-from runtime.engine.scheduler import MAX, Event, seconds_to_ms
+from runtime.engine.scheduler import MAX, MIN, Event, seconds_to_ms
 from runtime.engine.slotmath import compare
 from ruletables.vision_types import ISA, TYPES, type_defaults
 from runtime.engine.visicon import (Feature, FeatureError, Visicon, angle_between, angle_from_view,
@@ -100,6 +100,7 @@ class _Marker:
 class Vision(Module):
     name = "VISION"
     buffers = (BufferSpec(LOCATION), BufferSpec(VISUAL))
+    warned_on_selection = True
     slots = tuple(dict.fromkeys(s for t in TYPES.values() for s in t[2]))
     parameters = (
         Parameter(":SCENE-CHANGE-THRESHOLD", 0.25, _unit, "share of the visicon that must change for a scene change"),
@@ -145,6 +146,7 @@ class Vision(Module):
         self.updated: list[Feature] = []  # features the last proc-display modified
         self.locks = 0
         self.blocked = False
+        self.visual_lock = False  # a production that requests to the visual buffer is on its way
         self.display_event: Event | None = None
         self.unstuff_event: Event | None = None
         # the feature each location and object chunk (and each buffer copy of one) stands for
@@ -853,7 +855,17 @@ class Vision(Module):
     def _last(self, command: str) -> None:
         self.last_command = command
 
+    def request_selected(self, buffer: str) -> None:
+        # the display waits from the selection of a production with a +visual> request to its
+        # request, so that what the production saw is what attention finds
+        if buffer == VISUAL and not self.visual_lock:
+            self.locks += 1
+            self.visual_lock = True
+
     def _visual_request(self, request: Request) -> None:
+        if self.visual_lock:
+            self.visual_lock = False
+            self.schedule_ms(0, self._unlock, priority=MIN, output=None, maintenance=True)
         cmd = request.get("CMD")
         if request.isa == "CLEAR" or cmd == "CLEAR" or request.get("CLEAR") not in (None,):
             self.schedule_ms(0, self._clear, details="CLEAR")

@@ -69,6 +69,8 @@ MODELS = {
                   "queries, visicon commands from !eval! and a top-level form",
     "vis_track": "vision: start-tracking, the tracked feature moved (both buffers follow it), the module busy "
                  "while tracking, the tracked feature deleted (tracking fails, state error)",
+    "vis_lock": "vision: a production with a +visual> request holds the display from its selection to its request "
+                "(ACT-R's module warning)",
     "vis_stuff": "vision: set-visloc-default (command and request), :overstuff-visual-location, "
                  ":unstuff-visual-location after a time, re-encoding when a feature appears where attention rests, "
                  ":auto-attend, assign-finst, :randomize-time on the attention latency (seeded)",
