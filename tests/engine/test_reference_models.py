@@ -71,11 +71,14 @@ MODELS = {
                  "while tracking, the tracked feature deleted (tracking fails, state error)",
     "vis_lock": "vision: a production with a +visual> request holds the display from its selection to its request "
                 "(ACT-R's module warning)",
+    "vis_more": "vision: a stuffing tie broken by the seed, :nearest counterclockwise/current-x/current-distance, "
+                "lowest over features lacking the slot, a feature's own :x-slot, attention on a location near a "
+                "feature, scene-change-value, clear-scene-change, clear-all-finsts, a finst expiring",
     "vis_stuff": "vision: set-visloc-default (command and request), :overstuff-visual-location, "
                  ":unstuff-visual-location after a time, re-encoding when a feature appears where attention rests, "
                  ":auto-attend, assign-finst, :randomize-time on the attention latency (seeded)",
 }
-NOISY = ["compile_vision", "vis_constraints", "vis_attend", "vis_stuff", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
+NOISY = ["vis_more", "compile_vision", "vis_constraints", "vis_attend", "vis_stuff", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 
