@@ -27,7 +27,7 @@ from runtime.engine.module import BufferSpec, Module, ModuleError, Request, regi
 from runtime.engine.params import Parameter, non_negative, positive, t_or_nil
 from runtime.engine.scheduler import MAX, MIN, Event, seconds_to_ms
 from runtime.engine.slotmath import compare
-from ruletables.vision_types import ISA, TYPES, type_defaults
+from ruletables.vision_types import ISA, LOC_SLOTS, TYPES, type_defaults
 from runtime.engine.visicon import (Feature, FeatureError, Visicon, angle_between, angle_from_view,
                                     build_feature, distance, matching, objs_extreme, same_values, size_of,
                                     string_features,
@@ -123,11 +123,11 @@ class Vision(Module):
 
     def __init__(self) -> None:
         super().__init__()
-        self.visicon = Visicon()
         self._reset_state()
 
     def _reset_state(self) -> None:
         self.visicon = Visicon()
+        self.loc_slots = LOC_SLOTS  # the x, y, z slots of locations (set-default-vis-loc-slots)
         self.proc = self.exec = self.prep = False  # the processor, execution and preparation states busy
         self.last_command: str | None = "NONE"
         self.finsts: list[_Finst] = []
@@ -184,7 +184,7 @@ class Vision(Module):
         names: list[str | None] = []
         for items in features:
             try:
-                feature = build_feature(self.model.chunks, items, self._loc_slots, self.view_dist(), self._is_type,
+                feature = build_feature(self.model.chunks, items, self.loc_slots, self.view_dist(), self._is_type,
                                         self._defaults)
             except FeatureError as exc:
                 self.model.warn(f"Visicon feature {lisp_repr(_lisp_list(items))} {exc} and was not created.")
@@ -194,8 +194,6 @@ class Vision(Module):
             names.append(feature.name)
         self._schedule_display()
         return names
-
-    _loc_slots = ("SCREEN-X", "SCREEN-Y", "DISTANCE")
 
     def delete_visicon_features(self, names: list[str]) -> list[str | None]:
         out: list[str | None] = []
@@ -237,6 +235,14 @@ class Vision(Module):
         self._schedule_display()
         return out
 
+    def set_default_vis_loc_slots(self, x: str, y: str, z: str) -> None:
+        """ACT-R's set-default-vis-loc-slots: the slots new features and plain location chunks keep
+        their coordinates in."""
+        if len({x, y, z}) < 3:
+            self.model.warn(f"Duplicate slot names provided for set-default-vis-loc-slots: {x}, {y}, {z}")
+            return
+        self.loc_slots = (x, y, z)
+
     def set_visloc_default(self, items: list[tuple[str, str, Any]]) -> None:
         self.default_spec = spec_from(items)
 
@@ -251,7 +257,7 @@ class Vision(Module):
                         line_height: float = 0, x_off: int = 0, y_off: int = 0,
                         x_of: Callable[[str, int], Any] | None = None) -> list[list[Any]]:
         """The features of a text item (build-string-feats), in the model's location slots."""
-        return string_features(text, start_x, y, width_of, height, line_height, x_off, y_off, self._loc_slots,
+        return string_features(text, start_x, y, width_of, height, line_height, x_off, y_off, self.loc_slots,
                                self.word_chars, x_of)
 
     def print_visicon(self) -> str:
@@ -435,7 +441,7 @@ class Vision(Module):
 
     def _chunk_xyz(self, chunk: Chunk) -> tuple[Any, Any, Any]:
         feature = self._feature_of(chunk.name)
-        return xyz_of(chunk, feature.loc_slots if feature else self._loc_slots)
+        return xyz_of(chunk, feature.loc_slots if feature else self.loc_slots)
 
     def find_locations(self, spec: LocationSpec) -> list[Feature]:
         """The features a spec picks, in the order Lisp's last filter leaves them."""
@@ -700,7 +706,7 @@ class Vision(Module):
                 and copy is not None and copy.tstamp == entry.tstamp:
             return entry
         source = entry.entry if entry is not None else loc
-        positions = entry.loc_slots if entry is not None else self._loc_slots
+        positions = entry.loc_slots if entry is not None else self.loc_slots
         wanted = [(s, v) for s, v in source.slots.items() if v is not None and s not in positions]
         scored = objs_extreme(near, lambda f: sum(compare("=", f.entry.get(s), v) for s, v in wanted), lowest=False)
         return self.rng.pick(objs_extreme(scored, lambda f: distance(f.xyz(), xyz), lowest=True))
@@ -841,19 +847,16 @@ class Vision(Module):
             rest = [t for t in items if t[1] != "SET-VISLOC-DEFAULT"]
             self.schedule_ms(0, self._set_default_request, spec_from(rest), details="Set-visloc-default",
                              output="medium", priority=9)
-            self._last("SET-VISLOC-DEFAULT")
+            self.last_command = "SET-VISLOC-DEFAULT"
             return
         self.schedule_ms(0, self._find_location, spec_from(items), details="Find-location", output="medium")
-        self._last("FIND-LOCATION")
+        self.last_command = "FIND-LOCATION"
 
     def _set_default_request(self, spec: LocationSpec) -> None:
         self.default_spec = spec
         self._update_new()
         self._check_finsts()
         self._stuff()
-
-    def _last(self, command: str) -> None:
-        self.last_command = command
 
     def request_selected(self, buffer: str) -> None:
         # the display waits from the selection of a production with a +visual> request to its
@@ -869,12 +872,12 @@ class Vision(Module):
         cmd = request.get("CMD")
         if request.isa == "CLEAR" or cmd == "CLEAR" or request.get("CLEAR") not in (None,):
             self.schedule_ms(0, self._clear, details="CLEAR")
-            self._last("CLEAR")
+            self.last_command = "CLEAR"
             return
         if cmd is None:
             self.model.warn("Invalid request sent to the visual buffer")
             return
-        self._last(cmd)
+        self.last_command = cmd
         if cmd == "MOVE-ATTENTION":
             where = request.get("SCREEN-POS")
             chunk = self.model.chunks.get(where) if isinstance(where, str) else None

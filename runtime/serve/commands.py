@@ -352,6 +352,15 @@ class Session:
             raise CommandError(f"set-visloc-default: {exc}") from None
         return [True]
 
+    def set_default_vis_loc_slots(self, x: Any, y: Any, z: Any) -> list[Any]:
+        self._vision().set_default_vis_loc_slots(name(x), name(y), name(z))
+        return [True]
+
+    def add_word_characters(self, *chars: Any) -> list[Any]:
+        if not all(isinstance(c, str) and len(c.strip("'")) == 1 for c in chars):
+            raise CommandError(f"add-word-characters takes single characters, not {list(chars)!r}")
+        return [self._vision().add_word_characters([c.strip("'") for c in chars])]
+
     def print_visicon(self) -> list[Any]:
         self.say("command-trace", self._vision().print_visicon())
         return [None]
@@ -611,7 +620,8 @@ class Session:
             "delete-visicon-features": self.delete_visicon_features,
             "delete-all-visicon-features": self.delete_all_visicon_features,
             "set-visloc-default": self.set_visloc_default, "print-visicon": self.print_visicon,
-            "printed-visicon": self.printed_visicon,
+            "printed-visicon": self.printed_visicon, "set-default-vis-loc-slots": self.set_default_vis_loc_slots,
+            "add-word-characters": self.add_word_characters,
         }
 
 

@@ -396,6 +396,9 @@ def test_the_visicon_over_the_protocol_as_actr_py_calls_it(client):
     client.evaluate("run", 1)
     text = client.evaluate("printed-visicon")[0]
     assert '"moved"' in text and "VISUAL-LOCATION0" not in text
+    assert client.evaluate("add-word-characters", "'-'") == [["-"]]
+    assert client.evaluate("set-default-vis-loc-slots", "x", "y", "z") == [True]
+    assert client.evaluate("add-visicon-features", ["x", 5, "y", 6, "kind", "dot"]) == [["VISICON-ID5"]]
     assert client.evaluate("delete-all-visicon-features") == [True]
     client.evaluate("run", 1)
     assert client.evaluate("printed-visicon")[0].splitlines()[0].split() == ["Name", "Att", "Loc"]
