@@ -128,6 +128,8 @@ class Vision(Module):
     def _reset_state(self) -> None:
         self.visicon = Visicon()
         self.loc_slots = LOC_SLOTS  # the x, y, z slots of locations (set-default-vis-loc-slots)
+        # chunk-types devices define for their features (the mouse's cursor), with their defaults
+        self.device_types: dict[str, tuple[tuple[str, Any], ...]] = {}
         self.proc = self.exec = self.prep = False  # the processor, execution and preparation states busy
         self.last_command: str | None = "NONE"
         self.finsts: list[_Finst] = []
@@ -171,12 +173,19 @@ class Vision(Module):
     def view_dist(self) -> int:
         return round(self.param(":VIEWING-DISTANCE") * self.param(":PIXELS-PER-INCH"))
 
+    def define_type(self, name: str, parent: str, defaults: tuple[tuple[str, Any], ...] = ()) -> None:
+        """A chunk-type a device defines for its features, as Lisp's mouse defines
+        `(chunk-type (cursor (:include visual-object)) (cursor t))`; it lasts until the reset."""
+        self.device_types[name] = (*self._defaults(parent), *defaults)
+
     def _is_type(self, name: str) -> bool:
-        return name in TYPES or name in self.model.chunk_types
+        return name in TYPES or name in self.device_types or name in self.model.chunk_types
 
     def _defaults(self, name: str) -> list[tuple[str, Any]]:
         if name in self.model.chunk_types:
             return list(self.model.type_defaults(name).items())
+        if name in self.device_types:
+            return list(self.device_types[name])
         return list(type_defaults(name))
 
     def add_visicon_features(self, features: list[list[Any]]) -> list[str | None]:

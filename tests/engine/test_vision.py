@@ -77,6 +77,22 @@ def test_features_changed_and_deleted_from_outside_as_lisp_does():
     assert ("COLOR", "YELLOW") in oval_feature.obj_spec
 
 
+def test_a_device_defines_the_chunk_type_of_its_features():
+    # as Lisp's mouse does: (chunk-type (cursor (:include visual-object)) (cursor t)), then its feature
+    model, vision, _ = _model("vis_print")
+    cursor = ["ISA", ("list", ("VISUAL-LOCATION", "CURSOR")), "SCREEN-X", 3, "SCREEN-Y", 4, "VALUE",
+              ("list", ("CURSOR", "POINTER"))]
+    assert vision.add_visicon_features([cursor]) == [None]
+    vision.define_type("CURSOR", "VISUAL-OBJECT", (("CURSOR", True),))
+    [name] = vision.add_visicon_features([cursor])
+    model.run(0.1)
+    [feature] = [f for f in vision.visicon if f.name == name]
+    assert feature.entry.get("KIND") == "CURSOR" and feature.entry.get("CURSOR") is True
+    assert feature.obj_spec[0] == ("ISA", "CURSOR") and ("VALUE", "POINTER") in feature.obj_spec
+    model.reset()
+    assert vision.add_visicon_features([cursor]) == [None]
+
+
 def test_delete_all_empties_the_visicon_at_the_next_display_and_reset_forgets_it():
     model, vision, _ = _model("vis_print")
     model.run(0.1)
