@@ -10,6 +10,7 @@ import pytest
 
 from compiler.build import compile_sources, load_model
 from dsl.errors import DiagnosticError
+from runtime.engine.errors import ModelError
 from runtime.engine.model import Model
 from runtime.engine.trace import ActrTextSink
 from runtime.engine.vision import Vision, spec_from
@@ -160,3 +161,22 @@ def test_text_becomes_the_features_lisp_builds_for_it():
     assert all(f[:3] == ["ISA", text, "SCREEN-Y"] and f[4:6] == ["HEIGHT", 12] and f[10] == "SCREEN-X"
                for f in features)
     assert vision.string_features("", 0, 0, len, 10) == []
+
+
+@pytest.mark.parametrize("name, value", [(":visual-num-finsts", 0), (":scene-change-threshold", 1.5),
+                                         (":visual-attention-latency", -0.1), (":unstuff-visual-location", "soon"),
+                                         (":optimize-visual", None)])
+def test_vision_parameters_are_checked_as_lisp_checks_them(name, value):
+    model, _, _ = _model("vis_print")
+    with pytest.raises(ModelError, match=name.upper()):
+        model.sgp(name, value)
+
+
+def test_vision_parameters_have_lisp_defaults():
+    model, _, _ = _model("vis_print")
+    values = model.params.values
+    assert (values[":VISUAL-ATTENTION-LATENCY"], values[":VISUAL-NUM-FINSTS"], values[":VISUAL-FINST-SPAN"],
+            values[":VISUAL-ONSET-SPAN"], values[":VISUAL-MOVEMENT-TOLERANCE"], values[":SCENE-CHANGE-THRESHOLD"],
+            values[":UNSTUFF-VISUAL-LOCATION"], values[":OVERSTUFF-VISUAL-LOCATION"], values[":AUTO-ATTEND"]) == \
+        (0.085, 4, 3.0, 0.5, 0.5, 0.25, True, None, None)
+    assert "VISUAL-LOCATION" in values[":DO-NOT-QUERY"][1]
