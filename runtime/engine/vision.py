@@ -382,22 +382,25 @@ class Vision(Module):
         self.schedule_ms(0, None, details="visicon-update", output="medium")
 
     def _apply_update(self, feature: Feature, mods: list[Any]) -> None:
-        specs = [[slot, *(value[1] if is_tagged(value, "list") else (value,))] for slot, value in zip(mods[::2], mods[1::2])]
-        obj = dict(feature.obj_spec)
-        for s in specs:
-            slot = s[0]
-            if len(s) == 2 or s[1] is not None:
-                feature.loc.slots[slot] = s[1] if len(s) > 1 else None
-            entry_value = s[2] if len(s) == 3 and s[2] is not None else obj.get(slot) if len(s) == 3 else s[1] if len(s) > 1 else None
-            feature.entry.slots[slot] = entry_value
-            if slot not in feature.loc_slots:
-                value = s[2] if len(s) == 3 else s[1] if len(s) > 1 else None
-                if len(s) == 3 and value is None:
-                    continue
-                if value is None:
-                    obj.pop(slot, None)
-                else:
-                    obj[slot] = value
+        """One modify-visicon-features change: a value `(loc obj)` changes the location and the
+        object apart, a single value both; NIL takes the slot away."""
+        original = dict(feature.obj_spec)
+        obj = dict(original)
+        for slot, value in zip(mods[::2], mods[1::2]):
+            values = list(value[1]) if is_tagged(value, "list") else [] if value is None else [value]
+            loc_value = values[0] if values else None
+            obj_value = values[1] if len(values) == 2 else None
+            if len(values) == 1 or loc_value is not None:
+                feature.loc.slots[slot] = loc_value
+            seen = obj_value if obj_value is not None else original.get(slot) if len(values) == 2 else None
+            feature.entry.slots[slot] = seen if seen is not None else loc_value
+            if slot in feature.loc_slots or (len(values) == 2 and obj_value is None):
+                continue
+            new = obj_value if len(values) == 2 else loc_value
+            if new is None:
+                obj.pop(slot, None)
+            else:
+                obj[slot] = new
         feature.obj_spec = list(obj.items())
         for chunk in (feature.loc, feature.entry):
             if not is_number(chunk.get(feature.loc_slots[2])):

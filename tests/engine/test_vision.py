@@ -76,6 +76,17 @@ def test_features_changed_and_deleted_from_outside_as_lisp_does():
     [oval_feature] = [f for f in vision.visicon if f.name == "VISICON-ID4"]
     assert oval_feature.loc.get("COLOR") == "GREEN" and oval_feature.entry.get("COLOR") == "YELLOW"
     assert ("COLOR", "YELLOW") in oval_feature.obj_spec
+    # then (modify-visicon-features '(visicon-id3 value nil) '(visicon-id4 width (nil 30) height (12 nil))),
+    # (run 1), (print-visicon): vis_changes2.visicon; the object spec Lisp keeps is
+    # (ISA OVAL COLOR YELLOW WIDTH 30 HEIGHT 10 OVAL T)
+    assert vision.modify_visicon_features([["VISICON-ID3", "VALUE", None],
+                                           ["VISICON-ID4", "WIDTH", ("list", (None, 30)),
+                                            "HEIGHT", ("list", (12, None))]]) == ["VISICON-ID3", "VISICON-ID4"]
+    model.run(1)
+    assert vision.print_visicon() + "\n" == _visicon("vis_changes2")
+    assert oval_feature.obj_spec == [("ISA", "OVAL"), ("COLOR", "YELLOW"), ("WIDTH", 30), ("HEIGHT", 10),
+                                     ("OVAL", True)]
+    assert (oval_feature.loc.get("WIDTH"), oval_feature.loc.get("HEIGHT")) == (10, 12)
 
 
 def test_a_device_defines_the_chunk_type_of_its_features():
