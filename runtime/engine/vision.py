@@ -855,7 +855,7 @@ class Vision(Module):
 
     def _location_request(self, request: Request) -> None:
         items = list(request.tests) + [("=", k, v) for k, v in request.params.items()]
-        if request.get("SET-VISLOC-DEFAULT") is not None:
+        if self._slot(request, "SET-VISLOC-DEFAULT") is not None:
             rest = [t for t in items if t[1] != "SET-VISLOC-DEFAULT"]
             self.schedule_ms(0, self._set_default_request, spec_from(rest), details="Set-visloc-default",
                              output="medium", priority=9)
@@ -877,11 +877,19 @@ class Vision(Module):
             self.locks += 1
             self.visual_lock = True
 
+    @staticmethod
+    def _slot(request: Request, slot: str) -> Any:
+        """A request's slot, or the default its chunk-type gives it (`isa move-attention` sets cmd)."""
+        value = request.get(slot)
+        if value is None and request.isa in TYPES:
+            value = dict(type_defaults(request.isa)).get(slot)
+        return value
+
     def _visual_request(self, request: Request) -> None:
         if self.visual_lock:
             self.visual_lock = False
             self.schedule_ms(0, self._unlock, priority=MIN, output=None, maintenance=True)
-        cmd = request.get("CMD")
+        cmd = self._slot(request, "CMD")
         if request.isa == "CLEAR" or cmd == "CLEAR" or request.get("CLEAR") not in (None,):
             self.schedule_ms(0, self._clear, details="CLEAR")
             self.last_command = "CLEAR"

@@ -74,6 +74,7 @@ MODELS = {
     "vis_more": "vision: a stuffing tie broken by the seed, :nearest counterclockwise/current-x/current-distance, "
                 "lowest over features lacking the slot, a feature's own :x-slot, attention on a location near a "
                 "feature, scene-change-value, clear-scene-change, clear-all-finsts, a finst expiring",
+    "vis_isa": "vision: requests in the isa style (isa move-attention, isa set-visloc-default)",
     "vis_stuff": "vision: set-visloc-default (command and request), :overstuff-visual-location, "
                  ":unstuff-visual-location after a time, re-encoding when a feature appears where attention rests, "
                  ":auto-attend, assign-finst, :randomize-time on the attention latency (seeded)",
