@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import bisect
 import math
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
@@ -276,7 +276,7 @@ class Visicon:
     features: list[Feature] = field(default_factory=list)
     pending: list[tuple[str, Any]] = field(default_factory=list)  # (":add"|":delete"|":delete-all"|":update", …)
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[Feature]:
         return iter(self.features)
 
     def __len__(self) -> int:
