@@ -141,7 +141,7 @@ class Vision(Module):
         self.attend_failure = False
         self.scene_change: tuple[float, int] | None = None
         self.default_spec = DEFAULT_SPEC
-        self.center = (0, 0)
+        self.center: tuple[float, float] = (0, 0)
         self.word_chars: list[str] = []
         self.tracked: Feature | None = None  # the feature start-tracking follows
         self.tracked_loc: str | None = None  # the location chunk last put in the buffer for it
@@ -268,6 +268,31 @@ class Vision(Module):
         """The features of a text item (build-string-feats), in the model's location slots."""
         return string_features(text, start_x, y, width_of, height, line_height, x_off, y_off, self.loc_slots,
                                self.word_chars, x_of)
+
+    def set_visual_center_point(self, x: float, y: float) -> None:
+        """ACT-R's set-visual-center-point: what :nearest clockwise turns about without a :center."""
+        self.center = (x, y)
+
+    def attend_visual_coordinates(self, x: float, y: float, distance: float | None = None) -> str:
+        """ACT-R's attend-visual-coordinates: attention rests at a new location chunk there."""
+        xs, ys, zs = self.loc_slots
+        chunk = self.create_chunk("VISUAL-LOCATION", {xs: x, ys: y, zs: self.view_dist() if distance is None
+                                                      else distance})
+        self._set_marker(chunk.name)
+        return chunk.name
+
+    def remove_visual_finsts(self, set_new: bool = False, restuff: bool = False) -> None:
+        """ACT-R's remove-visual-finsts: no feature is attended any more; with `set_new` every
+        feature is NEW from now, else those within :visual-onset-span of their onset are."""
+        self.finsts = []
+        span = seconds_to_ms(self.param(":VISUAL-ONSET-SPAN"))
+        for f in self.visicon:
+            if set_new:
+                f.tstamp, f.new = self.now_ms, True
+            else:
+                f.new = self.now_ms - f.tstamp <= span
+        if restuff:
+            self._stuff()
 
     def print_visicon(self) -> str:
         self._update_new()

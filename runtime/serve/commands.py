@@ -361,6 +361,27 @@ class Session:
             raise CommandError(f"add-word-characters takes single characters, not {list(chars)!r}")
         return [self._vision().add_word_characters([c.strip("'") for c in chars])]
 
+    @staticmethod
+    def _number(what: str, value: Any) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise CommandError(f"{what}: the coordinates must be numbers, not {value!r}")
+        return value
+
+    def set_visual_center_point(self, x: Any, y: Any) -> list[Any]:
+        self._vision().set_visual_center_point(self._number("set-visual-center-point", x),
+                                               self._number("set-visual-center-point", y))
+        return [[x, y]]
+
+    def attend_visual_coordinates(self, x: Any, y: Any, distance: Any = None) -> list[Any]:
+        what = "attend-visual-coordinates"
+        self._vision().attend_visual_coordinates(self._number(what, x), self._number(what, y),
+                                                 None if distance is None else self._number(what, distance))
+        return [True]
+
+    def remove_visual_finsts(self, set_new: Any = None, restuff: Any = None) -> list[Any]:
+        self._vision().remove_visual_finsts(set_new not in (None, False), restuff not in (None, False))
+        return [None]
+
     def print_visicon(self) -> list[Any]:
         self.say("command-trace", self._vision().print_visicon())
         return [None]
@@ -621,7 +642,9 @@ class Session:
             "delete-all-visicon-features": self.delete_all_visicon_features,
             "set-visloc-default": self.set_visloc_default, "print-visicon": self.print_visicon,
             "printed-visicon": self.printed_visicon, "set-default-vis-loc-slots": self.set_default_vis_loc_slots,
-            "add-word-characters": self.add_word_characters,
+            "add-word-characters": self.add_word_characters, "set-visual-center-point": self.set_visual_center_point,
+            "attend-visual-coordinates": self.attend_visual_coordinates,
+            "remove-visual-finsts": self.remove_visual_finsts,
         }
 
 

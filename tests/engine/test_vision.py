@@ -191,3 +191,23 @@ def test_vision_parameters_have_lisp_defaults():
             values[":UNSTUFF-VISUAL-LOCATION"], values[":OVERSTUFF-VISUAL-LOCATION"], values[":AUTO-ATTEND"]) == \
         (0.085, 4, 3.0, 0.5, 0.5, 0.25, True, None, None)
     assert "VISUAL-LOCATION" in values[":DO-NOT-QUERY"][1]
+
+
+def test_attention_placed_by_hand_and_finsts_removed():
+    # attend-visual-coordinates, set-visual-center-point, remove-visual-finsts (ACT-R's commands)
+    model, vision, _ = _model("vis_print")
+    model.schedule(2.0, None, module="TEST")  # time for the features to be no longer NEW
+    model.run(3)
+    vision.attend_visual_coordinates(60, 25)
+    [near] = vision.find_locations(spec_from([("=", ":NEAREST", "CURRENT")]))
+    assert near.xyz() == (50, 20, 1080)
+    # about a centre at (60, 200), clockwise (as screen y runs down) from (60, 25) first meets (100, 100)
+    vision.set_visual_center_point(60, 200)
+    [turn] = vision.find_locations(spec_from([("=", ":NEAREST", "CLOCKWISE")]))
+    assert turn.xyz()[:2] == (100, 100)
+    vision._add_finst(near)
+    assert vision.feat_attended(near) is True
+    vision.remove_visual_finsts()
+    assert vision.feat_attended(near) is None  # older than :visual-onset-span: not NEW again
+    vision.remove_visual_finsts(set_new=True)
+    assert vision.feat_attended(near) == "NEW"

@@ -396,6 +396,11 @@ def test_the_visicon_over_the_protocol_as_actr_py_calls_it(client):
     client.evaluate("run", 1)
     text = client.evaluate("printed-visicon")[0]
     assert '"moved"' in text and "VISUAL-LOCATION0" not in text
+    assert client.evaluate("set-visual-center-point", 10, 20) == [[10, 20]]
+    assert client.evaluate("attend-visual-coordinates", 5, 6) == [True]
+    assert client.evaluate("remove-visual-finsts", True) == [None]
+    with pytest.raises(RemoteError, match="coordinates must be numbers"):
+        client.evaluate("attend-visual-coordinates", "here", 6)
     assert client.evaluate("add-word-characters", "'-'") == [["-"]]
     assert client.evaluate("set-default-vis-loc-slots", "x", "y", "z") == [True]
     assert client.evaluate("add-visicon-features", ["x", 5, "y", 6, "kind", "dot"]) == [["VISICON-ID5"]]
