@@ -121,8 +121,13 @@ SGP_REFUSED: dict[str, str] = {
 # set these only to NIL (traces not printed, partial matching of productions not done).
 SGP_NIL_ONLY: dict[str, str] = {
     ":ACT": "the activation trace is not printed", ":CRT": "the conflict-resolution trace is not printed",
-":UTRACE": "the utility trace is not printed",
+    ":UTRACE": "the utility trace is not printed",
     ":PPM": "partial matching of productions is not implemented",
+}
+
+# Parameters a model may set only to T (their default): the alternative is not built.
+SGP_ONLY_T: dict[str, str] = {
+    ":OPTIMIZE-VISUAL": "text is seen as words; sub-letter features are not built (as in ACT-R 7.27, which warns)",
 }
 
 SPP_PARAMETERS: frozenset[str] = frozenset({":U", ":REWARD", ":AT", ":FIXED-UTILITY", ":NAME"})

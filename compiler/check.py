@@ -289,6 +289,10 @@ def _check_request(action: n.Request, c: _Production) -> None:
     for test in action.tests:
         if test.slot.name.startswith(":") and test.slot.name not in builtins.REQUEST_PARAMETERS.get(action.buffer.name, ()):
             c.report.error(test.slot.span, f"{where} takes no request parameter {test.slot.text}")
+        elif test.slot.name.startswith(":") and test.op != "=":
+            # ACT-R 7.27 refuses the production: "Request parameters may not use a modifier other than ="
+            c.report.error(test.span, f"request parameter {test.slot.text} may not use a modifier other than = "
+                                      f"(found {test.op}), as ACT-R refuses it")
         c.use_all(test.value, where)
 
 
@@ -384,6 +388,9 @@ def _check_sgp(item: n.Sgp, scope: _Scope, report: Report) -> None:
             if not (isinstance(p.value, Symbol) and p.value.name == "NIL"):
                 report.error(p.value.span, f"parameter {p.name.text} can only be nil here: "
                                            f"{builtins.SGP_NIL_ONLY[name]}")
+        elif name in builtins.SGP_ONLY_T:
+            if not (isinstance(p.value, Symbol) and p.value.name == "T"):
+                report.error(p.value.span, f"parameter {p.name.text} can only be t here: {builtins.SGP_ONLY_T[name]}")
         elif name not in builtins.SGP_PARAMETERS:
             report.error(p.name.span, f"unknown parameter {p.name.text}")
         elif name in builtins.SGP_HOOKS:
@@ -514,7 +521,7 @@ _ON_A_BUFFER = (n.BufferTest, n.BufferQuery, n.Modify, n.Request, n.Clear, n.Ove
 
 
 def _check_randomized_modules(model: n.Model, report: Report) -> None:
-    """:randomize-time varies the times of the procedural, imaginal, aural and vocal modules: a
+    """:randomize-time varies the times of the procedural, imaginal, aural, visual and vocal modules: a
     model that also uses the motor buffer (the robot's body, whose times ACT-R's manual module
     would vary) is refused, not run unvaried."""
     used = {node.buffer.name for p in model.items if isinstance(p, n.Production)
@@ -528,7 +535,7 @@ def _check_randomized_modules(model: n.Model, report: Report) -> None:
                 if p.name.name == ":RANDOMIZE-TIME" and not (isinstance(p.value, Symbol) and p.value.name == "NIL"):
                     report.error(p.name.span, f"{p.name.text} is not supported with the "
                                               f"{', '.join(b.lower() for b in fixed)} buffer(s): it varies production (:vpft), "
-                                              f"imaginal (:vidt), aural and vocal times here")
+                                              f"imaginal (:vidt), aural, visual and vocal times here")
 
 
 def _set_params(model: n.Model, name: str) -> list[n.Param]:

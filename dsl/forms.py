@@ -519,9 +519,9 @@ def _model_item(lst: SList, errors: list[Diagnostic]) -> n.Node | None:
     operator = lst.operator()
     if operator is not None and operator.name in ("P", "P*"):
         return _production(lst, errors)
-    if operator is not None and operator.name in MODEL_CALLS:
-        return n.ModelCall(lst.span, lst)
     form = MODEL_FORMS.get(operator.name) if operator is not None else None
+    if form is None and operator is not None and operator.name in MODEL_CALLS:
+        return n.ModelCall(lst.span, lst)
     if operator is None or form is None:
         what = describe(lst.items[0]) if lst.items else "an empty list"
         known = ", ".join(sorted(k.lower() for k in MODEL_FORMS) + ["p"])

@@ -12,7 +12,8 @@ clockwise, counterclockwise or a location, about `:center`); a random draw from 
 generator breaks ties, in Lisp's draw order. `+visual> cmd move-attention screen-pos =loc`
 takes `:visual-attention-latency` (varied by `:randomize-time`), then the object at that
 location enters the visual buffer and gets a finst (`:visual-num-finsts`,
-`:visual-finst-span`). Times are whole milliseconds, as ACT-R keeps them.
+`:visual-finst-span`); `cmd start-tracking` keeps both buffers on the attended feature as
+it moves. Times are whole milliseconds, as ACT-R keeps them.
 """
 from __future__ import annotations
 
@@ -21,14 +22,15 @@ from dataclasses import dataclass
 from typing import Any
 
 from runtime.engine.chunks import Chunk
-from runtime.engine.lisp import is_number, is_tagged, lisp_princ, list_items, make_list
+from runtime.engine.lisp import is_number, is_tagged, lisp_princ, lisp_repr, list_items, make_list
 from runtime.engine.module import BufferSpec, Module, ModuleError, Request, register_module
 from runtime.engine.params import Parameter, non_negative, positive, t_or_nil
-from runtime.engine.scheduler import MAX, Event, seconds_to_ms
+from runtime.engine.scheduler import MAX, MIN, Event, seconds_to_ms
 from runtime.engine.slotmath import compare
-from ruletables.vision_types import ISA, TYPES, type_defaults
+from ruletables.vision_types import ISA, LOC_SLOTS, TYPES, type_defaults
 from runtime.engine.visicon import (Feature, FeatureError, Visicon, angle_between, angle_from_view,
                                     build_feature, distance, matching, objs_extreme, same_values, size_of,
+                                    string_features,
                                     xyz_of)
 
 LOCATION, VISUAL = "VISUAL-LOCATION", "VISUAL"
@@ -98,6 +100,7 @@ class _Marker:
 class Vision(Module):
     name = "VISION"
     buffers = (BufferSpec(LOCATION), BufferSpec(VISUAL))
+    warned_on_selection = True
     slots = tuple(dict.fromkeys(s for t in TYPES.values() for s in t[2]))
     parameters = (
         Parameter(":SCENE-CHANGE-THRESHOLD", 0.25, _unit, "share of the visicon that must change for a scene change"),
@@ -119,11 +122,13 @@ class Vision(Module):
 
     def __init__(self) -> None:
         super().__init__()
-        self.visicon = Visicon()
         self._reset_state()
 
     def _reset_state(self) -> None:
         self.visicon = Visicon()
+        self.loc_slots = LOC_SLOTS  # the x, y, z slots of locations (set-default-vis-loc-slots)
+        # chunk-types devices define for their features (the mouse's cursor), with their defaults
+        self.device_types: dict[str, tuple[tuple[str, Any], ...]] = {}
         self.proc = self.exec = self.prep = False  # the processor, execution and preparation states busy
         self.last_command: str | None = "NONE"
         self.finsts: list[_Finst] = []
@@ -135,14 +140,18 @@ class Vision(Module):
         self.attend_failure = False
         self.scene_change: tuple[float, int] | None = None
         self.default_spec = DEFAULT_SPEC
-        self.center = (0, 0)
+        self.center: tuple[float, float] = (0, 0)
+        self.word_chars: list[str] = []
+        self.tracked: Feature | None = None  # the feature start-tracking follows
+        self.tracked_loc: str | None = None  # the location chunk last put in the buffer for it
         self.updated: list[Feature] = []  # features the last proc-display modified
         self.locks = 0
         self.blocked = False
+        self.visual_lock = False  # a production that requests to the visual buffer is on its way
         self.display_event: Event | None = None
         self.unstuff_event: Event | None = None
-        self._copies: dict[str, _Copy] = {}  # location chunks (and their buffer copies) by name
-        self._objects: dict[str, Feature] = {}  # object chunks by name
+        # the feature each location and object chunk (and each buffer copy of one) stands for
+        self._copies: dict[str, _Copy] = {}
 
     def reset(self) -> None:
         super().reset()
@@ -163,12 +172,19 @@ class Vision(Module):
     def view_dist(self) -> int:
         return round(self.param(":VIEWING-DISTANCE") * self.param(":PIXELS-PER-INCH"))
 
+    def define_type(self, name: str, parent: str, defaults: tuple[tuple[str, Any], ...] = ()) -> None:
+        """A chunk-type a device defines for its features, as Lisp's mouse defines
+        `(chunk-type (cursor (:include visual-object)) (cursor t))`; it lasts until the reset."""
+        self.device_types[name] = (*self._defaults(parent), *defaults)
+
     def _is_type(self, name: str) -> bool:
-        return name in TYPES or name in self.model.chunk_types
+        return name in TYPES or name in self.device_types or name in self.model.chunk_types
 
     def _defaults(self, name: str) -> list[tuple[str, Any]]:
         if name in self.model.chunk_types:
             return list(self.model.type_defaults(name).items())
+        if name in self.device_types:
+            return list(self.device_types[name])
         return list(type_defaults(name))
 
     def add_visicon_features(self, features: list[list[Any]]) -> list[str | None]:
@@ -176,18 +192,16 @@ class Vision(Module):
         names: list[str | None] = []
         for items in features:
             try:
-                feature = build_feature(self.model.chunks, items, self._loc_slots, self.view_dist(), self._is_type,
+                feature = build_feature(self.model.chunks, items, self.loc_slots, self.view_dist(), self._is_type,
                                         self._defaults)
             except FeatureError as exc:
-                self.model.warn(f"Visicon feature {lisp_princ(_lisp_list(items))} {exc} and was not created.")
+                self.model.warn(f"Visicon feature {lisp_repr(_lisp_list(items))} {exc} and was not created.")
                 names.append(None)
                 continue
             self.visicon.pending.append((":add", feature))
             names.append(feature.name)
         self._schedule_display()
         return names
-
-    _loc_slots = ("SCREEN-X", "SCREEN-Y", "DISTANCE")
 
     def delete_visicon_features(self, names: list[str]) -> list[str | None]:
         out: list[str | None] = []
@@ -220,7 +234,7 @@ class Vision(Module):
                         first = values[axis][1][0] if is_tagged(values[axis], "list") and values[axis][1] else values[axis]
                         bad = bad or not is_number(first)
             if bad or feature is None:
-                self.model.warn(f"Provided update {lisp_princ(_lisp_list(mod))} does not contain a valid visual "
+                self.model.warn(f"Provided update {lisp_repr(_lisp_list(mod))} does not contain a valid visual "
                                 f"feature modification.")
                 out.append(None)
                 continue
@@ -229,8 +243,55 @@ class Vision(Module):
         self._schedule_display()
         return out
 
+    def set_default_vis_loc_slots(self, x: str, y: str, z: str) -> None:
+        """ACT-R's set-default-vis-loc-slots: the slots new features and plain location chunks keep
+        their coordinates in."""
+        if len({x, y, z}) < 3:
+            self.model.warn(f"Duplicate slot names provided for set-default-vis-loc-slots: {x}, {y}, {z}")
+            return
+        self.loc_slots = (x, y, z)
+
     def set_visloc_default(self, items: list[tuple[str, str, Any]]) -> None:
         self.default_spec = spec_from(items)
+
+    def add_word_characters(self, chars: list[str]) -> list[str]:
+        """ACT-R's add-word-characters: marks that text items count as part of a word."""
+        for c in chars:
+            if len(c) == 1 and c not in self.word_chars:
+                self.word_chars.insert(0, c)
+        return list(self.word_chars)
+
+    def string_features(self, text: str, start_x: int, y: float, width_of: Callable[[str], int], height: float,
+                        line_height: float = 0, x_off: int = 0, y_off: int = 0,
+                        x_of: Callable[[str, int], Any] | None = None) -> list[list[Any]]:
+        """The features of a text item (build-string-feats), in the model's location slots."""
+        return string_features(text, start_x, y, width_of, height, line_height, x_off, y_off, self.loc_slots,
+                               self.word_chars, x_of)
+
+    def set_visual_center_point(self, x: float, y: float) -> None:
+        """ACT-R's set-visual-center-point: what :nearest clockwise turns about without a :center."""
+        self.center = (x, y)
+
+    def attend_visual_coordinates(self, x: float, y: float, distance: float | None = None) -> str:
+        """ACT-R's attend-visual-coordinates: attention rests at a new location chunk there."""
+        xs, ys, zs = self.loc_slots
+        chunk = self.create_chunk("VISUAL-LOCATION", {xs: x, ys: y, zs: self.view_dist() if distance is None
+                                                      else distance})
+        self._set_marker(chunk.name)
+        return chunk.name
+
+    def remove_visual_finsts(self, set_new: bool = False, restuff: bool = False) -> None:
+        """ACT-R's remove-visual-finsts: no feature is attended any more; with `set_new` every
+        feature is NEW from now, else those within :visual-onset-span of their onset are."""
+        self.finsts = []
+        span = seconds_to_ms(self.param(":VISUAL-ONSET-SPAN"))
+        for f in self.visicon:
+            if set_new:
+                f.tstamp, f.new = self.now_ms, True
+            else:
+                f.new = self.now_ms - f.tstamp <= span
+        if restuff:
+            self._stuff()
 
     def print_visicon(self) -> str:
         self._update_new()
@@ -311,7 +372,7 @@ class Vision(Module):
                     deleted.append(f)
                     if self.feat_attended(f) is True:
                         transfer.insert(0, f)
-                visicon.features = []
+                visicon.clear()
                 added, updates = [], []
             else:
                 updates.append(item)
@@ -336,6 +397,8 @@ class Vision(Module):
                 finst.feature = twin
         n = len(added)
         self.scene_change = (0 if old + n == 0 else (len(deleted) + n + len(changed)) / (old + n), self.now_ms)
+        if self.tracked is not None:
+            self._update_tracking(from_display=True)
         self._update_new()
         self._check_finsts()
         self._update_attended_loc()
@@ -343,22 +406,25 @@ class Vision(Module):
         self.schedule_ms(0, None, details="visicon-update", output="medium")
 
     def _apply_update(self, feature: Feature, mods: list[Any]) -> None:
-        specs = [[slot, *(value[1] if is_tagged(value, "list") else (value,))] for slot, value in zip(mods[::2], mods[1::2])]
-        obj = dict(feature.obj_spec)
-        for s in specs:
-            slot = s[0]
-            if len(s) == 2 or s[1] is not None:
-                feature.loc.slots[slot] = s[1] if len(s) > 1 else None
-            entry_value = s[2] if len(s) == 3 and s[2] is not None else obj.get(slot) if len(s) == 3 else s[1] if len(s) > 1 else None
-            feature.entry.slots[slot] = entry_value
-            if slot not in feature.loc_slots:
-                value = s[2] if len(s) == 3 else s[1] if len(s) > 1 else None
-                if len(s) == 3 and value is None:
-                    continue
-                if value is None:
-                    obj.pop(slot, None)
-                else:
-                    obj[slot] = value
+        """One modify-visicon-features change: a value `(loc obj)` changes the location and the
+        object apart, a single value both; NIL takes the slot away."""
+        original = dict(feature.obj_spec)
+        obj = dict(original)
+        for slot, value in zip(mods[::2], mods[1::2]):
+            values = list(value[1]) if is_tagged(value, "list") else [] if value is None else [value]
+            loc_value = values[0] if values else None
+            obj_value = values[1] if len(values) == 2 else None
+            if len(values) == 1 or loc_value is not None:
+                feature.loc.slots[slot] = loc_value
+            seen = obj_value if obj_value is not None else original.get(slot) if len(values) == 2 else None
+            feature.entry.slots[slot] = seen if seen is not None else loc_value
+            if slot in feature.loc_slots or (len(values) == 2 and obj_value is None):
+                continue
+            new = obj_value if len(values) == 2 else loc_value
+            if new is None:
+                obj.pop(slot, None)
+            else:
+                obj[slot] = new
         feature.obj_spec = list(obj.items())
         for chunk in (feature.loc, feature.entry):
             if not is_number(chunk.get(feature.loc_slots[2])):
@@ -411,7 +477,7 @@ class Vision(Module):
 
     def _chunk_xyz(self, chunk: Chunk) -> tuple[Any, Any, Any]:
         feature = self._feature_of(chunk.name)
-        return xyz_of(chunk, feature.loc_slots if feature else self._loc_slots)
+        return xyz_of(chunk, feature.loc_slots if feature else self.loc_slots)
 
     def find_locations(self, spec: LocationSpec) -> list[Feature]:
         """The features a spec picks, in the order Lisp's last filter leaves them."""
@@ -500,21 +566,29 @@ class Vision(Module):
 
     # ------------------------------------------------------------------ the visual-location buffer
 
-    def _put_location(self, feature: Feature, requested: bool, overwrite: bool) -> None:
+    def _record(self, chunk: Chunk, feature: Feature) -> None:
+        self._copies[chunk.name] = _Copy(feature, dict(chunk.slots), feature.tstamp)
+
+    def _put(self, buffer: str, chunk: Chunk, feature: Feature, requested: bool, overwrite: bool) -> None:
+        """The chunk into the buffer; the copy the buffer holds stands for the same feature."""
         buffers = self.model.buffers
         if overwrite:
-            buffers.overwrite(LOCATION, feature.loc)
-            held = buffers.chunk(LOCATION)
+            buffers.overwrite(buffer, chunk)
+            held = buffers.chunk(buffer)
             assert held is not None
         else:
-            held = buffers.set_chunk(LOCATION, feature.loc, requested)
-        self._copies[held.name] = _Copy(feature, dict(held.slots), feature.tstamp)
+            held = buffers.set_chunk(buffer, chunk, requested)
+        self._record(held, feature)
+
+    def _schedule_put(self, buffer: str, chunk: Chunk, feature: Feature, requested: bool,
+                      overwrite: bool = False) -> None:
+        verb = "OVERWRITE-BUFFER-CHUNK" if overwrite else "SET-BUFFER-CHUNK"
+        self._record(chunk, feature)
+        self.schedule_ms(0, self._put, buffer, chunk, feature, requested, overwrite,
+                         details=f"{verb} {buffer} {chunk.name}" + ("" if requested else " NIL"), priority=10)
 
     def _schedule_location(self, feature: Feature, requested: bool, overwrite: bool = False) -> None:
-        verb = "OVERWRITE-BUFFER-CHUNK" if overwrite else "SET-BUFFER-CHUNK"
-        self._copies.setdefault(feature.loc.name, _Copy(feature, dict(feature.loc.slots), feature.tstamp))
-        self.schedule_ms(0, self._put_location, feature, requested, overwrite,
-                         details=f"{verb} {LOCATION} {feature.loc.name}" + ("" if requested else " NIL"), priority=10)
+        self._schedule_put(LOCATION, feature.loc, feature, requested, overwrite)
         self._lock()
 
     def _unmodified(self, chunk: Chunk) -> _Copy | None:
@@ -529,7 +603,8 @@ class Vision(Module):
             self.loc_failure = False
             self._schedule_location(feature, requested=True)
             if self.param(":AUTO-ATTEND"):
-                self.schedule_ms(0, self._auto_attend, details=f"automatically attending {feature.loc.name}")
+                self.schedule_ms(0, self._auto_attend, details=f"automatically attending {feature.name}",
+                                 output="high")
             return
         buffer = self.model.buffers[LOCATION]
         if buffer.chunk is None:
@@ -556,7 +631,7 @@ class Vision(Module):
         if not (held is None or (self.param(":OVERSTUFF-VISUAL-LOCATION") and self._unmodified(held) is not None
                                  and not buffer.requested)):
             return
-        if self.locks:
+        if self.locks or self.tracked is not None:
             return
         found = self.find_locations(self.default_spec)
         if not found:
@@ -573,18 +648,23 @@ class Vision(Module):
         if self.unstuff_event is not None:
             self.unstuff_event.cancel()
         self.unstuff_event = self.schedule_ms(delay, self._unstuff, feature, output=None, maintenance=True)
-        self.unstuff_event.precondition = lambda: self._still_stuffed(feature)
 
-    def _still_stuffed(self, feature: Feature) -> bool:
-        """Lisp's check-unstuff-buffer: the buffer still holds the location stuffed for `feature`."""
-        held = self.model.buffers.chunk(LOCATION)
-        copy = self._unmodified(held) if held is not None else None
-        return copy is not None and copy.feature is feature and not self.model.buffers[LOCATION].requested
+    def buffer_cleared(self, buffer: str, chunk: Chunk) -> None:
+        # ACT-R checks unstuffing as the event's precondition, so a cleared buffer's unstuffing
+        # never happens (nor moves the clock)
+        event = self.unstuff_event
+        copy = self._copies.get(chunk.name)
+        if buffer == LOCATION and event is not None and copy is not None and copy.feature is event.args[0]:
+            event.cancel()
+            self.unstuff_event = None
 
     def _unstuff(self, feature: Feature) -> None:
         self.unstuff_event = None
-        if self._still_stuffed(feature):
-            self.schedule_ms(0, self._erase, details=f"ERASE-BUFFER {LOCATION}")
+        held = self.model.buffers.chunk(LOCATION)
+        copy = self._unmodified(held) if held is not None else None
+        if copy is None or copy.feature is not feature or self.model.buffers[LOCATION].requested:
+            return
+        self.schedule_ms(0, self._erase, details=f"ERASE-BUFFER {LOCATION}", output="high")
 
     def _erase(self) -> None:
         buffer = self.model.buffers[LOCATION]
@@ -593,10 +673,12 @@ class Vision(Module):
     # ------------------------------------------------------------------ attention
 
     def _move_attention(self, location: str, scale: Any) -> None:
-        if self.exec:
+        if self.exec and self.tracked is None:
             self.model.warn(f"Attention shift requested at {lisp_princ(self.now)} while one was already in progress.")
             return
         self.moving = True
+        if self.tracked is not None:
+            self._stop_tracking()
         self.attended = None
         self._set_marker(location)
         self.scale = scale
@@ -617,9 +699,9 @@ class Vision(Module):
         obj = self._object_at(location)
         self._set_marker(location)
         self.attended = obj
-        if obj is not None:
-            self.set_buffer_chunk(VISUAL, obj, requested=requested, priority=10)
-            feature = self._objects[obj.name]
+        feature = self._feature_of(obj.name) if obj is not None else None
+        if obj is not None and feature is not None:
+            self._schedule_put(VISUAL, obj, feature, requested)
             self._add_finst(feature)
             return
         buffer = self.model.buffers[VISUAL]
@@ -641,7 +723,7 @@ class Vision(Module):
         obj_type = next((value for slot, value in best.obj_spec if slot == ISA), None)
         obj = self.model.chunks.create(obj_type, slots)
         obj.slots["SCREEN-POS"] = loc.name
-        self._objects[obj.name] = best
+        self._record(obj, best)
         return obj
 
     def _within_move(self, xyz: tuple[Any, Any, Any]) -> list[Feature]:
@@ -660,16 +742,16 @@ class Vision(Module):
                 and copy is not None and copy.tstamp == entry.tstamp:
             return entry
         source = entry.entry if entry is not None else loc
-        positions = entry.loc_slots if entry is not None else self._loc_slots
+        positions = entry.loc_slots if entry is not None else self.loc_slots
         wanted = [(s, v) for s, v in source.slots.items() if v is not None and s not in positions]
         scored = objs_extreme(near, lambda f: sum(compare("=", f.entry.get(s), v) for s, v in wanted), lowest=False)
         return self.rng.pick(objs_extreme(scored, lambda f: distance(f.xyz(), xyz), lowest=True))
 
     def _update_attended_loc(self) -> None:
-        if self.moving or self.exec:
+        if self.tracked is not None or self.moving or self.exec:
             return
         attended = self.attended
-        feature = self._objects.get(attended.name) if attended is not None else None
+        feature = self._feature_of(attended.name) if attended is not None else None
         gone = attended is not None and (feature is None or feature not in self.visicon)
         appeared = self.marker.chunk is not None and attended is None and self.marker.xyz is not None \
             and bool(self._within_move(self.marker.xyz))
@@ -685,6 +767,108 @@ class Vision(Module):
         self.schedule_ms(delay, self._encoding_complete, marker, self.scale, False,
                          details=f"Encoding-complete {marker} {lisp_princ(self.scale)}", output="medium")
 
+    # ------------------------------------------------------------------ tracking
+
+    def _start_tracking(self) -> None:
+        current = self.attended
+        feature = self._feature_of(current.name) if current is not None else None
+        if current is None:
+            self.model.warn("Request to track object but nothing is currently being attended.")
+        elif feature is None:
+            self.model.warn("Last attended object does not have a visicon entry and cannot be tracked.")
+        elif feature not in self.visicon:
+            self.model.warn("Last attended object no longer in the visicon and cannot be tracked.")
+        else:
+            self.exec = True
+            self.tracked, self.tracked_loc = feature, None
+            self._update_tracking(from_display=False)
+
+    def _stop_tracking(self) -> None:
+        self.tracked = self.tracked_loc = None
+        self.exec = False
+
+    def _tracking_failed(self) -> None:
+        self.schedule_ms(0, self.model.buffers.clear, VISUAL, details=f"CLEAR-BUFFER {VISUAL}", output="high",
+                         priority=13)
+        self.exec = self.proc = False
+        self.attended = None
+        self.attend_failure = True
+        self.tracked = None
+        if self.param(":TRACKING-CLEAR"):
+            self.marker = _Marker()
+        buffer = self.model.buffers[VISUAL]
+        if buffer.chunk is None:
+            buffer.failure = True
+
+    def _update_tracking(self, from_display: bool) -> None:
+        """The tracked feature moved or changed: both buffers follow it, as far as they hold its chunks."""
+        tracked = self.tracked
+        if tracked is None or tracked not in self.visicon:
+            self._tracking_failed()
+            return
+        buffers = self.model.buffers
+        loc_chunk, obj_chunk = buffers.chunk(LOCATION), buffers.chunk(VISUAL)
+        obj_is_tracked = obj_chunk is not None and self._feature_of(obj_chunk.name) is tracked
+        old_loc = self.tracked_loc
+        if old_loc is None and loc_chunk is not None and self._feature_of(loc_chunk.name) is tracked:
+            old_loc = loc_chunk.name
+        new_obj = self._object_of(tracked)
+        self._add_finst(tracked)
+        loc_is_old = loc_chunk is not None and loc_chunk.name == old_loc
+        if loc_chunk is None:
+            self._track_put(LOCATION, tracked.loc, tracked, 15, from_display)
+            if obj_chunk is None:
+                self._track_put(VISUAL, new_obj, tracked, 14)
+            elif obj_is_tracked:
+                self._track_mod(VISUAL, new_obj, obj_chunk, 14)
+            self._track_update_loc(obj_chunk is None or obj_is_tracked)
+        elif loc_is_old:
+            self._track_mod(LOCATION, tracked.loc, loc_chunk, 15)
+            if obj_chunk is None:
+                self._track_put(VISUAL, new_obj, tracked, 14)
+            elif obj_is_tracked:
+                self._track_mod(VISUAL, new_obj, obj_chunk, 14)
+            if obj_chunk is None or obj_is_tracked:
+                self._track_update_loc(True)
+        elif obj_chunk is None or obj_is_tracked:
+            if new_obj.get("SCREEN-POS") is None:
+                new_obj.slots["SCREEN-POS"] = tracked.loc.name
+            if obj_chunk is None:
+                self._track_put(VISUAL, new_obj, tracked, 14)
+            else:
+                self._track_mod(VISUAL, new_obj, obj_chunk, 14)
+        self.marker = _Marker(tracked.entry.name, tracked.xyz())
+
+    def _object_of(self, feature: Feature) -> Chunk:
+        slots = {slot: value for slot, value in feature.obj_spec if slot != ISA}
+        obj = self.model.chunks.create(next((v for s, v in feature.obj_spec if s == ISA), None), slots)
+        self._record(obj, feature)
+        return obj
+
+    def _track_put(self, buffer: str, chunk: Chunk, feature: Feature, priority: int, lock: bool = False) -> None:
+        self._record(chunk, feature)
+        self.schedule_ms(0, self._put, buffer, chunk, feature, False, False,
+                         details=f"SET-BUFFER-CHUNK {buffer} {chunk.name} NIL", priority=priority, output="high")
+        if lock:
+            self.locks += 1
+            self.schedule_ms(0, self._unlock, priority=14, output=None, maintenance=True)
+
+    def _track_mod(self, buffer: str, source: Chunk, held: Chunk, priority: int) -> None:
+        """Make the buffer's chunk hold what `source` holds (chunk-difference-to-chunk-spec)."""
+        slots = [*source.slots.items(), *((s, None) for s in held.slots if s not in source.slots)]
+        self.schedule_ms(0, self.model.buffers.modify, buffer, tuple(slots), details=f"MOD-BUFFER-CHUNK {buffer}",
+                         priority=priority, output="high")
+
+    def _track_update_loc(self, modify: bool) -> None:
+        self.schedule_ms(0, self._tracked_loc_chunk, modify, priority=13, output=None)
+
+    def _tracked_loc_chunk(self, modify: bool) -> None:
+        held = self.model.buffers.chunk(LOCATION)
+        self.tracked_loc = held.name if held is not None else None
+        self.marker = _Marker(self.tracked_loc, self.marker.xyz)
+        if modify and self.model.buffers.chunk(VISUAL) is not None:
+            self.model.buffers.modify(VISUAL, (("SCREEN-POS", self.tracked_loc),))
+
     # ------------------------------------------------------------------ requests
 
     def request(self, request: Request) -> None:
@@ -695,14 +879,14 @@ class Vision(Module):
 
     def _location_request(self, request: Request) -> None:
         items = list(request.tests) + [("=", k, v) for k, v in request.params.items()]
-        if request.get("SET-VISLOC-DEFAULT") is not None:
+        if self._slot(request, "SET-VISLOC-DEFAULT") is not None:
             rest = [t for t in items if t[1] != "SET-VISLOC-DEFAULT"]
             self.schedule_ms(0, self._set_default_request, spec_from(rest), details="Set-visloc-default",
                              output="medium", priority=9)
-            self._last("SET-VISLOC-DEFAULT")
+            self.last_command = "SET-VISLOC-DEFAULT"
             return
         self.schedule_ms(0, self._find_location, spec_from(items), details="Find-location", output="medium")
-        self._last("FIND-LOCATION")
+        self.last_command = "FIND-LOCATION"
 
     def _set_default_request(self, spec: LocationSpec) -> None:
         self.default_spec = spec
@@ -710,21 +894,34 @@ class Vision(Module):
         self._check_finsts()
         self._stuff()
 
-    def _last(self, command: str) -> None:
-        self.last_command = command
+    def request_selected(self, buffer: str) -> None:
+        # the display waits from the selection of a production with a +visual> request to its
+        # request, so that what the production saw is what attention finds
+        if buffer == VISUAL and not self.visual_lock:
+            self.locks += 1
+            self.visual_lock = True
+
+    @staticmethod
+    def _slot(request: Request, slot: str) -> Any:
+        """A request's slot, or the default its chunk-type gives it (`isa move-attention` sets cmd)."""
+        value = request.get(slot)
+        if value is None and request.isa in TYPES:
+            value = dict(type_defaults(request.isa)).get(slot)
+        return value
 
     def _visual_request(self, request: Request) -> None:
-        cmd = request.get("CMD")
-        if cmd is None and request.isa is not None:  # `isa move-attention`: the chunk-type's default cmd
-            cmd = dict(self._defaults(request.isa)).get("CMD")
+        if self.visual_lock:
+            self.visual_lock = False
+            self.schedule_ms(0, self._unlock, priority=MIN, output=None, maintenance=True)
+        cmd = self._slot(request, "CMD")
         if request.isa == "CLEAR" or cmd == "CLEAR" or request.get("CLEAR") not in (None,):
             self.schedule_ms(0, self._clear, details="CLEAR")
-            self._last("CLEAR")
+            self.last_command = "CLEAR"
             return
         if cmd is None:
             self.model.warn("Invalid request sent to the visual buffer")
             return
-        self._last(cmd)
+        self.last_command = cmd
         if cmd == "MOVE-ATTENTION":
             where = request.get("SCREEN-POS")
             chunk = self.model.chunks.get(where) if isinstance(where, str) else None
@@ -746,7 +943,7 @@ class Vision(Module):
             what = "OBJECT" if request.get("OBJECT") else "LOCATION"
             self.schedule_ms(0, self._assign_finst, target, details=f"assign-finst {what} {target}", output="medium")
         elif cmd == "START-TRACKING":
-            raise ModuleError("start-tracking is not implemented by this vision module")
+            self.schedule_ms(0, self._start_tracking, details="START-TRACKING", output="medium")
         else:
             self.model.warn(f"Invalid command {lisp_princ(cmd)} sent to the visual buffer")
 
@@ -754,7 +951,7 @@ class Vision(Module):
         self.scene_change = None
 
     def _assign_finst(self, name: str) -> None:
-        feature = self._objects.get(name) or self._feature_of(name)
+        feature = self._feature_of(name)
         if feature is None:
             self.model.warn(f"{name} does not name an object or feature in the current visicon. No finst created.")
             return
@@ -762,11 +959,13 @@ class Vision(Module):
 
     def _clear(self) -> None:
         self.prep = True
-        self.schedule_ms(50, self._cleared, details="CHANGE-STATE :LAST NONE :PREP FREE :PROC FREE")
+        self.schedule_ms(50, self._cleared, details="CHANGE-STATE LAST NONE PREP FREE PROC FREE",
+                         output="high")
         self.attended = None
         self.marker = _Marker()
         self.loc_failure = self.attend_failure = False
         self.scene_change = None
+        self._stop_tracking()
 
     def _cleared(self) -> None:
         self.last_command = "NONE"

@@ -26,11 +26,13 @@ from typing import Any
 from runtime.engine.audio import Audio
 from runtime.engine.chunks import Chunk
 from runtime.engine.devices import Devices
+from runtime.engine.errors import ModuleError
 from runtime.engine.slotmath import compare
 from runtime.engine.lisp import lisp_princ, lisp_repr
 from runtime.engine.model import Model
 from runtime.engine.scheduler import BREAK, MAX, MIN, seconds_to_ms
 from runtime.engine.trace import actr_line
+from runtime.engine.vision import Vision
 from runtime.serve.dispatcher import CommandError, Dispatcher
 from runtime.serve.values import decode, encode, from_json, name
 from ruletables.lisp_forms import MODEL_COMMANDS
@@ -345,6 +347,84 @@ class Session:
         seconds = duration / 1000 if time_in_ms not in (None, False) else duration
         self._audio().new_tone_sound(frequency, seconds, self._onset(onset, time_in_ms))
         return [True]
+
+    # ---- the visicon (ACT-R's vision commands; a feature's values are decoded as the wire encodes them)
+
+    def _vision(self) -> Vision:
+        vision = self.current().find(Vision)
+        if vision is None:
+            raise CommandError("the model has no vision module")
+        return vision
+
+    @staticmethod
+    def _lists(what: str, items: tuple[Any, ...]) -> list[list[Any]]:
+        if not all(isinstance(item, list) for item in items):
+            raise CommandError(f"{what} takes lists of slots and values, not {list(items)!r}")
+        return [[decode(v) for v in item] for item in items]
+
+    def add_visicon_features(self, *features: Any) -> list[Any]:
+        return [self._vision().add_visicon_features(self._lists("add-visicon-features", features))]
+
+    def modify_visicon_features(self, *mods: Any) -> list[Any]:
+        return [self._vision().modify_visicon_features(self._lists("modify-visicon-features", mods))]
+
+    def delete_visicon_features(self, *names: Any) -> list[Any]:
+        return [self._vision().delete_visicon_features([decode(n) for n in names])]
+
+    def delete_all_visicon_features(self) -> list[Any]:
+        self._vision().delete_all_visicon_features()
+        return [True]
+
+    def set_visloc_default(self, *spec: Any) -> list[Any]:
+        items = [decode(v) for v in spec]
+        tests = []
+        while items:
+            op = items.pop(0) if isinstance(items[0], str) and items[0] in ("=", "-", "<", ">", "<=", ">=") else "="
+            if len(items) < 2 or not isinstance(items[0], str):
+                raise CommandError(f"set-visloc-default: a slot without a value in {list(spec)!r}")
+            tests.append((op, items.pop(0), items.pop(0)))
+        try:
+            self._vision().set_visloc_default(tests)
+        except ModuleError as exc:
+            raise CommandError(f"set-visloc-default: {exc}") from None
+        return [True]
+
+    def set_default_vis_loc_slots(self, x: Any, y: Any, z: Any) -> list[Any]:
+        self._vision().set_default_vis_loc_slots(name(x), name(y), name(z))
+        return [True]
+
+    def add_word_characters(self, *chars: Any) -> list[Any]:
+        if not all(isinstance(c, str) and len(c.strip("'")) == 1 for c in chars):
+            raise CommandError(f"add-word-characters takes single characters, not {list(chars)!r}")
+        return [self._vision().add_word_characters([c.strip("'") for c in chars])]
+
+    @staticmethod
+    def _number(what: str, value: Any) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise CommandError(f"{what}: the coordinates must be numbers, not {value!r}")
+        return value
+
+    def set_visual_center_point(self, x: Any, y: Any) -> list[Any]:
+        self._vision().set_visual_center_point(self._number("set-visual-center-point", x),
+                                               self._number("set-visual-center-point", y))
+        return [[x, y]]
+
+    def attend_visual_coordinates(self, x: Any, y: Any, distance: Any = None) -> list[Any]:
+        what = "attend-visual-coordinates"
+        self._vision().attend_visual_coordinates(self._number(what, x), self._number(what, y),
+                                                 None if distance is None else self._number(what, distance))
+        return [True]
+
+    def remove_visual_finsts(self, set_new: Any = None, restuff: Any = None) -> list[Any]:
+        self._vision().remove_visual_finsts(set_new not in (None, False), restuff not in (None, False))
+        return [None]
+
+    def print_visicon(self) -> list[Any]:
+        self.say("command-trace", self._vision().print_visicon())
+        return [None]
+
+    def printed_visicon(self) -> list[Any]:
+        return [self._vision().print_visicon() + "\n"]
 
     # ---- buffers and chunks
 
@@ -707,6 +787,14 @@ class Session:
             "schedule-event-relative": self.schedule_event_relative, "schedule-event-now": self.schedule_event_now,
             **{command: (lambda *args, command=command: self.module_command(command, *args))
                for command in MODULE_COMMANDS if command != "install-device"},
+            "add-visicon-features": self.add_visicon_features, "modify-visicon-features": self.modify_visicon_features,
+            "delete-visicon-features": self.delete_visicon_features,
+            "delete-all-visicon-features": self.delete_all_visicon_features,
+            "set-visloc-default": self.set_visloc_default, "print-visicon": self.print_visicon,
+            "printed-visicon": self.printed_visicon, "set-default-vis-loc-slots": self.set_default_vis_loc_slots,
+            "add-word-characters": self.add_word_characters, "set-visual-center-point": self.set_visual_center_point,
+            "attend-visual-coordinates": self.attend_visual_coordinates,
+            "remove-visual-finsts": self.remove_visual_finsts,
         }
 
 

@@ -55,13 +55,13 @@ MODELS = {
     "compile_edges": "production compilation: an indirect request (invalid), retrieval modifications "
                      "(a style's reason in each direction), the buffer's variable in an action",
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
+    "compile_vision": "production compilation of the perceptual style with the visual and visual-location buffers, "
+                      "with utility learning and noise (seeded)",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
     "conflict_set": ":cst: each matching production instantiated, its noisy utility and :u; requests, queries, "
                      "modifiers, strings, !bind!, !eval!, !output!, a chunk request, a clear",
-    "vis_isa": "vision requests written isa visual-location and isa move-attention (the chunk-type's cmd); the "
-               "unneeded unstuff check dropped so the run ends when the model is done",
-    "compile_vision": "production compilation with the visual, visual-location and manual buffers: an experiment "
+    "compile_window": "production compilation with the visual, visual-location and manual buffers: an experiment "
                       "window's words read, keys retrieved and pressed, compiled productions firing",
     "utility_trace": ":ult: rewards from productions and trigger-reward, a fixed utility skipped, a non-numeric "
                      "reward; utilities learned in single floats",
@@ -87,8 +87,22 @@ MODELS = {
     "manual_states": "jamming, prepare and execute, clear, processor / execution / last-command queries, "
                      "the motor timing parameters, an unknown key and command",
     "manual_noise": ":randomize-time with the manual module, :cursor-noise and :incremental-mouse-moves (seeded)",
+    "vis_attend": "vision: :visual-num-finsts running out, re-encoding when the attended feature changes and "
+                  "when it goes away (state error), a scene change, +visual> cmd clear, state and last-command "
+                  "queries, visicon commands from !eval! and a top-level form",
+    "vis_track": "vision: start-tracking, the tracked feature moved (both buffers follow it), the module busy "
+                 "while tracking, the tracked feature deleted (tracking fails, state error)",
+    "vis_lock": "vision: a production with a +visual> request holds the display from its selection to its request "
+                "(ACT-R's module warning)",
+    "vis_more": "vision: a stuffing tie broken by the seed, :nearest counterclockwise/current-x/current-distance, "
+                "lowest over features lacking the slot, a feature's own :x-slot, attention on a location near a "
+                "feature, scene-change-value, clear-scene-change, clear-all-finsts, a finst expiring",
+    "vis_isa": "vision: requests in the isa style (isa move-attention, isa set-visloc-default)",
+    "vis_stuff": "vision: set-visloc-default (command and request), :overstuff-visual-location, "
+                 ":unstuff-visual-location after a time, re-encoding when a feature appears where attention rests, "
+                 ":auto-attend, assign-finst, :randomize-time on the attention latency (seeded)",
 }
-NOISY = ["conflict_set", "vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
+NOISY = ["conflict_set", "vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent", "vis_more", "compile_vision", "vis_attend", "vis_stuff",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 

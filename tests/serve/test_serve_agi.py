@@ -76,7 +76,7 @@ def test_the_window_shows_its_items_in_the_visicon_and_clearing_it_empties_the_v
     build_task(client)
     printed: list[str] = []
     client.add_command("printed", lambda text: printed.append(text))
-    client.call("monitor", "model-trace", "printed")
+    client.call("monitor", "command-trace", "printed")
     client.evaluate("run", 0.01)
     client.evaluate("print-visicon")
     shown = "".join(printed)

@@ -4,5 +4,5 @@
      =temporal> isa chunk
      ?manuel> state free
      ==>
-     +visual-locaton> isa chunk
+     +imaginal-action> isa chunk
      =goal>))
