@@ -29,6 +29,19 @@ CHUNK_TYPES: dict[str, tuple[str, ...]] = {
     "VOCAL-COMMAND": ("CMD", "STRING"),
     "MOTOR-ACTION": ("CMD", "VERB", "OBJECT", "ARM", "RELATION", "ANCHOR"),
     "MOTOR-RESULT": ("CMD", "STATUS", "CAUSE", "REASON", "ARM", "OBJECT"),
+    # the manual module's requests, as ACT-R 7.27 defines their chunk-types
+    "MOTOR-COMMAND": ("CMD",),
+    "PRESS-KEY": ("CMD", "KEY"),
+    "PUNCH": ("CMD", "HAND", "FINGER"),
+    "PECK": ("CMD", "HAND", "FINGER", "R", "THETA"),
+    "PECK-RECOIL": ("CMD", "HAND", "FINGER", "R", "THETA"),
+    "POINT-HAND-AT-KEY": ("CMD", "HAND", "TO-KEY", "OFFSETS"),
+    "HAND-TO-HOME": ("CMD", "HAND"),
+    "HAND-TO-MOUSE": ("CMD",),
+    "MOVE-CURSOR": ("CMD", "OBJECT", "LOC", "HAND"),
+    "CLICK-MOUSE": ("CMD",),
+    "EXECUTE": ("CMD",),
+    "PREPARE": ("CMD", "STYLE", "HAND", "FINGER", "R", "THETA"),
 }
 
 # Slots a request to each buffer takes when it names no chunk-type (ACT-R 7 style).

@@ -134,6 +134,7 @@ COMMAND_TABLES = {
     n.AddDm: (CommandName.ADD_DM.value, lambda node, chunk: tuple(chunk(c) for c in node.chunks)),
     n.DefineChunks: (CommandName.DEFINE_CHUNKS.value, lambda node, chunk: tuple(chunk(c) for c in node.chunks)),
     n.GoalFocus: (CommandName.GOAL_FOCUS.value, lambda node, chunk: node.chunk.name),
+    n.InstallDevice: (CommandName.INSTALL_DEVICE.value, lambda node, chunk: tuple(s.value for s in node.devices)),
     n.SetBaseLevels: (CommandName.SET_BASE_LEVELS.value, lambda node, chunk: tuple(
         (e.chunk.name, encode(e.value), _number(e.creation)) for e in node.entries)),
     n.SetAllBaseLevels: (CommandName.SET_ALL_BASE_LEVELS.value, lambda node, chunk: (encode(node.value), _number(node.creation))),

@@ -14,7 +14,7 @@ from dsl.errors import Diagnostic, Span
 from dsl.patterns import (NAME, NUMBER, Alt, AnyDatum, Cursor, ListOf, Many, Of, Opt,
                           Pattern, Seq, ShapeError, Sym, list_end, match_all)
 from dsl.reader import read
-from dsl.sexpr import Datum, SList, String, Symbol, describe
+from dsl.sexpr import Datum, Quote, SList, String, Symbol, describe
 
 MODIFIERS = ("=", "-", "<", ">", "<=", ">=")
 
@@ -373,6 +373,14 @@ def _spp(found: list[Datum], span: Span) -> n.Node:
     return n.Spp(span, productions, params)
 
 
+def _install_device(found: dict[str, Any], span: Span) -> n.Node:
+    quoted = found["devices"]
+    items = quoted.datum.items if isinstance(quoted.datum, SList) else ()
+    if not 2 <= len(items) <= 3 or not all(isinstance(item, String) for item in items):
+        raise ShapeError(quoted.span, "a device list is two or three strings: '(\"interface\" \"device\" [\"detail\"])")
+    return n.InstallDevice(span, [item for item in items if isinstance(item, String)])
+
+
 MODEL_FORMS: dict[str, AnyForm] = {
     "SGP": Form(PARAM_LIST, lambda f, s: n.Sgp(s, _params(f, s, "sgp")), "(sgp :name value ...)"),
     "SPP": Form(PARAM_LIST, _spp, "(spp production :name value ...)"),
@@ -381,6 +389,8 @@ MODEL_FORMS: dict[str, AnyForm] = {
     "ADD-DM": Form(Many(CHUNK_DEF), lambda f, s: n.AddDm(s, _chunks(f, s)), "(add-dm (name isa type slot value ...) ...)"),
     "DEFINE-CHUNKS": Form(Many(CHUNK_DEF), lambda f, s: n.DefineChunks(s, _chunks(f, s)), "(define-chunks (name ...) ...)"),
     "GOAL-FOCUS": Form(Seq((("chunk", NAME),)), lambda f, s: n.GoalFocus(s, f["chunk"]), "(goal-focus chunk)"),
+    "INSTALL-DEVICE": Form(Seq((("devices", Of((Quote,), "a quoted device list")),)), _install_device,
+                           "(install-device '(\"interface\" \"device\" [\"detail\"]))"),
     "SET-BASE-LEVELS": Form(Many(BASE_LEVEL), lambda f, s: n.SetBaseLevels(
         s, [n.BaseLevel(e["_span"], e["chunk"], e["value"], e["creation"]) for e in f]), "(set-base-levels (chunk level [time]) ...)"),
     "SET-ALL-BASE-LEVELS": Form(Seq((("value", NUMBER), ("creation", Opt(NUMBER)))), lambda f, s: n.SetAllBaseLevels(

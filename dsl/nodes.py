@@ -78,6 +78,11 @@ class GoalFocus(Node):
 
 
 @dataclass
+class InstallDevice(Node):
+    devices: list[String]
+
+
+@dataclass
 class BaseLevel(Node):
     chunk: Symbol
     value: Datum

@@ -118,9 +118,10 @@ MODEL_COMMANDS: dict[str, tuple[int, int | None]] = {
     "REMOVE-DEVICE": (1, 1),
     "CURRENT-DEVICES": (1, 1),
     "START-HAND-AT-MOUSE": (0, 0),
+    "START-HANDS-AT-HOME": (0, 0),
+    "START-HAND-AT-KEY": (2, 2),
     "SET-HAND-LOCATION": (3, 4),
-    "SET-CURSOR-POSITION": (2, 3),
-    "GET-MOUSE-COORDINATES": (0, 0),
+    "SET-CURSOR-POSITION": (2, 4),
 }
 SAFE_FORMS.update(MODEL_COMMANDS)
 

@@ -42,6 +42,7 @@ class CommandName(StrEnum):
     ADD_DM = "add-dm"
     DEFINE_CHUNKS = "define-chunks"
     GOAL_FOCUS = "goal-focus"
+    INSTALL_DEVICE = "install-device"
     SET_BASE_LEVELS = "set-base-levels"
     SET_ALL_BASE_LEVELS = "set-all-base-levels"
     SET_SIMILARITIES = "set-similarities"

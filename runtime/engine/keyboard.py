@@ -186,13 +186,19 @@ class KeyboardDevice:
         devices.define_device(DeviceType("keyboard", init=self._init, notification=self._notified))
 
     def _init(self, installed: DeviceList) -> bool:
-        for hand in ("RIGHT", "LEFT"):
-            if self.devices.notify_interface("motor", ["get-hand-device", hand]) is None:
-                place = PLACES[f"{hand}-HOME"]
-                self.devices.notify_interface("motor", ["set-hand-device", hand, installed])
-                self.devices.notify_interface("motor", ["set-hand-position", hand, *place.hand])
-                self.devices.notify_interface("motor", ["set-finger-offset", hand, place.fingers])
+        self.home_hands(installed, force=False)
         return True
+
+    def home_hands(self, installed: DeviceList, force: bool) -> None:
+        """Both hands on the home row: those on no device, or (force) both."""
+        for hand in ("RIGHT", "LEFT"):
+            if force or self.devices.notify_interface("motor", ["get-hand-device", hand]) is None:
+                self.place_hand(installed, hand, PLACES[f"{hand}-HOME"])
+
+    def place_hand(self, installed: DeviceList, hand: str, place: HandPlace) -> None:
+        self.devices.notify_interface("motor", ["set-hand-device", hand, installed])
+        self.devices.notify_interface("motor", ["set-hand-position", hand, *place.hand])
+        self.devices.notify_interface("motor", ["set-finger-offset", hand, place.fingers])
 
     def _notified(self, installed: DeviceList, features: Any) -> None:
         model, loc, style = (feature(features, name) for name in ("MODEL", "LOC", "STYLE"))

@@ -25,7 +25,7 @@ import numpy as np
 
 from runtime.engine.actr_random import single
 from runtime.engine.chunks import Chunk
-from runtime.engine.devices import DeviceList, Devices, Interface, device_list
+from runtime.engine.devices import DeviceList, Devices, Interface, device_list, lisp_value, plain
 from runtime.engine.keyboard import KEYBOARD, PLACES, KeyboardDevice, Point, standard_offsets
 from runtime.engine.lisp import is_tagged, lisp_princ
 from runtime.engine.module import BufferSpec, Request, register_module
@@ -332,7 +332,7 @@ class Manual(PmModule):
         """The motor interface and the keyboard and mouse devices (once, when the model starts)."""
         if self.devices.interfaces.get("motor") is None:
             self.devices.define_interface(Interface("motor", notification=self._interface_notified))
-            KeyboardDevice(self.devices)
+            self.keyboard = KeyboardDevice(self.devices)
             MouseDevice(self.devices)
 
     def reset(self) -> None:
@@ -638,7 +638,7 @@ class Manual(PmModule):
 
     def set_hand_location(self, hand: Any, x: Any, y: Any, *device: Any) -> bool | None:
         """ACT-R's set-hand-location: the hand at (x, y), standard finger offsets, on the device if one is given."""
-        name = str(hand).upper()
+        name = str(plain(hand)).upper()
         if name not in self.hands:
             self.model.warn(f"Invalid hand {lisp_princ(hand)} specified in set-hand-location-fct.")
             return None
@@ -665,22 +665,53 @@ class Manual(PmModule):
         position = self.devices.notify(mouse, ["DEVICE-LOCATION"])
         return self.set_hand_location("RIGHT", position[0], position[1], mouse)
 
-    def set_cursor_position(self, x: Any, y: Any, z: Any = None) -> Any:
-        mouse = self._mouse()
-        if mouse is None:
-            self.model.warn('No cursor device named "mouse" is currently installed for the motor interface.')
+    def set_cursor_position(self, x: Any, y: Any, z: Any = None, cursor: Any = ("str", "mouse")) -> Any:
+        """ACT-R's set-cursor-position: the cursor's screen position (x y z), z the viewing distance if not given."""
+        name = str(plain(cursor))
+        if not (_is_number(x) and _is_number(y) and (z is None or _is_number(z))):
+            self.model.warn(f"Location for set-cursor-position-fct must be a list of two or three values but "
+                            f"({lisp_princ(x)} {lisp_princ(y)}) provided.")
             return None
-        return self.devices.notify(mouse, ["SET-POSITION", x, y, z])
+        mouse = self.devices.find(("motor", "cursor", name))
+        if mouse is None:
+            self.model.warn(f'No cursor device named "{name}" is currently installed for the motor interface.')
+            return None
+        return lisp_value(self.devices.notify(mouse, ["SET-POSITION", x, y, z]))
 
-    def mouse_position(self) -> list[Any] | None:
-        """Where the mouse's cursor is on the screen (x y), or None without a mouse."""
-        mouse = self._mouse()
-        return None if mouse is None else self.devices.notify(mouse, ["CURRENT-POSITION"])[:2]
+    def _keyboard_for(self, command: str) -> DeviceList:
+        """The keyboard, installed now (with Lisp's warning) if it was not."""
+        keyboard = self.devices.for_interface("motor", "keyboard")
+        if keyboard is None:
+            keyboard = self.devices.install(("motor", "keyboard"))
+            self.model.warn(f"Default keyboard device installed automatically by {command}")
+        assert keyboard is not None
+        return keyboard
+
+    def start_hands_at_home(self) -> bool:
+        """ACT-R's start-hands-at-home: both hands on the keyboard's home row."""
+        self.keyboard.home_hands(self._keyboard_for("start-hands-at-home"), force=True)
+        return True
+
+    def start_hand_at_key(self, hand: Any, key: Any) -> bool | None:
+        """ACT-R's start-hand-at-key: the hand's index finger over the key."""
+        keyboard = self._keyboard_for("start-hand-at-key.")
+        name = str(plain(hand)).upper()
+        position = KEYBOARD.position(_key_name(key))
+        if name not in self.hands:
+            self.model.warn(f"Invalid hand {lisp_princ(hand)} in start-hand-at-key.")
+            return None
+        if position is None:
+            self.model.warn(f'Invalid key "{_key_name(key)}" in start-hand-at-key.')
+            return None
+        self.set_hand_device(name, keyboard)
+        self.hands[name].pos = HandPos(position, standard_offsets(name))
+        return True
 
     def commands(self) -> dict[str, Callable[..., Any]]:
         """The ACT-R commands this module serves, by name."""
         return {"set-hand-location": self.set_hand_location, "start-hand-at-mouse": self.start_hand_at_mouse,
-                "set-cursor-position": self.set_cursor_position, "get-mouse-coordinates": self.mouse_position}
+                "start-hands-at-home": self.start_hands_at_home, "start-hand-at-key": self.start_hand_at_key,
+                "set-cursor-position": self.set_cursor_position}
 
 
 def _is_number(v: Any) -> bool:

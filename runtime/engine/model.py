@@ -270,6 +270,8 @@ _COMMANDS: dict[str, Callable[[Model, Any, tuple[int, int] | None], None]] = {
     CommandName.ADD_DM: Model._add_dm,
     CommandName.DEFINE_CHUNKS: Model._define_chunks,
     CommandName.GOAL_FOCUS: lambda model, args, loc: model.goal.focus(args),
+    CommandName.INSTALL_DEVICE: lambda model, args, loc: model.call("install-device",
+                                                                    [lisp.make_list([("str", d) for d in args])]),
     CommandName.SET_BASE_LEVELS: lambda model, args, loc: model.declarative.set_base_levels(args),
     CommandName.SET_ALL_BASE_LEVELS: lambda model, args, loc: model.declarative.set_all_base_levels(*args),
     CommandName.SET_SIMILARITIES: lambda model, args, loc: model.declarative.set_similarities(args),

@@ -25,6 +25,7 @@ from typing import Any
 
 from runtime.engine.audio import Audio
 from runtime.engine.chunks import Chunk
+from runtime.engine.devices import Devices
 from runtime.engine.slotmath import compare
 from runtime.engine.lisp import lisp_princ, lisp_repr
 from runtime.engine.model import Model
@@ -35,6 +36,19 @@ from runtime.serve.values import decode, encode, from_json, name
 
 TRACES = ("model-trace", "command-trace", "warning-trace", "general-trace")
 DEVICES = ("SPEECH", "MICROPHONE")
+# What devices signal (Lisp ACT-R's commands that exist to be monitored), with their parameters.
+SIGNALS = {
+    "output-key": "A key the model pressed on the virtual keyboard. Params: model key",
+    "click-mouse": "A click of the model's virtual mouse. Params: model (x y z) finger",
+    "move-cursor": "The model's virtual cursor moved. Params: model cursor (x y z)",
+    "delete-cursor": "The model's virtual cursor was removed. Params: model cursor",
+}
+# The model's own commands a client may call (Model.commands), and whether their strings stay
+# strings (Lisp's device lists) rather than becoming names.
+MODEL_COMMANDS = {"install-device": True, "remove-device": True, "current-devices": True,
+                  "defined-devices": True, "defined-interfaces": True, "start-hand-at-mouse": False,
+                  "start-hands-at-home": False, "start-hand-at-key": True, "set-hand-location": False,
+                  "set-cursor-position": True}
 
 
 def resolve_path(text: str, root: Path | None) -> Path:
@@ -131,6 +145,10 @@ class Session:
         if speech is not None:
             speech.microphone = self.microphone
             speech.microphone_hooks.append(self._output_speech)
+        devices = model.find(Devices)
+        if devices is not None:
+            for signal in SIGNALS:
+                devices.monitor(signal, lambda *params, signal=signal: self._signal(model, signal, params))
         self.model, self.source = model, path
 
     def _dispatch(self, model: Model, command: str, values: list[Any]) -> Any:
@@ -145,6 +163,11 @@ class Session:
     def _output_speech(self, model_name: str, text: str) -> None:
         # the microphone device's call, evaluated as ACT-R's is: its monitors hear the words now
         self.dispatcher.evaluate("output-speech", model_name, [model_name, text])
+
+    def _signal(self, model: Model, signal: str, params: tuple[Any, ...]) -> None:
+        # a device's signal, evaluated as ACT-R evaluates it: its monitors get the parameters now
+        if self.dispatcher.monitored(signal):
+            self.dispatcher.evaluate(signal, model.name, [encode(p) for p in params])
 
     def reset(self) -> list[Any]:
         with self.exclusive("reset"):
@@ -263,14 +286,23 @@ class Session:
         items = [decode(d) for d in device] if isinstance(device, list) else [decode(device)]
         names = [i for i in items if isinstance(i, str)]
         if not names or names[0] not in DEVICES:
-            raise CommandError(f"install-device: only the speech microphone can be installed here "
-                               f"(this engine has no visual or motor devices), not {device!r}")
+            return self.model_command("install-device", True, device)
         self.microphone = True
         model = self.current()
         speech: Any = model.modules.get("SPEECH")
         if speech is not None:
             speech.microphone = True
         return [device]
+
+    def model_command(self, command: str, strings: bool, *params: Any) -> list[Any]:
+        """One of the commands the model's modules serve, with the client's values as Lisp's."""
+        served = self.current().commands.get(command)
+        if served is None:
+            raise CommandError(f"the current model has no module serving {command}")
+        try:
+            return [encode(served(*[from_json(p) if strings else decode(p) for p in params]))]
+        except TypeError as exc:
+            raise CommandError(f"{command}: {exc}") from None
 
     # ---- sounds
 
@@ -557,6 +589,8 @@ class Session:
             "act-r-output": self.act_r_output, "print-warning": self.print_warning,
             "act-r-random": self.act_r_random, "act-r-running-p": self.running,
             "correlation": self.correlation, "mean-deviation": self.mean_deviation,
+            **{command: (lambda *params, command=command, strings=strings: self.model_command(command, strings, *params))
+               for command, strings in MODEL_COMMANDS.items() if command != "install-device"},
         }
 
 
@@ -607,4 +641,6 @@ def define_all(dispatcher: Dispatcher, session: Session) -> None:
     for stream in TRACES:
         dispatcher.define(stream, None, f"Output of {stream.split('-')[0]} for monitoring - shouldn't be evaluated.")
     dispatcher.define("output-speech", None, "What the model says, when its microphone hears it. Params: model string")
+    for signal, doc in SIGNALS.items():
+        dispatcher.define(signal, None, doc)
 

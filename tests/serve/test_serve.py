@@ -378,3 +378,38 @@ def test_the_papers_demo_over_the_protocol(client):
     assert [t for t, _ in heard][:4] == [5275, 7275, 9075, 11025]
     assert heard[4] in ((14875, "Would you like I do that action anyway?"), (14825, "Would you like I do that action anyway?"))
     assert client.evaluate("chunk-slot-value", client.evaluate("buffer-read", "goal")[0], "state") == ["ATTENDING-CONF"]
+
+
+def test_a_client_monitors_the_keys_the_model_presses(client):
+    # the keys and times Lisp ACT-R 7.27 prints for manual_keys (KEYBOARD output-key MANUAL-KEYS a at 0.260 ...)
+    pressed = []
+    client.add_command("key-pressed", lambda model, key: pressed.append((model, key, client.evaluate("get-time")[0])))
+    client.evaluate("load-act-r-model", str(REFERENCE / "manual_keys.lisp"))
+    assert client.evaluate("current-devices", "motor") == [[["motor", "keyboard"]]]
+    assert client.call("monitor", "output-key", "key-pressed") == ["key-pressed"]
+    client.evaluate("run", 20)
+    assert pressed[:4] == [("MANUAL-KEYS", "a", 260), ("MANUAL-KEYS", "s", 510), ("MANUAL-KEYS", "j", 660),
+                           ("MANUAL-KEYS", "j", 860)]
+    assert [key for _, key, _ in pressed] == ["a", "s", "j", "j", "g", "h", "1", "space", "return", "d", "k", "x",
+                                              "b", "k"]
+
+
+def test_devices_installed_and_removed_by_a_client(client):
+    clicks, warnings = [], []
+    client.add_command("clicked", lambda model, loc, finger: clicks.append((loc, finger, client.evaluate("get-time")[0])))
+    client.add_command("warned", lambda text: warnings.append(text))
+    client.call("monitor", "click-mouse", "clicked")
+    client.call("monitor", "model-trace", "warned")
+    client.evaluate("load-act-r-model", str(REFERENCE / "manual_mouse.lisp"))
+    assert client.evaluate("remove-device", ["motor", "cursor", "mouse"]) == [True]
+    assert client.evaluate("current-devices", "motor") == [[["motor", "keyboard"]]]
+    assert client.evaluate("install-device", ["motor", "cursor", "mouse"]) == [["motor", "cursor", "mouse"]]
+    assert client.evaluate("install-device", ["motor", "cursor", "mouse"]) == [None]
+    client.evaluate("run", 20)
+    # Lisp ACT-R: MOUSE click-mouse MANUAL-MOUSE (100 50 1080) INDEX at 1.309, (320 160 1080) at 2.604
+    assert clicks == [([100, 50, 1080], "INDEX", 1309), ([320, 160, 1080], "INDEX", 2604)]
+    assert '#|Warning: The device ("motor" "cursor" "mouse") is already installed. No device installed. |#\n' in warnings
+    client.evaluate("reset")
+    assert client.evaluate("current-devices", "motor") == [[["motor", "cursor", "mouse"], ["motor", "keyboard"]]]
+    assert client.evaluate("set-hand-location", "right", 28, 2, ["motor", "cursor", "mouse"]) == [True]
+    assert client.evaluate("set-cursor-position", 10, 20) == [[10, 20, 1080]]
