@@ -121,6 +121,7 @@ MODEL_COMMANDS: dict[str, tuple[int, int | None]] = {
     "START-HANDS-AT-HOME": (0, 0),
     "START-HAND-AT-KEY": (2, 2),
     "SET-HAND-LOCATION": (3, 4),
+    "SET-HAND-LOCATION-FCT": (2, 3),
     "SET-CURSOR-POSITION": (2, 4),
 }
 SAFE_FORMS.update(MODEL_COMMANDS)

@@ -654,6 +654,13 @@ class Manual(PmModule):
             self.set_hand_device(name, on)
         return True
 
+    def _set_hand_location_fct(self, hand: Any, loc: Any, *device: Any) -> bool | None:
+        xy = plain(loc)
+        if not (isinstance(xy, list) and len(xy) == 2):
+            self.model.warn(f"Invalid location {lisp_princ(loc)} provided to set-hand-location-fct.")
+            return None
+        return self.set_hand_location(hand, xy[0], xy[1], *device)
+
     def start_hand_at_mouse(self) -> bool | None:
         if self._mouse() is None:
             self.model.warn("Installing a default mouse because of start-hand-at-mouse.")
@@ -709,7 +716,9 @@ class Manual(PmModule):
 
     def commands(self) -> dict[str, Callable[..., Any]]:
         """The ACT-R commands this module serves, by name."""
-        return {"set-hand-location": self.set_hand_location, "start-hand-at-mouse": self.start_hand_at_mouse,
+        return {"set-hand-location": self.set_hand_location,
+                "set-hand-location-fct": lambda hand, loc, *device: self._set_hand_location_fct(hand, loc, *device),
+                "start-hand-at-mouse": self.start_hand_at_mouse,
                 "start-hands-at-home": self.start_hands_at_home, "start-hand-at-key": self.start_hand_at_key,
                 "set-cursor-position": self.set_cursor_position}
 

@@ -30,6 +30,7 @@ from runtime.engine.trace import Trace, TraceSink
 from ruletables import FORMAT
 from ruletables.schema import ChunkTable, CommandName
 from ruletables.bulk import collector_paused
+from ruletables.lisp_forms import MODEL_COMMANDS
 
 M = TypeVar("M", bound=Module)
 
@@ -142,19 +143,25 @@ class Model:
         self.rng.seed(self.seed)
         for module in self.modules.values():
             module.reset()
-        # as Lisp ACT-R's reload does: the file's defuns and globals afresh, before the model
-        for expr, loc in self.tables.get("LISP", ()):
-            try:
-                lisp.evaluate(expr, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.call))
-            except lisp.LispError as exc:
-                raise ModelError(f"{self.where(loc)}: {exc}") from None
+        # as Lisp ACT-R's reload does: the file's defuns and globals afresh, before the model; its
+        # calls of the model's own commands (install-device ...) after it, as they need the model
+        forms = self.tables.get("LISP", ())
+        self._evaluate_toplevel(f for f in forms if not _calls_model_command(f[0]))
         for command in self.tables.get("COMMANDS", ()):
             self._command(*command)
+        self._evaluate_toplevel(f for f in forms if _calls_model_command(f[0]))
         for name, value in self.overrides:
             self.sgp(name, value)
         self._sync_trace()
         for text in self.procedural.definition_warnings:
             self.warn(text)
+
+    def _evaluate_toplevel(self, forms: Iterable[tuple[Any, tuple[int, int] | None]]) -> None:
+        for expr, loc in forms:
+            try:
+                lisp.evaluate(expr, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.call))
+            except lisp.LispError as exc:
+                raise ModelError(f"{self.where(loc)}: {exc}") from None
 
     def sgp(self, name: str, value: Any, loc: tuple[int, int] | None = None) -> None:
         try:
@@ -262,6 +269,11 @@ class Model:
     def _traced(self, event: Event) -> None:
         if event.details is not None:
             self.trace.event(event.time_ms, event.module, event.details, event.output)
+
+
+def _calls_model_command(expr: Any) -> bool:
+    """A top-level form that calls one of the model's own commands (install-device ...)."""
+    return lisp.is_tagged(expr, "list") and bool(expr[1]) and expr[1][0] in MODEL_COMMANDS
 
 
 # What each model command does, by its name in the tables (ruletables.schema.CommandName).

@@ -64,6 +64,10 @@ MODELS = {
                     "re-used, click-mouse, a move to where the cursor is (aborted), hand-to-home",
     "manual_states": "jamming, prepare and execute, clear, processor / execution / last-command queries, "
                      "the motor timing parameters, an unknown key and command",
+    "manual_hands": "set-hand-location-fct, start-hand-at-key, start-hand-at-mouse at the file's top level, "
+                    "press-key off the home row and off the keyboard, point-hand-at-key with standard offsets, "
+                    "a peck's moved finger, hand-to-home already home, a click and a cursor move on the wrong "
+                    "device, a prepared peck executed twice",
     "manual_noise": ":randomize-time with the manual module, :cursor-noise and :incremental-mouse-moves (seeded)",
 }
 NOISY = ["manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
