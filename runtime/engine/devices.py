@@ -255,7 +255,7 @@ class Devices(Module):
         schedule their output-key, click-mouse and move-cursor)."""
         details = " ".join([command, *(lisp_princ(p) for p in params)])
         self.model.scheduler.schedule(0, self.signal, command, *params, module=module, details=details,
-                                      maintenance=True)
+                                      output="high", maintenance=True)
 
     # ------------------------------------------------------------------ geometry
 

@@ -103,8 +103,9 @@ class PmModule(Module):
         return self.rng.randomize_s(single(seconds), self.param(":RANDOMIZE-TIME"))
 
     def schedule_s(self, seconds: float, action: Any, *args: Any, details: str | None = None,
-                   output: str | None = "low", priority: float = 0) -> None:
-        """Schedule `seconds` (a single float) from now, in whole ms as Lisp's seconds->ms."""
+                   output: str | None = "high", priority: float = 0) -> None:
+        """Schedule `seconds` (a single float) from now, in whole ms as Lisp's seconds->ms; the
+        movements' own events show at :trace-detail high only, as in Lisp ACT-R."""
         self.schedule_ms(round(single(seconds * 1000)), action, *args, details=details, output=output,
                          priority=priority)
 

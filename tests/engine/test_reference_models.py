@@ -68,6 +68,8 @@ MODELS = {
                     "press-key off the home row and off the keyboard, point-hand-at-key with standard offsets, "
                     "a peck's moved finger, hand-to-home already home, a click and a cursor move on the wrong "
                     "device, a prepared peck executed twice",
+    "manual_detail": "the manual module's events at :trace-detail medium, strokes on no device "
+                     "(MOTOR-ACTION-PERFORMED), press-key without a keyboard",
     "manual_noise": ":randomize-time with the manual module, :cursor-noise and :incremental-mouse-moves (seeded)",
 }
 NOISY = ["manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
