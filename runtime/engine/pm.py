@@ -69,6 +69,7 @@ class PmModule(Module):
 
     # the name in ACT-R's jam warning (Module :MOTOR jammed ...)
     lisp_name: ClassVar[str] = ""
+    # the sgp parameters of its times ("": ACT-R's fixed 50 ms)
     feature_prep_param: ClassVar[str] = ""
     initiation_param: ClassVar[str] = ""
     burst_param: ClassVar[str] = ""
@@ -90,14 +91,18 @@ class PmModule(Module):
 
     # ------------------------------------------------------------------ parameters in seconds
 
+    def _seconds(self, param: str) -> float:
+        # a module without the parameter has ACT-R's pm-module time, 50 ms
+        return single(self.param(param) if param else 0.05)
+
     def feature_prep_s(self) -> float:
-        return single(self.param(self.feature_prep_param))
+        return self._seconds(self.feature_prep_param)
 
     def initiation_s(self) -> float:
-        return single(self.param(self.initiation_param))
+        return self._seconds(self.initiation_param)
 
     def burst_s(self) -> float:
-        return single(self.param(self.burst_param))
+        return self._seconds(self.burst_param)
 
     def randomize(self, seconds: float) -> float:
         return self.rng.randomize_s(single(seconds), self.param(":RANDOMIZE-TIME"))

@@ -68,6 +68,7 @@ MODELS = {
                     "press-key off the home row and off the keyboard, point-hand-at-key with standard offsets, "
                     "a peck's moved finger, hand-to-home already home, a click and a cursor move on the wrong "
                     "device, a prepared peck executed twice",
+    "speech_clear": "the vocal module's clear while preparing (no jam) and when free, as the manual module's",
     "manual_detail": "the manual module's events at :trace-detail medium, strokes on no device "
                      "(MOTOR-ACTION-PERFORMED), press-key without a keyboard",
     "manual_noise": ":randomize-time with the manual module, :cursor-noise and :incremental-mouse-moves (seeded)",
