@@ -58,7 +58,8 @@ UNRANDOMIZED_BUFFERS: frozenset[str] = frozenset({"MOTOR"})
 
 # The buffers production compilation composes (ACT-R's goal, imaginal, retrieval, perceptual
 # and motor styles).
-COMPILED_BUFFERS: frozenset[str] = frozenset({"GOAL", "IMAGINAL", "RETRIEVAL", "AURAL", "AURAL-LOCATION", "VOCAL"})
+COMPILED_BUFFERS: frozenset[str] = frozenset({"GOAL", "IMAGINAL", "RETRIEVAL", "AURAL", "AURAL-LOCATION", "VOCAL",
+                                              "MANUAL"})
 
 # The buffers whose modules take modification requests (*buffer>), as in ACT-R 7.27.
 MOD_REQUEST_BUFFERS: tuple[str, ...] = ("GOAL", "IMAGINAL")

@@ -475,7 +475,7 @@ def _check_compiled_buffers(model: n.Model, report: Report) -> None:
     if others:
         report.error(settings[0].name.span, f"{settings[0].name.text} is not supported with the "
                                             f"{', '.join(b.lower() for b in others)} buffer(s): production "
-                                            f"compilation composes the goal, imaginal, retrieval, aural and vocal buffers only")
+                                            f"compilation composes the goal, imaginal, retrieval, aural, vocal and manual buffers only")
     for p in productions:
         for node in (*p.lhs, *p.rhs):
             if isinstance(node, (n.EvalForm, n.BindForm)) and node.safe:

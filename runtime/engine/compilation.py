@@ -5,7 +5,7 @@ production that does in one step what they did in two: each buffer the pair uses
 by the rules of its compilation style — the goal style (goal buffer), the imaginal style
 (imaginal buffer), the retrieval style (retrieval buffer, whose request and harvest drop
 out, the retrieved chunk's values instantiated into the new production), the perceptual
-style (aural and aural-location) and the motor style (vocal). The checker refuses
+style (aural and aural-location) and the motor style (vocal, manual). The checker refuses
 `:epl` in models whose productions use buffers of the other styles.
 
 The new production is named PRODUCTION0, PRODUCTION1 … with the parents' names (and the chunk
@@ -44,9 +44,10 @@ Alist = list  # of Pairs
 
 GOAL_STYLE, IMAGINAL_STYLE, RETRIEVAL_STYLE = "GOAL", "IMAGINAL", "RETRIEVAL"
 PERCEPTUAL_STYLE, MOTOR_STYLE = "PERCEPTUAL", "MOTOR"
-# each buffer's compilation style (ACT-R gives the vocal buffer the default, motor, style)
+# each buffer's compilation style (ACT-R gives the vocal and manual buffers the default, motor, style)
 STYLES = {"GOAL": GOAL_STYLE, "IMAGINAL": IMAGINAL_STYLE, "RETRIEVAL": RETRIEVAL_STYLE,
-          "AURAL": PERCEPTUAL_STYLE, "AURAL-LOCATION": PERCEPTUAL_STYLE, "VOCAL": MOTOR_STYLE}
+          "AURAL": PERCEPTUAL_STYLE, "AURAL-LOCATION": PERCEPTUAL_STYLE, "VOCAL": MOTOR_STYLE,
+          "MANUAL": MOTOR_STYLE}
 
 
 # ---------------------------------------------------------------------- Lisp's list operations

@@ -51,6 +51,8 @@ MODELS = {
                         "requested again, an unharvested retrieval buffer, the goal's buffer variable",
     "compile_imaginal": "production compilation of the imaginal style (+imaginal>, =imaginal>, *imaginal>, "
                         "-imaginal>), paired associates with rewards, compiled productions firing",
+    "compile_manual": "production compilation of the motor style on the manual buffer: requests composed "
+                      "with the next step, a state-free query after a request preventing it",
     "compile_voice": "production compilation of the perceptual (aural, aural-location) and motor (vocal) styles",
     "compile_edges": "production compilation: an indirect request (invalid), retrieval modifications "
                      "(a style's reason in each direction), the buffer's variable in an action",
