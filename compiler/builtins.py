@@ -38,6 +38,7 @@ CHUNK_TYPES: dict[str, tuple[str, ...]] = {
     "POINT-HAND-AT-KEY": ("CMD", "HAND", "TO-KEY", "OFFSETS"),
     "HAND-TO-HOME": ("CMD", "HAND"),
     "HAND-TO-MOUSE": ("CMD",),
+    "HAND-TO-KEYPAD": ("CMD",),
     "MOVE-CURSOR": ("CMD", "OBJECT", "LOC", "HAND"),
     "CLICK-MOUSE": ("CMD",),
     "EXECUTE": ("CMD",),

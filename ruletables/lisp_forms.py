@@ -120,6 +120,7 @@ MODEL_COMMANDS: dict[str, tuple[int, int | None]] = {
     "START-HAND-AT-MOUSE": (0, 0),
     "START-HANDS-AT-HOME": (0, 0),
     "START-HAND-AT-KEY": (2, 2),
+    "START-HAND-AT-KEYPAD": (0, 0),
     "SET-HAND-LOCATION": (3, 4),
     "SET-HAND-LOCATION-FCT": (2, 3),
     "SET-CURSOR-POSITION": (2, 4),

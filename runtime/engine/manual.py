@@ -285,7 +285,7 @@ STYLES: dict[str, tuple[type[Hfrt] | type[Punch], tuple[str, ...]]] = {
 # Requests whose features are all optional (printed only when given), and those with none.
 PARTIAL = {"MOVE-CURSOR": ("LOC", "OBJECT", "HAND"), "POINT-HAND-AT-KEY": ("HAND", "TO-KEY", "OFFSETS"),
            "HAND-TO-HOME": ("HAND",)}
-SIMPLE = ("HAND-TO-MOUSE", "CLICK-MOUSE", "EXECUTE")
+SIMPLE = ("HAND-TO-MOUSE", "HAND-TO-KEYPAD", "CLICK-MOUSE", "EXECUTE")
 COMMANDS = (*STYLES, "PRESS-KEY", *PARTIAL, *SIMPLE, "PREPARE", "CLEAR")
 REQUEST_SLOTS = ("CMD", "KEY", "HAND", "FINGER", "R", "THETA", "LOC", "OBJECT", "TO-KEY", "OFFSETS", "STYLE")
 
@@ -310,7 +310,7 @@ class Manual(PmModule):
     )
     _requests: ClassVar[dict[str, str]] = {
         "PRESS-KEY": "press_key", "POINT-HAND-AT-KEY": "point_hand_at_key", "HAND-TO-HOME": "hand_to_home",
-        "HAND-TO-MOUSE": "hand_to_mouse", "MOVE-CURSOR": "move_cursor", "CLICK-MOUSE": "click_mouse",
+        "HAND-TO-MOUSE": "hand_to_mouse", "HAND-TO-KEYPAD": "hand_to_keypad", "MOVE-CURSOR": "move_cursor", "CLICK-MOUSE": "click_mouse",
         "EXECUTE": "execute_prepared",
     }
 
@@ -546,6 +546,15 @@ class Manual(PmModule):
 
     # ---- the mouse
 
+    def hand_to_keypad(self, values: dict[str, Any]) -> None:
+        keyboard = self.devices.for_interface("motor", "keyboard")
+        if keyboard is None:
+            self.model.warn("Keyboard device is not installed. Cannot move right hand to keypad position.")
+            return
+        place = PLACES["KEYPAD"]
+        self._point_hand("RIGHT", place.hand, 4.0, dict(place.fingers), keyboard,
+                         "HAND-TO-KEYPAD requested but hand already is (or will be) at the keypad position.")
+
     def execute_prepared(self, values: dict[str, Any]) -> None:
         self.execute()
 
@@ -699,6 +708,11 @@ class Manual(PmModule):
         self.keyboard.home_hands(self._keyboard_for("start-hands-at-home"), force=True)
         return True
 
+    def start_hand_at_keypad(self) -> bool:
+        """ACT-R's start-hand-at-keypad: the right hand on the keypad's middle row."""
+        self.keyboard.place_hand(self._keyboard_for("start-hand-at-keypad."), "RIGHT", PLACES["KEYPAD"])
+        return True
+
     def start_hand_at_key(self, hand: Any, key: Any) -> bool | None:
         """ACT-R's start-hand-at-key: the hand's index finger over the key."""
         keyboard = self._keyboard_for("start-hand-at-key.")
@@ -720,6 +734,7 @@ class Manual(PmModule):
                 "set-hand-location-fct": lambda hand, loc, *device: self._set_hand_location_fct(hand, loc, *device),
                 "start-hand-at-mouse": self.start_hand_at_mouse,
                 "start-hands-at-home": self.start_hands_at_home, "start-hand-at-key": self.start_hand_at_key,
+                "start-hand-at-keypad": self.start_hand_at_keypad,
                 "set-cursor-position": self.set_cursor_position}
 
 

@@ -47,7 +47,7 @@ SIGNALS = {
 # strings (Lisp's device lists) rather than becoming names.
 MODEL_COMMANDS = {"install-device": True, "remove-device": True, "current-devices": True,
                   "defined-devices": True, "defined-interfaces": True, "start-hand-at-mouse": False,
-                  "start-hands-at-home": False, "start-hand-at-key": True, "set-hand-location": False, "set-hand-location-fct": False,
+                  "start-hands-at-home": False, "start-hand-at-key": True, "start-hand-at-keypad": False, "set-hand-location": False, "set-hand-location-fct": False,
                   "set-cursor-position": True}
 
 

@@ -73,6 +73,7 @@ MODELS = {
     "speech_clear": "the vocal module's clear while preparing (no jam) and when free, as the manual module's",
     "manual_detail": "the manual module's events at :trace-detail medium, strokes on no device "
                      "(MOTOR-ACTION-PERFORMED), press-key without a keyboard",
+    "manual_keypad": "start-hand-at-keypad, the keypad's keys, hand-to-home and hand-to-keypad",
     "manual_noise": ":randomize-time with the manual module, :cursor-noise and :incremental-mouse-moves (seeded)",
 }
 NOISY = ["manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
