@@ -2,8 +2,9 @@
 make on the installed devices (the keyboard, the mouse).
 
 Requests (`+manual> cmd ...`): press-key, punch, peck, peck-recoil, point-hand-at-key,
-hand-to-home, hand-to-mouse, move-cursor, click-mouse, prepare, execute, clear. Each becomes a
-movement of the motor state machine (runtime.engine.pm) with ACT-R's features and times:
+hand-to-home, hand-to-keypad, hand-to-mouse, move-cursor, click-mouse, prepare, execute, clear.
+Each becomes a movement (runtime.engine.movements) of the motor state machine
+(runtime.engine.pm) with ACT-R's features and times:
 Fitts's law for aimed movements (`:peck-fitts-coeff`, `:cursor-fitts-coeff`,
 `:min-fitts-time`), the key closure time for a punch, `:randomize-time` on each.
 
@@ -18,263 +19,24 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from typing import TYPE_CHECKING, Any, ClassVar
-
-import numpy as np
 
 from runtime.engine.actr_random import single
 from runtime.engine.chunks import Chunk
 from runtime.engine.devices import DeviceList, Devices, Interface, device_list, lisp_value, plain
-from runtime.engine.keyboard import KEYBOARD, PLACES, KeyboardDevice, Point, standard_offsets
+from runtime.engine.keyboard import FINGERS, KEYBOARD, PLACES, KeyboardDevice, Point, standard_offsets
 from runtime.engine.lisp import is_tagged, lisp_princ
 from runtime.engine.module import BufferSpec, Request, register_module
-from runtime.engine.mouse import MouseDevice, as_list
+from runtime.engine.mouse import MouseDevice
+from runtime.engine.movements import (MOUSE, CursorPly, Hand, HandPly, HandPos, Hfrt, Peck, PeckRecoil, Punch,
+                                      home_position, polar_move, polar_move_xy, to_polar)
 from runtime.engine.params import Parameter, non_negative, t_or_nil
-from runtime.engine.pm import FREE, Movement, PmModule
+from runtime.engine.pm import Movement, PmModule
 
 if TYPE_CHECKING:
     from runtime.engine.model import Model
 
-MOUSE = ("motor", "cursor", "mouse")
-
-
-def single_text(x: float) -> str:
-    """A single float as SBCL prints it (the shortest digits that read back)."""
-    return str(np.float32(x))
-
-
-def polar_move(loc: tuple[float, ...], r: float, theta: float) -> tuple[float, ...]:
-    """ACT-R's polar-move-xy: the point (rounded to whole units) r away in direction theta."""
-    x, y = polar_move_xy(loc, r, theta)
-    return (x, y, *loc[2:])
-
-
-def polar_move_xy(loc: tuple[float, ...], r: float, theta: float) -> Point:
-    return (round(loc[0] + r * math.cos(theta)), round(loc[1] + r * math.sin(theta)))
-
-
-def to_polar(start: tuple[float, ...], end: tuple[float, ...]) -> tuple[float, float]:
-    """ACT-R's xy-to-polar, in single floats: distance and direction from start to end."""
-    dx, dy = end[0] - start[0], end[1] - start[1]
-    distance = single(math.hypot(dx, dy))
-    return distance, single(math.atan2(dy, dx)) if distance else 0.0
-
-
-@dataclass
-class HandPos:
-    """Where a hand is: its point, each finger's offset, the cursor target it moves (other)."""
-
-    loc: Point
-    fingers: dict[str, Point]
-    target: tuple[float, ...] | None = None  # a cursor's coordinates once a move-cursor is done
-    device: DeviceList | None = None
-
-    def finger(self, finger: str) -> Point:
-        dx, dy = self.fingers[finger]
-        return (self.loc[0] + dx, self.loc[1] + dy)
-
-
-@dataclass
-class Hand:
-    name: str
-    pos: HandPos
-    next: HandPos | None = None  # where the movements prepared leave it
-    device: DeviceList | None = None
-
-    def position(self, current: bool = True) -> HandPos:
-        return self.pos if current or self.next is None else self.next
-
-    def device_for(self, current: bool = True) -> DeviceList | None:
-        if not current and self.next is not None and self.next.device is not None:
-            return self.next.device
-        return self.device
-
-
-def _home(hand: str) -> HandPos:
-    return HandPos(PLACES[f"{hand}-HOME"].hand, standard_offsets(hand))
-
-
-# ---------------------------------------------------------------------------- movements
-
-
-def _distance_equal(a: float, b: float) -> bool:
-    return abs(a - b) < 2.0  # ACT-R: distances within two degrees re-use the feature
-
-
-def _direction_equal(a: float, b: float) -> bool:
-    delta = abs(a - b)
-    return delta < math.pi / 4 or delta > 7 / 4 * math.pi
-
-
-@dataclass(eq=False)
-class Punch(Movement):
-    style = "PUNCH"
-    feature_slots = ("HAND", "FINGER")
-
-    def differences(self, last: Movement) -> int:
-        if self.feature("HAND") != last.feature("HAND"):
-            return 2
-        return 0 if self.feature("FINGER") == last.feature("FINGER") else 1
-
-    def exec_time(self, module: PmModule) -> float:
-        return single(module.initiation_s() + single(module.param(":KEY-CLOSURE-TIME")))
-
-    def finish_time(self, module: PmModule) -> float:
-        return single(single(module.initiation_s() + module.burst_s()) + module.burst_s())
-
-    def output_events(self, module: PmModule) -> None:
-        manual = _manual(module)
-        hand = self.feature("HAND")
-        manual.notify_at(self.exec_s, hand, "PUNCH", manual.hand(hand).pos.finger(self.feature("FINGER")), self)
-
-
-@dataclass(eq=False)
-class Hfrt(Movement):
-    """A movement of a hand or finger by r (distance) and theta (direction)."""
-
-    feature_slots = ("HAND", "FINGER", "R", "THETA")
-
-    def differences(self, last: Movement) -> int:
-        if self.feature("HAND") != last.feature("HAND"):
-            return self.num_possible() - 1
-        if self.feature("FINGER") != last.feature("FINGER"):
-            return self.num_possible() - 2
-        return (not _distance_equal(self.feature("R"), last.feature("R"))) + \
-            (not _direction_equal(self.feature("THETA"), last.feature("THETA")))
-
-    def fitts(self, module: PmModule, coefficient: float, width: float = 1.0) -> float:
-        return _manual(module).fitts(coefficient, self.feature("R"), width)
-
-
-@dataclass(eq=False)
-class Peck(Hfrt):
-    style = "PECK"
-
-    def prepare_features(self, module: PmModule) -> None:
-        self.updated_pos = _manual(module).moved_finger(self.feature("HAND"), self.feature("FINGER"),
-                                                        self.feature("R"), self.feature("THETA"))
-
-    def exec_time(self, module: PmModule) -> float:
-        fitts = self.fitts(module, module.param(":PECK-FITTS-COEFF"))
-        return single(module.initiation_s() + max(module.burst_s(), module.randomize(fitts)))
-
-    def output_events(self, module: PmModule) -> None:
-        manual = _manual(module)
-        hand = self.feature("HAND")
-        manual.schedule_s(self.exec_s, manual.place_hand, hand, self.updated_pos, output=None)
-        manual.notify_at(self.exec_s, hand, "PECK", self.updated_pos.finger(self.feature("FINGER")), self)
-
-
-@dataclass(eq=False)
-class PeckRecoil(Hfrt):
-    style = "PECK"  # ACT-R counts a peck-recoil as a peck when comparing features
-    move_s: float = 0.0
-
-    def exec_time(self, module: PmModule) -> float:
-        self.move_s = max(module.burst_s(), self.fitts(module, module.param(":PECK-FITTS-COEFF")))
-        return single(module.initiation_s() + max(module.burst_s(), module.randomize(self.move_s)))
-
-    def finish_time(self, module: PmModule) -> float:
-        return single(single(self.exec_s + module.burst_s()) + max(module.burst_s(), module.randomize(self.move_s)))
-
-    def output_events(self, module: PmModule) -> None:
-        manual = _manual(module)
-        hand = self.feature("HAND")
-        start = manual.hand(hand).pos.finger(self.feature("FINGER"))
-        manual.notify_at(self.exec_s, hand, "PECK-RECOIL",
-                         polar_move(start, self.feature("R"), self.feature("THETA")), self)
-
-
-@dataclass(eq=False)
-class Ply(Hfrt):
-    """An aimed movement (ACT-R's ply): of the whole hand, or of a cursor the hand holds."""
-
-    style = "PLY"
-    width: float = 1.0
-    coefficient: float = 0.1
-
-    def num_possible(self) -> int:
-        return len(self.feature_slots)
-
-    def exec_time(self, module: PmModule) -> float:
-        fitts = _manual(module).fitts(self.coefficient, self.feature("R"), self.width)
-        return single(module.initiation_s() + module.randomize(fitts))
-
-
-@dataclass(eq=False)
-class HandPly(Ply):
-    """A hand moved (point-hand-at-key, hand-to-home, hand-to-mouse): the fingers' new
-    offsets (None: as they are), the device the hand is on when it gets there."""
-
-    offsets: dict[str, Point] | None = None
-    device: DeviceList | None = None
-
-    def prepare_features(self, module: PmModule) -> None:
-        manual = _manual(module)
-        hand = manual.hand(self.feature("HAND")).position(current=False)
-        fingers = dict(hand.fingers) if self.offsets is None else {**hand.fingers, **self.offsets}
-        self.updated_pos = replace(hand, loc=polar_move_xy(hand.loc, self.feature("R"), self.feature("THETA")),
-                                   fingers=fingers, device=self.device)
-
-    def output_events(self, module: PmModule) -> None:
-        manual = _manual(module)
-        hand = self.feature("HAND")
-        if self.device is not None:
-            manual.schedule_s(self.exec_s, manual.set_hand_device, hand, self.device, output=None, priority=1)
-        r, theta = self.feature("R"), self.feature("THETA")
-        manual.schedule_s(self.exec_s, manual.place_hand, hand, self.updated_pos,
-                          details=f"MOVE-A-HAND {hand} {single_text(r)} {single_text(theta)}")
-
-
-@dataclass(eq=False)
-class CursorPly(Ply):
-    """The cursor the hand holds moved to `target` (x y z pixels), in steps with
-    :incremental-mouse-moves."""
-
-    target: tuple[float, ...] = ()
-    cursor: DeviceList = MOUSE
-    start: tuple[float, ...] = ()
-
-    def prepare_features(self, module: PmModule) -> None:
-        hand = _manual(module).hand(self.feature("HAND")).position(current=False)
-        self.updated_pos = replace(hand, target=self.target)
-
-    def output_events(self, module: PmModule) -> None:
-        manual = _manual(module)
-        hand = self.feature("HAND")
-        step = manual.param(":INCREMENTAL-MOUSE-MOVES")
-        if step is not None:
-            total_ms = round(single(self.exec_s * 1000))
-            step_ms = 50 if step is True else round(single(step * 1000))
-            steps = max(1, round(total_ms / step_ms))
-            start = tuple(manual.devices.notify(self.cursor, ["CURRENT-POSITION"]) or self.start)
-            for k in range(1, steps):
-                moved = _minimum_jerk(k * step_ms, self.feature("R"), total_ms)
-                loc = polar_move(start, manual.angle_to_pixels(moved), self.feature("THETA"))
-                manual.schedule_ms(k * step_ms, manual.notify, self.cursor, hand, "MOVE-CURSOR", loc, self,
-                                   output=None)
-        manual.schedule_s(self.exec_s, manual.notify, self.cursor, hand, "MOVE-CURSOR", self.target, self,
-                          output=None)
-        manual.schedule_s(self.exec_s, manual.place_hand, hand, self.updated_pos, output=None)
-
-
-def _minimum_jerk(t_ms: float, distance: float, total_ms: float) -> float:
-    """How far a minimum-jerk movement of `distance` lasting `total_ms` has gone at `t_ms`."""
-    if t_ms >= total_ms:
-        return distance
-    if t_ms <= 0 or total_ms <= 0:
-        return 0
-    f = t_ms / total_ms
-    return distance * (10 * f ** 3 - 15 * f ** 4 + 6 * f ** 5)
-
-
-def _manual(module: PmModule) -> Manual:
-    assert isinstance(module, Manual)
-    return module
-
-
-# ---------------------------------------------------------------------------- the module
 
 # The features of each request that names a movement style: the request's slots, in order.
 STYLES: dict[str, tuple[type[Hfrt] | type[Punch], tuple[str, ...]]] = {
@@ -310,13 +72,13 @@ class Manual(PmModule):
     )
     _requests: ClassVar[dict[str, str]] = {
         "PRESS-KEY": "press_key", "POINT-HAND-AT-KEY": "point_hand_at_key", "HAND-TO-HOME": "hand_to_home",
-        "HAND-TO-MOUSE": "hand_to_mouse", "HAND-TO-KEYPAD": "hand_to_keypad", "MOVE-CURSOR": "move_cursor", "CLICK-MOUSE": "click_mouse",
-        "EXECUTE": "execute_prepared",
+        "HAND-TO-KEYPAD": "hand_to_keypad", "HAND-TO-MOUSE": "hand_to_mouse", "MOVE-CURSOR": "move_cursor",
+        "CLICK-MOUSE": "click_mouse", "EXECUTE": "execute_prepared",
     }
 
     def __init__(self) -> None:
         super().__init__()
-        self.hands = {"LEFT": Hand("LEFT", _home("LEFT")), "RIGHT": Hand("RIGHT", _home("RIGHT"))}
+        self.hands = {"LEFT": Hand("LEFT", home_position("LEFT")), "RIGHT": Hand("RIGHT", home_position("RIGHT"))}
 
     def attach(self, model: Model) -> None:
         super().attach(model)
@@ -338,7 +100,7 @@ class Manual(PmModule):
     def reset(self) -> None:
         super().reset()
         self.define_devices()
-        self.hands = {"LEFT": Hand("LEFT", _home("LEFT")), "RIGHT": Hand("RIGHT", _home("RIGHT"))}
+        self.hands = {"LEFT": Hand("LEFT", home_position("LEFT")), "RIGHT": Hand("RIGHT", home_position("RIGHT"))}
 
     def hand(self, name: str) -> Hand:
         return self.hands[name]
@@ -470,13 +232,26 @@ class Manual(PmModule):
         self.schedule_ms(0, self._prepare_only, style, features, details=details)
 
     def _prepare_only(self, style: str, features: dict[str, Any]) -> None:
-        movement = STYLES[style][0](requested_s=self.now, features=features, exec_immediately=False)
-        self.prepare_movement(movement)
+        if self._valid(style, features):
+            self.prepare_movement(STYLES[style][0](requested_s=self.now, features=_numbers(features),
+                                                   exec_immediately=False))
 
     def _style(self, style: str, features: dict[str, Any]) -> None:
-        if self.jammed():
-            return
-        self.prepare_movement(STYLES[style][0](requested_s=self.now, features=_numbers(features)))
+        if not self.jammed() and self._valid(style, features):
+            self.prepare_movement(STYLES[style][0](requested_s=self.now, features=_numbers(features)))
+
+    def _valid(self, style: str, features: dict[str, Any]) -> bool:
+        """A movement's hand and finger name a hand and one of its fingers (Lisp ACT-R stops with
+        an error where this warns)."""
+        hand, finger = features.get("HAND"), features.get("FINGER")
+        if hand not in self.hands or finger not in FINGERS:
+            self.model.warn(f"Invalid hand {lisp_princ(hand)} or finger {lisp_princ(finger)} in a {style} movement.")
+            return False
+        r, theta = features.get("R", 0), features.get("THETA", 0)
+        if not (_is_number(r) and _is_number(theta)):
+            self.model.warn(f"Invalid r {lisp_princ(r)} or theta {lisp_princ(theta)} in a {style} movement.")
+            return False
+        return True
 
     # ---- the keyboard
 
@@ -509,7 +284,7 @@ class Manual(PmModule):
         pos = self.hands[hand].position(current=False)
         r, theta = to_polar(pos.loc, target)
         there = r == 0 and self.hands[hand].device_for(current=False) == device and \
-            all(pos.fingers.get(f) == off for f, off in (offsets or {}).items())
+            all(pos.fingers.get(f) == off for f, off in (offsets or standard_offsets(hand)).items())
         if there:
             self.model.warn(already)
             return
@@ -530,6 +305,9 @@ class Manual(PmModule):
             self.model.warn(f'No key mapping available for key "{key}". Point-hand-at-key action ignored.')
             return
         hand = values.get("HAND") or "RIGHT"
+        if hand not in self.hands:
+            self.model.warn(f"Invalid hand {lisp_princ(hand)} in point-hand-at-key.")
+            return
         offsets = standard_offsets(hand) if values.get("OFFSETS") == "STANDARD" else None
         self._point_hand(hand, target, single(self.param(":DEFAULT-TARGET-WIDTH")), offsets, keyboard,
                          "POINT-HAND-AT-KEY requested but hand already is (or will be) at the requested key position.")
@@ -540,11 +318,12 @@ class Manual(PmModule):
             self.model.warn("Keyboard device is not installed. Cannot move hand to home position.")
             return
         hand = values.get("HAND") or "RIGHT"
+        if hand not in self.hands:
+            self.model.warn(f"Invalid hand {lisp_princ(hand)} in hand-to-home.")
+            return
         place = PLACES[f"{hand}-HOME"]
         self._point_hand(hand, place.hand, 4.0, dict(place.fingers), keyboard,
                          "HAND-TO-HOME requested but hand already is (or will be) at the home position.")
-
-    # ---- the mouse
 
     def hand_to_keypad(self, values: dict[str, Any]) -> None:
         keyboard = self.devices.for_interface("motor", "keyboard")
@@ -558,6 +337,8 @@ class Manual(PmModule):
     def execute_prepared(self, values: dict[str, Any]) -> None:
         self.execute()
 
+    # ---- the mouse
+
     def _mouse(self) -> DeviceList | None:
         return self.devices.find(MOUSE)
 
@@ -568,10 +349,11 @@ class Manual(PmModule):
             return
         position = tuple(self.devices.notify(mouse, ["DEVICE-LOCATION"]))
         hand = self.hands["RIGHT"]
+        already = "HAND-TO-MOUSE requested but hand already is (or will be) at the mouse device."
         if hand.position(current=False).loc == position and hand.device_for(current=False) == mouse:
-            self.model.warn("HAND-TO-MOUSE requested but hand already is (or will be) at the mouse device.")
+            self.model.warn(already)  # wherever its fingers are, unlike the keyboard's positions
             return
-        self._point_hand("RIGHT", position, 4.0, standard_offsets("RIGHT"), mouse, "")
+        self._point_hand("RIGHT", position, 4.0, standard_offsets("RIGHT"), mouse, already)
 
     def click_mouse(self, values: dict[str, Any]) -> None:
         mouse = self._mouse()
