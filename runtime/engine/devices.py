@@ -21,7 +21,7 @@ from typing import Any
 
 from runtime.engine.lisp import is_tagged, lisp_princ, make_list
 from runtime.engine.module import Module, register_module
-from runtime.engine.params import Parameter, non_negative, positive, t_or_nil
+from runtime.engine.params import Parameter, non_negative, positive
 
 DeviceList = tuple[str, ...]
 Features = Any  # what a notification carries: for motor actions a list of (name value) pairs
@@ -87,8 +87,6 @@ class Devices(Module):
     parameters = (
         Parameter(":PIXELS-PER-INCH", 72.0, positive, "pixels per inch of the display"),
         Parameter(":VIEWING-DISTANCE", 15.0, positive, "distance of the eyes from the display, in inches"),
-        Parameter(":PROCESS-CURSOR", None, t_or_nil, "a visicon feature for the mouse cursor"),
-        Parameter(":STABLE-LOC-NAMES", True, t_or_nil, "window items in a stable order"),
         Parameter(":KEY-CLOSURE-TIME", 0.01, non_negative, "time from a key's contact to its registering"),
         Parameter(":CURSOR-FITTS-COEFF", 0.1, non_negative, "b of Fitts's law for aimed movements"),
         Parameter(":DEFAULT-TARGET-WIDTH", 1.0, non_negative, "width of targets of no width given"),
