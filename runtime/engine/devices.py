@@ -11,6 +11,10 @@ removes every installed device (Lisp's reset-device).
 What devices signal to the outside — ACT-R's `output-key`, `click-mouse`, `move-cursor` —
 goes through `signal`: whoever monitors that command (a client of `innerspeech serve`, an
 experiment window) is called with its parameters, as Lisp's dispatcher calls its monitors.
+That is how a click reaches a window in ACT-R 7.27: the mouse signals `click-mouse` (model,
+cursor position, finger) and the window, which monitors it, finds the button at that
+position; a window is installed like any device (`define_device`, then `install`), for the
+vision interface.
 """
 from __future__ import annotations
 
