@@ -186,22 +186,29 @@ class Manual(PmModule):
         if cmd is None and request.isa in COMMANDS:
             cmd = request.isa  # `isa press-key`: the chunk-type's default cmd, as ACT-R 7 defines it
         slots = request.slots()
-        if (set(slots) == {"CLEAR"} and slots["CLEAR"] is not None) or (set(slots) == {"CMD"} and cmd == "CLEAR"):
+        clear = set(slots) == {"CLEAR"} and slots["CLEAR"] is not None
+        self._request(request, "CLEAR" if clear else cmd, slots)
+        # whatever came of it, the request's command is the last command (as Lisp's :after method has it)
+        last = "CLEAR" if clear else cmd
+        if last is not None and last != self.last_command:
+            self.change(last=last)
+
+    def _request(self, request: Request, cmd: Any, slots: dict[str, Any]) -> None:
+        if cmd == "CLEAR":
             self.schedule_ms(0, self.clear, details="CLEAR", output="medium")
         elif cmd is None:
             self.model.warn("Invalid command to motor module does not specify the cmd slot.")
-            return
         elif cmd == "PREPARE":
             self._prepare_request(request)
         elif cmd in STYLES or cmd == "PRESS-KEY":
             names = STYLES[cmd][1] if cmd in STYLES else ("KEY",)
             missing = next((n for n in names if request.get(n) is None), None)
             if missing is not None:
+                self.model.warn(f"{cmd} command to :{self.lisp_name} module requires a value for the {missing} slot.")
                 self.model.warn(f"{cmd} request aborted because feature {missing} is missing or specified "
                                 f"multiple times")
-                return
-            values = {n: request.get(n) for n in names}
-            self._event(cmd, values, names)
+            else:
+                self._event(cmd, {n: request.get(n) for n in names}, names)
         elif cmd in PARTIAL:
             values = {n: request.get(n) for n in PARTIAL[cmd] if n in slots}
             self._event(cmd, values, tuple(values))
@@ -210,10 +217,6 @@ class Manual(PmModule):
                              output="medium" if cmd == "EXECUTE" else "low")
         else:
             self.model.warn(f"Invalid command {lisp_princ(cmd)} sent to the manual buffer")
-            return
-        last = "CLEAR" if "CLEAR" in slots and len(slots) == 1 else cmd
-        if last is not None and last != self.last_command:
-            self.change(last=last)
 
     def _event(self, cmd: str, values: dict[str, Any], names: tuple[str, ...]) -> None:
         details = f"{cmd} " + " ".join(f"{n} {lisp_princ(values[n])}" for n in names)

@@ -74,6 +74,8 @@ MODELS = {
     "manual_detail": "the manual module's events at :trace-detail medium, strokes on no device "
                      "(MOTOR-ACTION-PERFORMED), press-key without a keyboard",
     "manual_keypad": "start-hand-at-keypad, the keypad's keys, hand-to-home and hand-to-keypad",
+    "manual_last_command": "an invalid command and a request missing a feature: Lisp's warnings, and still "
+                           "the last command",
     "manual_noise": ":randomize-time with the manual module, :cursor-noise and :incremental-mouse-moves (seeded)",
 }
 NOISY = ["manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
