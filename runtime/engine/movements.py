@@ -106,9 +106,9 @@ class Punch(Movement):
         return single(single(module.initiation_s() + module.burst_s()) + module.burst_s())
 
     def output_events(self, module: PmModule) -> None:
-        manual = _manual(module)
+        hands = _hands(module)
         hand = self.feature("HAND")
-        manual.notify_at(self.exec_s, hand, "PUNCH", manual.hand(hand).pos.finger(self.feature("FINGER")), self)
+        hands.notify_at(self.exec_s, hand, "PUNCH", hands.hand(hand).pos.finger(self.feature("FINGER")), self)
 
 
 @dataclass(eq=False)
@@ -126,7 +126,7 @@ class Hfrt(Movement):
             (not _direction_equal(self.feature("THETA"), last.feature("THETA")))
 
     def fitts(self, module: PmModule, coefficient: float, width: float = 1.0) -> float:
-        return _manual(module).fitts(coefficient, self.feature("R"), width)
+        return _hands(module).fitts(coefficient, self.feature("R"), width)
 
 
 @dataclass(eq=False)
@@ -134,7 +134,7 @@ class Peck(Hfrt):
     style = "PECK"
 
     def prepare_features(self, module: PmModule) -> None:
-        self.updated_pos = _manual(module).moved_finger(self.feature("HAND"), self.feature("FINGER"),
+        self.updated_pos = _hands(module).moved_finger(self.feature("HAND"), self.feature("FINGER"),
                                                         self.feature("R"), self.feature("THETA"))
 
     def exec_time(self, module: PmModule) -> float:
@@ -142,10 +142,10 @@ class Peck(Hfrt):
         return single(module.initiation_s() + max(module.burst_s(), module.randomize(fitts)))
 
     def output_events(self, module: PmModule) -> None:
-        manual = _manual(module)
+        hands = _hands(module)
         hand = self.feature("HAND")
-        manual.schedule_s(self.exec_s, manual.place_hand, hand, self.updated_pos, output=None)
-        manual.notify_at(self.exec_s, hand, "PECK", self.updated_pos.finger(self.feature("FINGER")), self)
+        hands.schedule_s(self.exec_s, hands.place_hand, hand, self.updated_pos, output=None)
+        hands.notify_at(self.exec_s, hand, "PECK", self.updated_pos.finger(self.feature("FINGER")), self)
 
 
 @dataclass(eq=False)
@@ -161,10 +161,10 @@ class PeckRecoil(Hfrt):
         return single(single(self.exec_s + module.burst_s()) + max(module.burst_s(), module.randomize(self.move_s)))
 
     def output_events(self, module: PmModule) -> None:
-        manual = _manual(module)
+        hands = _hands(module)
         hand = self.feature("HAND")
-        start = manual.hand(hand).pos.finger(self.feature("FINGER"))
-        manual.notify_at(self.exec_s, hand, "PECK-RECOIL",
+        start = hands.hand(hand).pos.finger(self.feature("FINGER"))
+        hands.notify_at(self.exec_s, hand, "PECK-RECOIL",
                          polar_move(start, self.feature("R"), self.feature("THETA")), self)
 
 
@@ -180,7 +180,7 @@ class Ply(Hfrt):
         return len(self.feature_slots)
 
     def exec_time(self, module: PmModule) -> float:
-        fitts = _manual(module).fitts(self.coefficient, self.feature("R"), self.width)
+        fitts = _hands(module).fitts(self.coefficient, self.feature("R"), self.width)
         return single(module.initiation_s() + module.randomize(fitts))
 
 
@@ -193,19 +193,19 @@ class HandPly(Ply):
     device: DeviceList | None = None
 
     def prepare_features(self, module: PmModule) -> None:
-        manual = _manual(module)
-        hand = manual.hand(self.feature("HAND")).position(current=False)
+        hands = _hands(module)
+        hand = hands.hand(self.feature("HAND")).position(current=False)
         fingers = dict(hand.fingers) if self.offsets is None else {**hand.fingers, **self.offsets}
         self.updated_pos = replace(hand, loc=polar_move_xy(hand.loc, self.feature("R"), self.feature("THETA")),
                                    fingers=fingers, device=self.device)
 
     def output_events(self, module: PmModule) -> None:
-        manual = _manual(module)
+        hands = _hands(module)
         hand = self.feature("HAND")
         if self.device is not None:
-            manual.schedule_s(self.exec_s, manual.set_hand_device, hand, self.device, output=None, priority=1)
+            hands.schedule_s(self.exec_s, hands.set_hand_device, hand, self.device, output=None, priority=1)
         r, theta = self.feature("R"), self.feature("THETA")
-        manual.schedule_s(self.exec_s, manual.place_hand, hand, self.updated_pos,
+        hands.schedule_s(self.exec_s, hands.place_hand, hand, self.updated_pos,
                           details=f"MOVE-A-HAND {hand} {single_text(r)} {single_text(theta)}")
 
 
@@ -219,26 +219,26 @@ class CursorPly(Ply):
     start: tuple[float, ...] = ()
 
     def prepare_features(self, module: PmModule) -> None:
-        hand = _manual(module).hand(self.feature("HAND")).position(current=False)
+        hand = _hands(module).hand(self.feature("HAND")).position(current=False)
         self.updated_pos = replace(hand, target=self.target)
 
     def output_events(self, module: PmModule) -> None:
-        manual = _manual(module)
+        hands = _hands(module)
         hand = self.feature("HAND")
-        step = manual.param(":INCREMENTAL-MOUSE-MOVES")
+        step = hands.param(":INCREMENTAL-MOUSE-MOVES")
         if step is not None:
             total_ms = round(single(self.exec_s * 1000))
             step_ms = 50 if step is True else round(single(step * 1000))
             steps = max(1, round(total_ms / step_ms))
-            start = tuple(manual.devices.notify(self.cursor, ["CURRENT-POSITION"]) or self.start)
+            start = tuple(hands.devices.notify(self.cursor, ["CURRENT-POSITION"]) or self.start)
             for k in range(1, steps):
                 moved = _minimum_jerk(k * step_ms, self.feature("R"), total_ms)
-                loc = polar_move(start, manual.angle_to_pixels(moved), self.feature("THETA"))
-                manual.schedule_ms(k * step_ms, manual.notify, self.cursor, hand, "MOVE-CURSOR", loc, self,
+                loc = polar_move(start, hands.angle_to_pixels(moved), self.feature("THETA"))
+                hands.schedule_ms(k * step_ms, hands.notify, self.cursor, hand, "MOVE-CURSOR", loc, self,
                                    output=None)
-        manual.schedule_s(self.exec_s, manual.notify, self.cursor, hand, "MOVE-CURSOR", self.target, self,
+        hands.schedule_s(self.exec_s, hands.notify, self.cursor, hand, "MOVE-CURSOR", self.target, self,
                           output=None)
-        manual.schedule_s(self.exec_s, manual.place_hand, hand, self.updated_pos, output=None)
+        hands.schedule_s(self.exec_s, hands.place_hand, hand, self.updated_pos, output=None)
 
 
 def _minimum_jerk(t_ms: float, distance: float, total_ms: float) -> float:
@@ -251,7 +251,7 @@ def _minimum_jerk(t_ms: float, distance: float, total_ms: float) -> float:
     return distance * (10 * f ** 3 - 15 * f ** 4 + 6 * f ** 5)
 
 
-def _manual(module: PmModule) -> Hands:
+def _hands(module: PmModule) -> Hands:
     return cast(Hands, module)
 
 
