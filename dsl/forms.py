@@ -373,11 +373,22 @@ def _spp(found: list[Datum], span: Span) -> n.Node:
     return n.Spp(span, productions, params)
 
 
+def _device_strings(datum: Datum) -> tuple[Datum, ...]:
+    """The items of '(...), (quote (...)) or (list ...): how Lisp files write a device list."""
+    if isinstance(datum, Quote):
+        return datum.datum.items if isinstance(datum.datum, SList) else ()
+    if isinstance(datum, SList) and datum.head() == "QUOTE" and len(datum.items) == 2:
+        return _device_strings(Quote(datum.items[1], datum.span))
+    if isinstance(datum, SList) and datum.head() == "LIST":
+        return datum.items[1:]
+    return ()
+
+
 def _install_device(found: dict[str, Any], span: Span) -> n.Node:
-    quoted = found["devices"]
-    items = quoted.datum.items if isinstance(quoted.datum, SList) else ()
+    given = found["devices"]
+    items = _device_strings(given)
     if not 2 <= len(items) <= 3 or not all(isinstance(item, String) for item in items):
-        raise ShapeError(quoted.span, "a device list is two or three strings: '(\"interface\" \"device\" [\"detail\"])")
+        raise ShapeError(given.span, "a device list is two or three strings: '(\"interface\" \"device\" [\"detail\"])")
     return n.InstallDevice(span, [item for item in items if isinstance(item, String)])
 
 
@@ -389,7 +400,7 @@ MODEL_FORMS: dict[str, AnyForm] = {
     "ADD-DM": Form(Many(CHUNK_DEF), lambda f, s: n.AddDm(s, _chunks(f, s)), "(add-dm (name isa type slot value ...) ...)"),
     "DEFINE-CHUNKS": Form(Many(CHUNK_DEF), lambda f, s: n.DefineChunks(s, _chunks(f, s)), "(define-chunks (name ...) ...)"),
     "GOAL-FOCUS": Form(Seq((("chunk", NAME),)), lambda f, s: n.GoalFocus(s, f["chunk"]), "(goal-focus chunk)"),
-    "INSTALL-DEVICE": Form(Seq((("devices", Of((Quote,), "a quoted device list")),)), _install_device,
+    "INSTALL-DEVICE": Form(Seq((("devices", AnyDatum("a device list")),)), _install_device,
                            "(install-device '(\"interface\" \"device\" [\"detail\"]))"),
     "SET-BASE-LEVELS": Form(Many(BASE_LEVEL), lambda f, s: n.SetBaseLevels(
         s, [n.BaseLevel(e["_span"], e["chunk"], e["value"], e["creation"]) for e in f]), "(set-base-levels (chunk level [time]) ...)"),

@@ -27,7 +27,7 @@ from runtime.engine.chunks import Chunk
 from runtime.engine.devices import DeviceList, Devices, Interface, device_list, lisp_value, plain
 from runtime.engine.keyboard import FINGERS, KEYBOARD, PLACES, KeyboardDevice, Point, standard_offsets
 from runtime.engine.lisp import is_tagged, lisp_princ
-from runtime.engine.module import BufferSpec, Request, register_module
+from runtime.engine.module import BufferSpec, ModuleError, Request, register_module
 from runtime.engine.mouse import MouseDevice
 from runtime.engine.movements import (MOUSE, CursorPly, Hand, HandPly, HandPos, Hfrt, Peck, PeckRecoil, Punch,
                                       home_position, polar_move, polar_move_xy, to_polar)
@@ -87,12 +87,13 @@ class Manual(PmModule):
     @property
     def devices(self) -> Devices:
         devices = self.model.find(Devices)
-        assert devices is not None, "the manual module needs the device module"
+        if devices is None:
+            raise ModuleError("the manual module needs the device module (runtime.engine.devices)")
         return devices
 
     def define_devices(self) -> None:
         """The motor interface and the keyboard and mouse devices (once, when the model starts)."""
-        if self.devices.interfaces.get("motor") is None:
+        if self.model.find(Devices) is not None and self.devices.interfaces.get("motor") is None:
             self.devices.define_interface(Interface("motor", notification=self._interface_notified))
             self.keyboard = KeyboardDevice(self.devices)
             MouseDevice(self.devices)

@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING, Any
 
 from runtime.engine.actr_random import single
 from runtime.engine.audio import INTERNAL, SELF, WORD, Audio
+from runtime.engine.devices import DeviceList, Devices, DeviceType, Interface
 from runtime.engine.lisp import is_tagged, lisp_princ
 from runtime.engine.module import BufferSpec, Request, register_module
 from runtime.engine.params import Parameter, non_negative, number
@@ -107,6 +108,7 @@ class Speech(PmModule):
         `output-speech` line (the reference runs install it)."""
         super().__init__()
         self.microphone = microphone
+        self._installed_by_default = microphone
         self.listeners: list[UtteranceListener] = []
         # (model name, text) at the moment the microphone hears the words: ACT-R's output-speech
         self.microphone_hooks: list[Callable[[str, str], None]] = []
@@ -123,6 +125,20 @@ class Speech(PmModule):
     def reset(self) -> None:
         # registered articulation times outlive a reset, as they do in ACT-R
         super().reset()
+        devices = self.model.find(Devices)
+        if devices is not None and "speech" not in devices.interfaces:
+            devices.define_interface(Interface("speech"))
+            devices.define_device(DeviceType("microphone", init=self._microphone_installed,
+                                             remove=self._microphone_removed))
+
+    def _microphone_installed(self, installed: DeviceList) -> bool:
+        self.microphone = True
+        return True
+
+    def _microphone_removed(self, installed: DeviceList) -> bool:
+        # back to how the module was made: a run that has its microphone from the start keeps it
+        self.microphone = self._installed_by_default
+        return True
 
     def add_listener(self, listener: UtteranceListener) -> None:
         """`listener(utterance)` is called once per utterance, in model time order, when its

@@ -285,14 +285,9 @@ class Session:
     def install_device(self, device: Any) -> list[Any]:
         items = [decode(d) for d in device] if isinstance(device, list) else [decode(device)]
         names = [i for i in items if isinstance(i, str)]
-        if not names or names[0] not in DEVICES:
-            return self.model_command("install-device", True, device)
-        self.microphone = True
-        model = self.current()
-        speech: Any = model.modules.get("SPEECH")
-        if speech is not None:
-            speech.microphone = True
-        return [device]
+        if names[:2] == list(DEVICES):
+            self.microphone = True  # here the microphone stays for the models loaded after this one
+        return self.model_command("install-device", True, device)
 
     def model_command(self, command: str, strings: bool, *params: Any) -> list[Any]:
         """One of the commands the model's modules serve, with the client's values as Lisp's."""

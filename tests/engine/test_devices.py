@@ -11,6 +11,7 @@ from compiler.build import load_model
 from runtime.engine.devices import Devices, DeviceType, Interface
 from runtime.engine.manual import Manual
 from runtime.engine.model import Model
+from runtime.engine.speech import Speech
 from runtime.engine.trace import RecordingSink
 
 REFERENCE = Path(__file__).resolve().parents[1] / "data" / "reference"
@@ -139,3 +140,14 @@ def test_hands_placed_by_command(keys):
     assert manual.hands["RIGHT"].pos.loc == (28, 2)
     assert warnings(sink) == ["#|Warning: Invalid hand MIDDLE specified in set-hand-location-fct. |#",
                               "#|Warning: Installing a default mouse because of start-hand-at-mouse. |#"]
+
+
+def test_the_microphone_is_a_device_of_the_speech_interface(keys):
+    model, devices, _ = keys
+    speech = model.find(Speech)
+    assert speech is not None
+    speech.microphone = False
+    assert devices.install(("speech", "microphone")) == ("speech", "microphone")
+    assert speech.microphone and devices.current("speech") == [("speech", "microphone")]
+    assert devices.remove(("speech", "microphone"))
+    assert speech.microphone  # as the module was made: with its microphone (Speech(microphone=True))
