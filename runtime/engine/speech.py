@@ -131,6 +131,11 @@ class Speech(PmModule):
             devices.define_device(DeviceType("microphone", init=self._microphone_installed,
                                              remove=self._microphone_removed))
 
+    def made_with_microphone(self, on: bool) -> None:
+        """Whether the module hears itself without a microphone device installed (the CLI's runs
+        do; innerspeech serve's only once a client installs one); a removed microphone returns to this."""
+        self.microphone = self._installed_by_default = on
+
     def _microphone_installed(self, installed: DeviceList) -> bool:
         self.microphone = True
         return True

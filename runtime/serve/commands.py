@@ -47,8 +47,8 @@ SIGNALS = {
 # strings (Lisp's device lists) rather than becoming names.
 MODEL_COMMANDS = {"install-device": True, "remove-device": True, "current-devices": True,
                   "defined-devices": True, "defined-interfaces": True, "start-hand-at-mouse": False,
-                  "start-hands-at-home": False, "start-hand-at-key": True, "start-hand-at-keypad": False, "set-hand-location": False, "set-hand-location-fct": False,
-                  "set-cursor-position": True}
+                  "start-hands-at-home": False, "start-hand-at-key": True, "start-hand-at-keypad": False,
+                  "set-hand-location": False, "set-hand-location-fct": False, "set-cursor-position": True}
 
 
 def resolve_path(text: str, root: Path | None) -> Path:
@@ -143,7 +143,7 @@ class Session:
         model.dispatch = lambda command, values: self._dispatch(model, command, values)
         speech: Any = model.modules.get("SPEECH")
         if speech is not None:
-            speech.microphone = self.microphone
+            speech.made_with_microphone(self.microphone)
             speech.microphone_hooks.append(self._output_speech)
         devices = model.find(Devices)
         if devices is not None:

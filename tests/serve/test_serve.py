@@ -413,3 +413,14 @@ def test_devices_installed_and_removed_by_a_client(client):
     assert client.evaluate("current-devices", "motor") == [[["motor", "cursor", "mouse"], ["motor", "keyboard"]]]
     assert client.evaluate("set-hand-location", "right", 28, 2, ["motor", "cursor", "mouse"]) == [True]
     assert client.evaluate("set-cursor-position", 10, 20) == [[10, 20, 1080]]
+
+
+def test_the_microphone_removed_hears_nothing(client):
+    heard = []
+    client.add_command("speech-heard", lambda model, text: heard.append(text))
+    client.call("monitor", "output-speech", "speech-heard")
+    gather(client)
+    assert client.evaluate("current-devices", "speech") == [[["speech", "microphone"]]]
+    assert client.evaluate("remove-device", ["speech", "microphone"]) == [True]
+    client.evaluate("run", 10)
+    assert heard == []
