@@ -283,11 +283,22 @@ class Session:
         return [encode(model.params[key], True)]
 
     def install_device(self, device: Any) -> list[Any]:
-        items = [decode(d) for d in device] if isinstance(device, list) else [decode(device)]
-        names = [i for i in items if isinstance(i, str)]
-        if names[:2] == list(DEVICES):
-            self.microphone = True  # here the microphone stays for the models loaded after this one
+        self._microphone(device, True)
         return self.model_command("install-device", True, device)
+
+    def remove_device(self, device: Any) -> list[Any]:
+        self._microphone(device, False)
+        return self.model_command("remove-device", True, device)
+
+    def _microphone(self, device: Any, on: bool) -> None:
+        """Here the speech microphone a client installs stays through resets and for the models
+        loaded after this one, until the client removes it."""
+        items = [decode(d) for d in device] if isinstance(device, list) else [decode(device)]
+        if items[:2] == list(DEVICES):
+            self.microphone = on
+            speech: Any = self.current().modules.get("SPEECH")
+            if speech is not None:
+                speech.made_with_microphone(on)
 
     def model_command(self, command: str, strings: bool, *params: Any) -> list[Any]:
         """One of the commands the model's modules serve, with the client's values as Lisp's."""
@@ -585,7 +596,8 @@ class Session:
             "act-r-random": self.act_r_random, "act-r-running-p": self.running,
             "correlation": self.correlation, "mean-deviation": self.mean_deviation,
             **{command: (lambda *params, command=command, strings=strings: self.model_command(command, strings, *params))
-               for command, strings in MODEL_COMMANDS.items() if command != "install-device"},
+               for command, strings in MODEL_COMMANDS.items() if command not in ("install-device", "remove-device")},
+            "remove-device": self.remove_device,
         }
 
 
