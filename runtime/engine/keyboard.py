@@ -67,9 +67,10 @@ def _peck(hand: str, finger: str, r: float, theta: float, place: str | None = No
 L, R = "LEFT", "RIGHT"
 # (column, row, names, stroke): each key's own position
 _KEYS: tuple[tuple[int, int, tuple[str, ...], Stroke | None], ...] = (
-    (0, 0, ("esc", "escape"), None),
-    *((x, 0, (f"f{n}",), None) for x, n in ((2, 1), (3, 2), (4, 3), (5, 4), (7, 5), (8, 6), (9, 7), (10, 8),
-                                            (12, 9), (13, 10), (14, 11), (15, 12))),
+    # (the names as 7.27 spells them: a stroke at a key prints its first name)
+    (0, 0, ("ESC", "ESCAPE"), None),
+    *((x, 0, (name,), None) for x, name in ((2, "F1"), (3, "f2"), (4, "f3"), (5, "f4"), (7, "F5"), (8, "f6"),
+                                            (9, "f7"), (10, "f8"), (12, "F9"), (13, "f10"), (14, "f11"), (15, "f12"))),
     (17, 0, ("f13", "print-screen"), None), (18, 0, ("f14", "scroll-lock"), None), (19, 0, ("f15", "pause"), None),
     # the number row
     (0, 2, ("`", "backquote"), _peck(L, "PINKIE", 2.24, -2.03)),
