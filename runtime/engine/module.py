@@ -140,6 +140,11 @@ class Module:
             return self.error == (value is True)
         raise ModuleError(f"the {self.name} module has no query {query} for ?{buffer.lower()}>")
 
+    def status(self, buffer: str) -> list[tuple[str, Any]]:
+        """What buffer-status prints for the module after the buffer's own queries (Lisp's
+        status function of the buffer): (label, value) pairs."""
+        return []
+
     def commands(self) -> dict[str, Callable[..., Any]]:
         """ACT-R commands the module serves (`install-device` ...), by lower-case name: called
         from the model's Lisp and by clients of innerspeech serve with Lisp values (the tables'

@@ -137,6 +137,11 @@ class PmModule(Module):
         raise ModuleError(f"?{buffer.lower()}> {query.lower()} {lisp_princ(value)}: not a query of the "
                           f"{buffer.lower()} buffer")
 
+    def status(self, buffer: str) -> list[tuple[str, Any]]:
+        states = (("preparation", self.preparation), ("processor", self.processor), ("execution", self.execution))
+        return [(f"{name} {value}", state == value.upper()) for name, state in states for value in ("free", "busy")] \
+            + [("last-command", self.last_command)]
+
     def jammed(self) -> bool:
         """A movement asked for while features are being prepared is lost (ACT-R's jam)."""
         if self.preparation == BUSY:

@@ -381,10 +381,11 @@ class Session:
         names = [self._buffer_name(b) for b in buffers] or sorted(model.buffers.buffers)
         for buffer in names:
             query = model.buffers.query
-            lines = [f"{buffer}:"]
-            for q, v in (("BUFFER", "EMPTY"), ("BUFFER", "FULL"), ("BUFFER", "FAILURE"), ("BUFFER", "REQUESTED"),
-                         ("BUFFER", "UNREQUESTED"), ("STATE", "FREE"), ("STATE", "BUSY"), ("STATE", "ERROR")):
-                lines.append(f"  {q.lower()} {v.lower():<13}: {'T' if query(buffer, q, v) else 'NIL'}")
+            status = [(f"{q.lower()} {v.lower()}", query(buffer, q, v))
+                      for q, v in (("BUFFER", "EMPTY"), ("BUFFER", "FULL"), ("BUFFER", "FAILURE"), ("BUFFER", "REQUESTED"),
+                                   ("BUFFER", "UNREQUESTED"), ("STATE", "FREE"), ("STATE", "BUSY"), ("STATE", "ERROR"))]
+            status += model.buffers[buffer].module.status(buffer)
+            lines = [f"{buffer}:", *(f"  {label:<22}: {lisp_repr(value)}" for label, value in status)]
             self.say("command-trace", "\n".join(lines))
         return [names]
 

@@ -122,7 +122,7 @@ def test_memory_and_buffers(client):
     assert client.evaluate("mod-focus", "state", "hearing") == [client.evaluate("buffer-read", "goal")[0]]
     assert client.evaluate("buffer-slot-value", "goal", "state") == ["HEARING"]
     client.evaluate("buffer-status", "goal")
-    assert "  state free         : T\n" in printed
+    assert "  state free            : T\n" in printed  # Lisp ACT-R's columns
     assert client.evaluate("whynot", "say-it") == [None]
     assert "Production SAY-IT does NOT match.\n" in printed
     assert client.evaluate("pdisable", "attend") == [True]
@@ -392,6 +392,16 @@ def test_a_client_monitors_the_keys_the_model_presses(client):
                            ("MANUAL-KEYS", "j", 860)]
     assert [key for _, key, _ in pressed] == ["a", "s", "j", "j", "g", "h", "1", "space", "return", "d", "k", "x",
                                               "b", "k"]
+    printed = []
+    client.add_command("printed", lambda text: printed.append(text))
+    client.call("monitor", "command-trace", "printed")
+    client.evaluate("buffer-status", "manual")
+    # as Lisp ACT-R prints it after the run: the buffer's queries, then the module's states
+    assert printed[0] == "MANUAL:\n" and printed[-7:] == [
+        "  preparation free      : T\n", "  preparation busy      : NIL\n",
+        "  processor free        : T\n", "  processor busy        : NIL\n",
+        "  execution free        : T\n", "  execution busy        : NIL\n",
+        "  last-command          : PRESS-KEY\n"]
 
 
 def test_devices_installed_and_removed_by_a_client(client):
