@@ -45,6 +45,7 @@ test: $(BIN)/innerspeech ros-deps
 
 bench: $(BIN)/innerspeech
 	$(BIN)/python bench/engine.py
+	$(BIN)/python bench/manual.py
 	$(BIN)/python bench/scale.py
 	$(BIN)/python bench/body.py
 	$(BIN)/python bench/experiment.py
