@@ -11,6 +11,7 @@ then the `sgp` overrides applied. All randomness comes from `model.rng`, ACT-R's
 """
 from __future__ import annotations
 
+import inspect
 from collections.abc import Callable, Iterable
 from typing import Any, TypeVar
 
@@ -99,6 +100,10 @@ class Model:
         """An ACT-R command from the model's Lisp: one its modules serve, else the dispatcher's."""
         served = self.commands.get(command.lower())
         if served is not None:
+            try:
+                inspect.signature(served).bind(*values)
+            except TypeError:  # a string-headed form's call is not checked by the compiler
+                raise lisp.LispError(f"{command}: wrong number of arguments ({len(values)})", command) from None
             return served(*values)
         if self.dispatch is None:
             raise lisp.LispError(f'the ACT-R command "{command}" is not available: commands come from the clients of '

@@ -151,3 +151,14 @@ def test_the_microphone_is_a_device_of_the_speech_interface(keys):
     assert speech.microphone and devices.current("speech") == [("speech", "microphone")]
     assert devices.remove(("speech", "microphone"))
     assert speech.microphone  # as the module was made: with its microphone (Speech(microphone=True))
+
+
+def test_a_command_called_with_the_wrong_arguments_is_a_positioned_error(tmp_path, capsys):
+    from runtime.cli import main
+
+    source = tmp_path / "m.lisp"
+    source.write_text('(define-model m\n  (add-dm (g isa chunk))\n  (goal-focus g)\n'
+                      '  (p a =goal> ==> !eval! ("install-device" 1 2 3) -goal>))\n')
+    assert main(["run", str(source), "--time", "1"]) == 1
+    assert f"{source}:4: error in production A at 0.050 s: install-device: wrong number of arguments (3)" \
+        in capsys.readouterr().err
