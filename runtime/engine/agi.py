@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 from runtime.engine import lisp
 from runtime.engine.devices import DeviceList, DeviceType, Devices, Interface, plain
@@ -390,15 +390,22 @@ class Agi(Module):
             return key if key is not None and self.add_items(reference, key) else None
         return add
 
+    # the ACT-R commands the module serves, by name: the method (or add-to-window maker) of each
+    COMMANDS: ClassVar[dict[str, str]] = {
+        "open-exp-window": "open", "close-exp-window": "close", "close-all-exp-windows": "close_all",
+        "select-exp-window": "select", "clear-exp-window": "clear",
+        "create-text-for-exp-window": "create_text", "create-button-for-exp-window": "create_button",
+        "create-line-for-exp-window": "create_line", "add-text-to-exp-window": "+create_text",
+        "add-button-to-exp-window": "+create_button", "add-line-to-exp-window": "+create_line",
+        "modify-line-for-exp-window": "modify_line", "add-items-to-exp-window": "add_items",
+        "remove-items-from-exp-window": "remove_items", "visible-virtuals-available?": "visible_virtuals",
+    }
+
+    @staticmethod
+    def visible_virtuals() -> Any:
+        """No display handler: windows are virtual."""
+        return None
+
     def commands(self) -> dict[str, Callable[..., Any]]:
-        return {
-            "open-exp-window": self.open, "close-exp-window": self.close, "close-all-exp-windows": self.close_all,
-            "select-exp-window": self.select, "clear-exp-window": self.clear,
-            "create-text-for-exp-window": self.create_text, "create-button-for-exp-window": self.create_button,
-            "create-line-for-exp-window": self.create_line,
-            "add-text-to-exp-window": self._create_and_add(self.create_text),
-            "add-button-to-exp-window": self._create_and_add(self.create_button),
-            "add-line-to-exp-window": self._create_and_add(self.create_line),
-            "modify-line-for-exp-window": self.modify_line, "add-items-to-exp-window": self.add_items, "remove-items-from-exp-window": self.remove_items,
-            "visible-virtuals-available?": lambda: None,  # no display handler: windows are virtual
-        }
+        return {name: self._create_and_add(getattr(self, method[1:])) if method.startswith("+")
+                else getattr(self, method) for name, method in self.COMMANDS.items()}

@@ -44,7 +44,7 @@ Alist = list  # of Pairs
 
 GOAL_STYLE, IMAGINAL_STYLE, RETRIEVAL_STYLE = "GOAL", "IMAGINAL", "RETRIEVAL"
 PERCEPTUAL_STYLE, MOTOR_STYLE = "PERCEPTUAL", "MOTOR"
-# each buffer's compilation style (ACT-R gives the vocal buffer the default, motor, style)
+# each buffer's compilation style (ACT-R gives the vocal and manual buffers the default, motor, style)
 STYLES = {"GOAL": GOAL_STYLE, "IMAGINAL": IMAGINAL_STYLE, "RETRIEVAL": RETRIEVAL_STYLE,
           "AURAL": PERCEPTUAL_STYLE, "AURAL-LOCATION": PERCEPTUAL_STYLE, "VOCAL": MOTOR_STYLE,
           "VISUAL": PERCEPTUAL_STYLE, "VISUAL-LOCATION": PERCEPTUAL_STYLE, "MANUAL": MOTOR_STYLE}

@@ -11,6 +11,7 @@ then the `sgp` overrides applied. All randomness comes from `model.rng`, ACT-R's
 """
 from __future__ import annotations
 
+import inspect
 from collections.abc import Callable, Iterable
 from typing import Any, TypeVar
 
@@ -31,6 +32,7 @@ from runtime.engine.vision import Vision
 from ruletables import FORMAT
 from ruletables.schema import ChunkTable, CommandName
 from ruletables.bulk import collector_paused
+from ruletables.lisp_forms import MODEL_COMMANDS
 
 M = TypeVar("M", bound=Module)
 
@@ -99,6 +101,10 @@ class Model:
         """An ACT-R command from the model's Lisp: one its modules serve, else the dispatcher's."""
         served = self.commands.get(command.lower())
         if served is not None:
+            try:
+                inspect.signature(served).bind(*values)
+            except TypeError:  # a string-headed form's call is not checked by the compiler
+                raise lisp.LispError(f"{command}: wrong number of arguments ({len(values)})", command) from None
             return served(*values)
         if self.dispatch is None:
             raise lisp.LispError(f'the ACT-R command "{command}" is not available: commands come from the clients of '
@@ -144,19 +150,25 @@ class Model:
         # `sgp :seed`, replayed below, starts it again (the run's seed applied when it was built)
         for module in self.modules.values():
             module.reset()
-        # as Lisp ACT-R's reload does: the file's defuns and globals afresh, before the model
-        for expr, loc in self.tables.get("LISP", ()):
-            try:
-                lisp.evaluate(expr, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.call))
-            except lisp.LispError as exc:
-                raise ModelError(f"{self.where(loc)}: {exc}") from None
+        # as Lisp ACT-R's reload does: the file's defuns and globals afresh, before the model; its
+        # calls of the model's own commands (install-device ...) after it, as they need the model
+        forms = self.tables.get("LISP", ())
+        self._evaluate_toplevel(f for f in forms if not _calls_model_command(f[0]))
         for command in self.tables.get("COMMANDS", ()):
             self._command(*command)
+        self._evaluate_toplevel(f for f in forms if _calls_model_command(f[0]))
         for name, value in self.overrides:
             self.sgp(name, value)
         self._sync_trace()
         for text in self.procedural.definition_warnings:
             self.warn(text)
+
+    def _evaluate_toplevel(self, forms: Iterable[tuple[Any, tuple[int, int] | None]]) -> None:
+        for expr, loc in forms:
+            try:
+                lisp.evaluate(expr, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.call))
+            except lisp.LispError as exc:
+                raise ModelError(f"{self.where(loc)}: {exc}") from None
 
     def sgp(self, name: str, value: Any, loc: tuple[int, int] | None = None) -> None:
         try:
@@ -312,6 +324,10 @@ class Model:
 
 
 _PRIORITIES = {"MAX": MAX, "MIN": MIN}
+def _calls_model_command(expr: Any) -> bool:
+    """A top-level form that calls one of the model's own commands (install-device ...)."""
+    return lisp.is_tagged(expr, "list") and bool(expr[1]) and expr[1][0] in MODEL_COMMANDS
+
 
 # What each model command does, by its name in the tables (ruletables.schema.CommandName).
 _COMMANDS: dict[str, Callable[[Model, Any, tuple[int, int] | None], None]] = {
@@ -322,6 +338,8 @@ _COMMANDS: dict[str, Callable[[Model, Any, tuple[int, int] | None], None]] = {
     CommandName.SET_BUFFER_CHUNK: Model._set_buffer_chunk,
     CommandName.SCHEDULE_EVENT: Model._schedule_event,
     CommandName.LISP: Model._lisp,
+    CommandName.INSTALL_DEVICE: lambda model, args, loc: model.call("install-device",
+                                                                    [lisp.make_list([("str", d) for d in args])]),
     CommandName.SET_BASE_LEVELS: lambda model, args, loc: model.declarative.set_base_levels(args),
     CommandName.SET_ALL_BASE_LEVELS: lambda model, args, loc: model.declarative.set_all_base_levels(*args),
     CommandName.SET_SIMILARITIES: lambda model, args, loc: model.declarative.set_similarities(args),

@@ -51,6 +51,8 @@ MODELS = {
                         "requested again, an unharvested retrieval buffer, the goal's buffer variable",
     "compile_imaginal": "production compilation of the imaginal style (+imaginal>, =imaginal>, *imaginal>, "
                         "-imaginal>), paired associates with rewards, compiled productions firing",
+    "compile_manual": "production compilation of the motor style on the manual buffer: requests composed "
+                      "with the next step, a state-free query after a request preventing it",
     "compile_voice": "production compilation of the perceptual (aural, aural-location) and motor (vocal) styles",
     "compile_edges": "production compilation: an indirect request (invalid), retrieval modifications "
                      "(a style's reason in each direction), the buffer's variable in an action",
@@ -86,6 +88,16 @@ MODELS = {
                     "re-used, click-mouse, a move to where the cursor is (aborted), hand-to-home",
     "manual_states": "jamming, prepare and execute, clear, processor / execution / last-command queries, "
                      "the motor timing parameters, an unknown key and command",
+    "manual_hands": "set-hand-location-fct, start-hand-at-key, start-hand-at-mouse at the file's top level, "
+                    "press-key off the home row and off the keyboard, point-hand-at-key with standard offsets, "
+                    "a peck's moved finger, hand-to-home already home, a click and a cursor move on the wrong "
+                    "device, a prepared peck executed twice",
+    "speech_clear": "the vocal module's clear while preparing (no jam) and when free, as the manual module's",
+    "manual_detail": "the manual module's events at :trace-detail medium, strokes on no device "
+                     "(MOTOR-ACTION-PERFORMED), press-key without a keyboard",
+    "manual_keypad": "start-hand-at-keypad, the keypad's keys, hand-to-home and hand-to-keypad",
+    "manual_last_command": "an invalid command and a request missing a feature: Lisp's warnings, and still "
+                           "the last command",
     "manual_noise": ":randomize-time with the manual module, :cursor-noise and :incremental-mouse-moves (seeded)",
     "vis_attend": "vision: :visual-num-finsts running out, re-encoding when the attended feature changes and "
                   "when it goes away (state error), a scene change, +visual> cmd clear, state and last-command "
