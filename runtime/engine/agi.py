@@ -122,7 +122,7 @@ class Agi(Module):
     def _show(self, item: Item) -> None:
         vision = self._vision()
         if vision is not None:
-            self.features[id(item)] = vision.add_visicon_features(item.features())
+            self.features[id(item)] = vision.add_visicon_features(item.features(vision.string_features))
 
     def _hide(self, item: Item) -> None:
         names = [n for n in self.features.pop(id(item), []) if n is not None]
@@ -340,7 +340,7 @@ class Agi(Module):
         names = self.features.get(id(line))
         vision = self._vision()
         if names and names[0] is not None and vision is not None:
-            vision.modify_visicon_features([[names[0], *line.features()[0][2:]]])
+            vision.modify_visicon_features([[names[0], *line.features(vision.string_features)[0][2:]]])
         return key
 
     def add_items(self, reference: Any, *keys: Any) -> Any:

@@ -2,10 +2,10 @@
 
 ACT-R 7.27's virtual window (devices/virtual/device.lisp and uwi.lisp) holds text, buttons and
 lines; when a model can see the window, each item becomes visicon features built as Lisp
-builds them: a text item one `text` feature per word (the vision module's chop-string splits a
-line into words, runs of other marks, and spaces), a button an `oval` with its label's words
-over it, a line one `line` feature with its ends. Features are flat slot/value lists in the
-engine's value encoding, ready for the vision module's add-visicon-features.
+builds them: a text item one `text` feature per word (the vision module's build-string-feats,
+which chop-string's words, runs of other marks and spaces place), a button an `oval` with its
+label's words over it, a line one `line` feature with its ends. Features are flat slot/value
+lists in the engine's value encoding, ready for the vision module's add-visicon-features.
 
 Sizes follow Lisp's integer arithmetic: `round` is Lisp's (halves to even), a text item's
 height is its font size / 1.2 and each character font size / (12/7) pixels wide.
@@ -19,10 +19,10 @@ from typing import Any, Callable
 
 import numpy as np
 
+from runtime.engine.visicon import string_features
 from ruletables.codec import lisp_string, make_list
 
 Feature = list[Any]
-WidthOf = Callable[[str], int]
 
 
 def lisp_round(x: Fraction | int | float) -> int:
@@ -43,64 +43,9 @@ def line_height(text_height: int) -> int:
     return max(lisp_round(float(np.float32(text_height) / np.float32(0.8))), text_height + 1)
 
 
-def _state(char: str, word_chars: frozenset[str]) -> str:
-    if char.isalnum() or char in word_chars:
-        return "WORD"
-    if not char.isprintable() or char == " ":
-        return "SPACE"
-    return "MISC"
-
-
-def chop_string(line: str, word_chars: frozenset[str] = frozenset()) -> list[str | int]:
-    """ACT-R's chop-string: the words and mark runs of a line (strings) and the spaces between
-    them (counts), character for character as Lisp's state machine runs, quirks included (the
-    space count is only reset inside a word, as there)."""
-    if not line:
-        return []
-    old = _state(line[0], word_chars)
-    word, count, out = "", 0, []  # type: str, int, list[str | int]
-    for char in line:
-        state = _state(char, word_chars)
-        if state == old and state in ("WORD", "MISC"):
-            word += char
-            count = 0
-        elif old in ("WORD", "MISC") and state != old:
-            out.append(word)
-            word = "" if state == "SPACE" else char
-        elif old == "SPACE" and state != old:
-            out.append(count + 1)
-            word += char
-        else:
-            count += 1
-        old = state
-    if word:
-        out.append(word)
-    if out and isinstance(out[0], int):
-        out[0] -= 1
-    return out
-
-
-def string_features(text: str, start_x: int, y: int, width_of: WidthOf, height: int, line_step: int,
-                    x_of_line: Callable[[str, int], int] | None = None, x_off: int = 0, y_off: int = 0,
-                    word_chars: frozenset[str] = frozenset()) -> list[Feature]:
-    """ACT-R's build-string-feats: a `text` feature per word of each line, centred on the word."""
-    if text == "":
-        return []
-    space = width_of(" ")
-    features: list[Feature] = []
-    for line in text.split("\n"):
-        x = x_of_line(line, start_x) if x_of_line is not None else start_x
-        for word in chop_string(line, word_chars):
-            if isinstance(word, str):
-                width = width_of(word)
-                features.append(["ISA", make_list(["VISUAL-LOCATION", "TEXT"]), "SCREEN-Y", y + y_off,
-                                 "HEIGHT", height, "VALUE", make_list(["TEXT", lisp_string(word)]),
-                                 "WIDTH", width, "SCREEN-X", x + x_off + lisp_round(Fraction(width, 2))])
-                x += width
-            else:
-                x += word * space
-        y += line_step
-    return features
+# How an item's text becomes features: the vision module's build-string-feats (its
+# Vision.string_features, in the model's location slots and with its word characters).
+StringFeatures = Callable[..., list[Feature]]
 
 
 @dataclass
@@ -117,7 +62,7 @@ class Item:
 
     handles_clicks = False
 
-    def features(self, word_chars: frozenset[str] = frozenset()) -> list[Feature]:
+    def features(self, strings: StringFeatures = string_features) -> list[Feature]:
         raise NotImplementedError
 
     def contains(self, x: float, y: float) -> bool:
@@ -136,12 +81,12 @@ class TextItem(Item):
     def width_of(self, text: str) -> int:
         return len(text) * _char_width(self.font_size)
 
-    def features(self, word_chars: frozenset[str] = frozenset()) -> list[Feature]:
+    def features(self, strings: StringFeatures = string_features) -> list[Feature]:
         text_height = _text_height(self.font_size)
         step = line_height(text_height)
         x_off, y_off = self._offset()
-        feats = string_features(self.text, self.x + 1, self.y + lisp_round(Fraction(step, 2)), self.width_of,
-                                text_height, step, x_off=x_off, y_off=y_off, word_chars=word_chars)
+        feats = strings(self.text, self.x + 1, self.y + lisp_round(Fraction(step, 2)), self.width_of, text_height,
+                        step, x_off=x_off, y_off=y_off)
         return [f + ["COLOR", self.color] for f in feats]
 
 
@@ -161,16 +106,15 @@ class ButtonItem(Item):
     def width_of(text: str) -> int:
         return 7 * len(text)
 
-    def features(self, word_chars: frozenset[str] = frozenset()) -> list[Feature]:
+    def features(self, strings: StringFeatures = string_features) -> list[Feature]:
         step = line_height(self.TEXT_HEIGHT)
         lines = self.text.count("\n") + 1
         cx = self.x + lisp_round(Fraction(self.width, 2))
         cy = self.y + lisp_round(Fraction(self.height, 2))
         x_off, y_off = self._offset()
-        words = string_features(self.text, cx, lisp_round(cy - Fraction(step * (lines - 1), 2)), self.width_of,
-                                self.TEXT_HEIGHT, step,
-                                x_of_line=lambda line, start: start - lisp_round(Fraction(self.width_of(line), 2)),
-                                x_off=x_off, y_off=y_off, word_chars=word_chars)
+        words = strings(self.text, cx, lisp_round(cy - Fraction(step * (lines - 1), 2)), self.width_of,
+                        self.TEXT_HEIGHT, step, x_off=x_off, y_off=y_off,
+                        x_of=lambda line, start: start - lisp_round(Fraction(self.width_of(line), 2)))
         oval = ["ISA", make_list(["VISUAL-LOCATION", "OVAL"]), "SCREEN-X", x_off + cx, "SCREEN-Y", y_off + cy,
                 "WIDTH", self.width, "HEIGHT", self.height,
                 "VALUE", make_list(["OVAL", lisp_string(self.text) if words else None]), "COLOR", self.color]
@@ -192,7 +136,7 @@ def orientation(x1: int, y1: int, x2: int, y2: int) -> int:
 class LineItem(Item):
     """Lisp keeps a line's start in x/y and its end in width/height."""
 
-    def features(self, word_chars: frozenset[str] = frozenset()) -> list[Feature]:
+    def features(self, strings: StringFeatures = string_features) -> list[Feature]:
         x_off, y_off = self._offset()
         x1, y1, x2, y2 = self.x, self.y, self.width, self.height
         # ACT-R 7.27 offsets the line's screen-y by the window's x: kept, so the features are Lisp's

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from runtime.engine.window_items import (ButtonItem, LineItem, TextItem, Window, chop_string, lisp_round,
-                                         orientation)
+from runtime.engine.visicon import chop_string
+from runtime.engine.window_items import ButtonItem, LineItem, TextItem, Window, lisp_round, orientation
 
 VISICON = Path(__file__).resolve().parents[1] / "data" / "agi" / "window_items.visicon"
 ROW = re.compile(r'VISUAL-LOCATION(\d+)\s+NEW\s+\(\s*(-?\d+)\s+(-?\d+)\s+\d+\)\s+(\w+)\s+(\w+)\s+("[^"]*"|\S+)\s+(\d+)\s+(\d+)')
@@ -66,7 +66,7 @@ def test_a_line_of_text_is_chopped_as_lisp_chops_it():
     # the space count is reset only inside a word of two or more characters, as in Lisp: the
     # positions of window_items.visicon ("a" at 49, "b" at 77 ...) follow from these counts
     assert chop_string("  a b  c d ..x") == [2, "a", 3, "b", 4, "c", 4, "d", 4, "..", "x"]
-    assert chop_string("can't", frozenset("'")) == ["can't"]
+    assert chop_string("can't", "'") == ["can't"]
 
 
 @pytest.mark.parametrize(("x", "rounded"), [(0.5, 0), (1.5, 2), (2.5, 2), (-0.5, 0), (17.5, 18), (3.4, 3)])
