@@ -137,3 +137,11 @@ def test_zbrodoff_times_are_within_the_spread_unit4_reports(home):
     assert counts == [64] * 9
     for got, reported in zip(times, [2.406, 3.045, 3.643, 2.395, 3.043, 3.658, 2.392, 3.047, 3.643]):
         assert abs(got - reported) < 0.05
+
+
+def test_siegler_fits_the_childrens_data_within_unit5s_spread(home):
+    # unit 5: CORRELATION 0.947, MEAN DEVIATION 0.066 in an example run (noisy: no :seed)
+    out = task(home, "siegler", "experiment(100)")
+    figures = dict(line.split(":") for line in out.splitlines() if line.startswith(("CORRELATION", "MEAN DEVIATION")))
+    assert abs(float(figures["CORRELATION"]) - 0.947) < 0.03
+    assert float(figures["MEAN DEVIATION"]) < 0.1
