@@ -390,15 +390,19 @@ class Agi(Module):
             return key if key is not None and self.add_items(reference, key) else None
         return add
 
-    # the ACT-R commands the module serves, by name: the method (or add-to-window maker) of each
+    # the ACT-R commands the module serves, by name: the method of each, and the add-…-to-exp-window
+    # commands, each a create-… command whose item is added to the window at once
     COMMANDS: ClassVar[dict[str, str]] = {
         "open-exp-window": "open", "close-exp-window": "close", "close-all-exp-windows": "close_all",
         "select-exp-window": "select", "clear-exp-window": "clear",
         "create-text-for-exp-window": "create_text", "create-button-for-exp-window": "create_button",
-        "create-line-for-exp-window": "create_line", "add-text-to-exp-window": "+create_text",
-        "add-button-to-exp-window": "+create_button", "add-line-to-exp-window": "+create_line",
-        "modify-line-for-exp-window": "modify_line", "add-items-to-exp-window": "add_items",
-        "remove-items-from-exp-window": "remove_items", "visible-virtuals-available?": "visible_virtuals",
+        "create-line-for-exp-window": "create_line", "modify-line-for-exp-window": "modify_line",
+        "add-items-to-exp-window": "add_items", "remove-items-from-exp-window": "remove_items",
+        "visible-virtuals-available?": "visible_virtuals",
+    }
+    ADDERS: ClassVar[dict[str, str]] = {
+        "add-text-to-exp-window": "create_text", "add-button-to-exp-window": "create_button",
+        "add-line-to-exp-window": "create_line",
     }
 
     @staticmethod
@@ -407,5 +411,5 @@ class Agi(Module):
         return None
 
     def commands(self) -> dict[str, Callable[..., Any]]:
-        return {name: self._create_and_add(getattr(self, method[1:])) if method.startswith("+")
-                else getattr(self, method) for name, method in self.COMMANDS.items()}
+        return {**{name: getattr(self, method) for name, method in self.COMMANDS.items()},
+                **{name: self._create_and_add(getattr(self, method)) for name, method in self.ADDERS.items()}}

@@ -52,7 +52,7 @@ MODEL_COMMANDS = {"install-device": True, "remove-device": True, "current-device
                   "defined-devices": True, "defined-interfaces": True, "start-hand-at-mouse": False,
                   "start-hands-at-home": False, "start-hand-at-key": True, "start-hand-at-keypad": False,
                   "set-hand-location": False, "set-hand-location-fct": False, "set-cursor-position": True,
-                  **{name: True for name in Agi.COMMANDS}}
+                  **{name: True for name in (*Agi.COMMANDS, *Agi.ADDERS)}}
 
 
 def resolve_path(text: str, root: Path | None) -> Path:
