@@ -650,10 +650,18 @@ class Vision(Module):
         self.unstuff_event = self.schedule_ms(delay, self._unstuff, feature, output=None, maintenance=True)
 
     def buffer_cleared(self, buffer: str, chunk: Chunk) -> None:
+        copy = self._copies.get(chunk.name)
+        twin = self.model.chunks.get(chunk.name)
+        if copy is not None and twin is not None and twin is not chunk:
+            # merged into an equal chunk of memory: as ACT-R merges the chunk extensions, the
+            # twin stands for the newer chunk's feature (visicon-entry :second-if) with the greater
+            # time stamp, so attending it again finds that feature without a random draw
+            old = self._copies.get(twin.name)
+            self._copies[twin.name] = _Copy(copy.feature, dict(twin.slots),
+                                            max(copy.tstamp, old.tstamp) if old is not None else copy.tstamp)
         # ACT-R checks unstuffing as the event's precondition, so a cleared buffer's unstuffing
         # never happens (nor moves the clock)
         event = self.unstuff_event
-        copy = self._copies.get(chunk.name)
         if buffer == LOCATION and event is not None and copy is not None and copy.feature is event.args[0]:
             event.cancel()
             self.unstuff_event = None

@@ -61,6 +61,8 @@ MODELS = {
                       "with utility learning and noise (seeded)",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
+    "vis_merge": "a location merged into memory and attended again finds the newer feature (ACT-R's merged chunk "
+                  "extensions) with no random draw, seeded retrievals after it",
     "conflict_set": ":cst: each matching production instantiated, its noisy utility and :u; requests, queries, "
                      "modifiers, strings, !bind!, !eval!, !output!, a chunk request, a clear",
     "compile_window": "production compilation with the visual, visual-location and manual buffers: an experiment "
@@ -114,7 +116,7 @@ MODELS = {
                  ":unstuff-visual-location after a time, re-encoding when a feature appears where attention rests, "
                  ":auto-attend, assign-finst, :randomize-time on the attention latency (seeded)",
 }
-NOISY = ["conflict_set", "vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent", "vis_more", "compile_vision", "vis_attend", "vis_stuff",
+NOISY = ["vis_merge", "conflict_set", "vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent", "vis_more", "compile_vision", "vis_attend", "vis_stuff",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 

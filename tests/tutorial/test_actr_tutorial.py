@@ -120,6 +120,14 @@ def test_sperling_scores_what_lisp_actr_scores(home):
     assert result_of(task(home, "sperling", "one_block()")) == "[4, 2, 2, 2]"
 
 
+def test_paired_learns_as_lisp_actr_learns(home):
+    # paired-model sets :seed; Lisp ACT-R's (paired-experiment 2) prints these fits
+    out = task(home, "paired", "experiment(2)")
+    latency, accuracy = out.split("Accuracy")
+    assert "CORRELATION:  0.974" in latency and "MEAN DEVIATION:  0.171" in latency
+    assert "CORRELATION:  0.983" in accuracy and "MEAN DEVIATION:  0.094" in accuracy
+
+
 def test_grouped_recalls_what_lisp_actr_recalls(home):
     # grouped-model sets :seed; Lisp ACT-R's (grouped-recall) gives ("1" "2" "3" "4" "6" "5" "7" "8")
     assert result_of(task(home, "grouped", "recall()")) == "['1', '2', '3', '4', '6', '5', '7', '8']"
