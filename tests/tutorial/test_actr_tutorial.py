@@ -78,11 +78,11 @@ def test_tutor_model_checks_with_lisps_warning():
     assert "warning: goal is not the name of a chunk in the current model - goal-focus failed" in result.stderr
 
 
-@pytest.fixture(scope="module")
-def home(tmp_path_factory):
-    """A running `innerspeech serve --root ACT-R-FOLDER`, its address files in a home of its own."""
+def serving(tmp_path_factory, seed: int):
+    """A running `innerspeech serve --root ACT-R-FOLDER --seed SEED`, its address files in a home
+    of its own."""
     home = tmp_path_factory.mktemp("home")
-    server = make_server(None, "127.0.0.1", 0, ROOT, 0)
+    server = make_server(None, "127.0.0.1", 0, ROOT, seed)
     server.bind()
     server.write_address_files(home)
     thread = threading.Thread(target=server.serve_forever, daemon=True)
@@ -90,6 +90,17 @@ def home(tmp_path_factory):
     yield home
     server.shutdown()
     thread.join(5)
+
+
+@pytest.fixture(scope="module")
+def home(tmp_path_factory):
+    yield from serving(tmp_path_factory, 0)
+
+
+@pytest.fixture(scope="module")
+def seeded_home(tmp_path_factory):
+    """--seed 1 is Lisp ACT-R's (sgp :seed (1 0)) set after the model is loaded."""
+    yield from serving(tmp_path_factory, 1)
 
 
 def task(home: Path, module: str, expression: str, timeout: float = 600) -> str:
@@ -136,6 +147,16 @@ def test_grouped_recalls_what_lisp_actr_recalls(home):
 def test_fan_fits_the_data_as_unit5_reports(home):
     out = task(home, "fan", "experiment()")
     assert "CORRELATION:  0.864" in out and "MEAN DEVIATION:  0.053" in out
+
+
+def test_zbrodoff_times_are_lisp_actrs_with_the_same_seed(seeded_home):
+    # Lisp ACT-R: (load "tutorial/lisp/zbrodoff.lisp") (sgp :seed (1 0)) (zbrodoff-experiment nil t)
+    # prints blocks 1-3 of 2.389 3.047 3.647 / 2.404 3.037 3.658 / 2.400 3.047 3.645 (the task's
+    # own means: 3.6575 is a float sum just under it in Python)
+    times, counts = eval(result_of(task(seeded_home, "zbrodoff", "experiment(show=False)")))
+    assert counts == [64] * 9
+    lisp = [2.389, 3.047, 3.647, 2.404, 3.037, 3.6575, 2.400, 3.047, 3.645]
+    assert all(abs(got - want) < 0.0006 for got, want in zip(times, lisp))
 
 
 def test_zbrodoff_times_are_within_the_spread_unit4_reports(home):
