@@ -43,6 +43,12 @@ class Goal(Module):
             return
         self.set_buffer_chunk("GOAL", chunk, requested=False, priority=MAX)
 
+    def mod_focus(self, slots: tuple[tuple[str, Any], ...]) -> None:
+        """`(mod-focus slot value ...)`: an event now, ahead of anything else due, so the change
+        wakes conflict resolution as ACT-R's GOAL-MODIFICATION does (traced at medium detail)."""
+        self.schedule_ms(0, self.modify_held, "GOAL", slots, details="GOAL-MODIFICATION", priority=MAX,
+                         output="medium")
+
     def request(self, request: Request) -> None:
         goal_style_request(self, "GOAL", request)
 

@@ -478,7 +478,7 @@ class Session:
         held = model.buffers.chunk("GOAL")
         if held is None:
             raise CommandError("mod-focus: the goal buffer is empty")
-        model.buffers.modify("GOAL", list(self._mods("mod-focus", mods).items()))
+        model.goal.mod_focus(tuple(self._mods("mod-focus", mods).items()))
         return [held.name]
 
     @staticmethod

@@ -120,6 +120,9 @@ def test_memory_and_buffers(client):
     client.evaluate("run", 0.05)
     assert client.evaluate("buffer-read", "goal")[0] is not None
     assert client.evaluate("mod-focus", "state", "hearing") == [client.evaluate("buffer-read", "goal")[0]]
+    # Lisp's mod-focus is an event: the chunk changes when the model next runs
+    assert client.evaluate("buffer-slot-value", "goal", "state") == ["WAITING"]
+    client.evaluate("run", 0)
     assert client.evaluate("buffer-slot-value", "goal", "state") == ["HEARING"]
     client.evaluate("buffer-status", "goal")
     assert "  state free         : T\n" in printed

@@ -1,0 +1,50 @@
+"""The goal buffer changed by a client between runs, as the tutorial's tasks change it (onehit.py
+sets each hand's cards and results with mod-focus and then runs the model)."""
+from __future__ import annotations
+
+import threading
+from pathlib import Path
+
+import pytest
+
+from remote_client import Client
+from runtime.serve.server import make_server
+
+DATA = Path(__file__).resolve().parents[1] / "data"
+
+# what Lisp ACT-R 7.27 prints for tests/data/serve/mod_focus.lisp driven as below
+AFTER_MOD_FOCUS = """\
+     0.000   GOAL                   GOAL-MODIFICATION
+     0.000   PROCEDURAL             CONFLICT-RESOLUTION
+     0.050   PROCEDURAL             PRODUCTION-FIRED HEARD
+     0.050   PROCEDURAL             CONFLICT-RESOLUTION
+     0.050   ------                 Stopped because no events left to process
+""".splitlines()
+
+
+@pytest.fixture
+def client():
+    server = make_server(None, "127.0.0.1", 0, DATA, 0)
+    server.bind()
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    c = Client("127.0.0.1", server.port)
+    yield c
+    c.close()
+    server.shutdown()
+    thread.join(5)
+
+
+def test_mod_focus_is_an_event_that_wakes_the_model_at_its_next_run(client):
+    client.evaluate("load-act-r-model", str(DATA / "serve" / "mod_focus.lisp"))
+    client.evaluate("run", 0.05)
+    lines: list[str] = []
+    client.add_command("trace-line", lambda text: lines.append(text))
+    client.call("monitor", "model-trace", "trace-line")
+    goal = client.evaluate("buffer-read", "goal")
+    assert client.evaluate("mod-focus", "state", "hearing") == goal
+    # as in Lisp the chunk is changed only when the event runs
+    assert client.evaluate("buffer-slot-value", "goal", "state") == ["WAITING"]
+    client.evaluate("run", 1)
+    assert [line.rstrip("\n") for line in lines] == AFTER_MOD_FOCUS
+    assert client.evaluate("buffer-slot-value", "goal", "state") == ["DONE"]
