@@ -510,6 +510,8 @@ class Declarative(Module):
         self.busy = True
         self.error = False
         self.model.buffers["RETRIEVAL"].failure = False
+        if request.isa is not None:
+            request = request.with_defaults(self.model.type_defaults(request.isa))
         # at -2000, after every other action of this moment, so the sources have settled
         self._pending = self.schedule_ms(0, self._start, request, details="start-retrieval", priority=-2000,
                                          output="medium")

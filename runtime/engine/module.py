@@ -77,6 +77,16 @@ class Request:
                 return value
         return default
 
+    def with_defaults(self, defaults: dict[str, Any]) -> Request:
+        """The request with its chunk-type's default slot values as `=` tests, as ACT-R 7.27
+        builds an `isa` spec: a default yields to any test of its slot that asks for a value or
+        for nil (a `- slot value` test leaves it in)."""
+        decided = {slot for op, slot, value in self.tests if op != "-" or value is None}
+        extra = tuple(("=", slot, value) for slot, value in defaults.items() if slot not in decided)
+        if not extra:
+            return self
+        return Request(self.buffer, self.isa, self.tests + extra, self.params, self.chunk, self.production)
+
 
 class Module:
     """Subclass and set `name`, `buffers`, `parameters`; override `request`, `query`, `reset`."""
