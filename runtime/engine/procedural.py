@@ -596,7 +596,7 @@ class Procedural(Module):
                 self.model.output(f"  Updating utility of production {p.name}")
                 self.model.output(f"   U(n-1) = {_f(p.utility)}   R(n) = {_f(r)} "
                                   f"[{_f(amount)} - {_f(since)} seconds since selection]")
-            p.utility = single(p.utility + single(alpha * single(r - p.utility)))
+            p.utility = single(p.utility + single(single(alpha) * single(r - p.utility)))
             if traced:
                 self.model.output(f"   U(n) = {_f(p.utility)}")
         self._fired_since_reward = []
