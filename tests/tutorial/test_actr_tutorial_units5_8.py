@@ -123,3 +123,16 @@ def test_production_compilation_issues_model_improves_as_unit7_reports(home):
     assert len(scores) == len(times) == 15
     assert scores[0] < 4 and sum(scores[10:]) / 5 > 7
     assert times[0] > 6 and sum(times[10:]) / 5 < 1.6
+
+
+def test_bst_seeded_as_in_lisp_chooses_and_learns_what_lisp_actr_does(home):
+    # the same :seed set the same way: Lisp ACT-R, bst.lisp loaded, (sgp :seed (42 0)) and
+    # (do-experiment '(15 250 55 125)), chooses "over", is done at 6.475 s and has these :u
+    out = script(home, "import bst, actr\nactr.set_parameter_value(':seed', [42, 0])\n"
+                       "bst.do_experiment([15, 250, 55, 125])\n"
+                       "print('RESULT', [bst.choice, actr.get_time()] + [actr.spp(p, ':u')[0][0] for p in "
+                       "['decide-over', 'decide-under', 'force-over', 'force-under', 'move-mouse', 'click-mouse', "
+                       "'read-done']])")
+    choice, time, *utilities = ast.literal_eval(result_of(out))
+    assert (choice, time) == ("over", 6475)
+    assert utilities == pytest.approx([13, 13, 10.96, 10, 10.132784, 10.347803, 3.9900002], abs=1e-6)
