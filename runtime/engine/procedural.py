@@ -493,7 +493,14 @@ class Procedural(Module):
             if trace:
                 self.model.output(f"  Recreating production {old.name}")
             if values[":UL"] and not old.fixed:
-                old.utility += values[":ALPHA"] * (p1.utility - old.utility)
+                traced = self.param(":ULT") is True
+                if traced:
+                    self.model.output(f"  Updating utility of production {old.name} from production compilation")
+                    self.model.output(f"    U(n-1) = {_f(old.utility)}   R(n) = {_f(p1.utility)} [U(n) for first "
+                                      f"parent] alpha = {_f(values[':ALPHA'])}")
+                self._linear_update(old, p1.utility)
+                if traced:
+                    self.model.output(f"    U(n) = {_f(old.utility)}")
             shown = old
         else:
             if trace:
@@ -596,10 +603,14 @@ class Procedural(Module):
                 self.model.output(f"  Updating utility of production {p.name}")
                 self.model.output(f"   U(n-1) = {_f(p.utility)}   R(n) = {_f(r)} "
                                   f"[{_f(amount)} - {_f(since)} seconds since selection]")
-            p.utility = single(p.utility + single(single(alpha) * single(r - p.utility)))
+            self._linear_update(p, r)
             if traced:
                 self.model.output(f"   U(n) = {_f(p.utility)}")
         self._fired_since_reward = []
+
+    def _linear_update(self, p: Production, target: float) -> None:
+        """U ← U + α(target − U), in single floats as Lisp computes with the model's numbers."""
+        p.utility = single(p.utility + single(single(self.param(":ALPHA")) * single(target - p.utility)))
 
 
 def _f(x: float) -> str:
