@@ -45,10 +45,12 @@ test: $(BIN)/innerspeech ros-deps
 
 bench: $(BIN)/innerspeech
 	$(BIN)/python bench/engine.py
+	$(BIN)/python bench/manual.py
 	$(BIN)/python bench/scale.py
 	$(BIN)/python bench/body.py
 	$(BIN)/python bench/experiment.py
 	$(BIN)/python bench/serve.py
+	$(BIN)/python bench/vision.py
 	$(BIN)/python bench/sweep.py
 
 clean:

@@ -39,13 +39,20 @@ CHUNK_TYPES: dict[str, tuple[str, ...]] = {
     "MOTOR-ACTION": ("CMD", "VERB", "OBJECT", "ARM", "RELATION", "ANCHOR"),
     "MOTOR-RESULT": ("CMD", "STATUS", "CAUSE", "REASON", "ARM", "OBJECT"),
     **{name: type_slots(name) for name in VISION_TYPES},
-    # the manual module's requests, each an ACT-R 7 chunk-type whose cmd is its own name
-    **{name: ("CMD", *slots) for name, slots in (
-        ("MOTOR-COMMAND", ()), ("PREPARE", ("STYLE", "HAND", "FINGER", "R", "THETA")), ("PUNCH", ("HAND", "FINGER")),
-        ("PECK", ("HAND", "FINGER", "R", "THETA")), ("PECK-RECOIL", ("HAND", "FINGER", "R", "THETA")),
-        ("PRESS-KEY", ("KEY",)), ("MOVE-CURSOR", ("OBJECT", "LOC", "HAND")),
-        ("POINT-HAND-AT-KEY", ("HAND", "TO-KEY", "OFFSETS")), ("HAND-TO-HOME", ("HAND",)), ("HAND-TO-MOUSE", ()),
-        ("CLICK-MOUSE", ()), ("EXECUTE", ()))},
+    # the manual module's requests, as ACT-R 7.27 defines their chunk-types
+    "MOTOR-COMMAND": ("CMD",),
+    "PRESS-KEY": ("CMD", "KEY"),
+    "PUNCH": ("CMD", "HAND", "FINGER"),
+    "PECK": ("CMD", "HAND", "FINGER", "R", "THETA"),
+    "PECK-RECOIL": ("CMD", "HAND", "FINGER", "R", "THETA"),
+    "POINT-HAND-AT-KEY": ("CMD", "HAND", "TO-KEY", "OFFSETS"),
+    "HAND-TO-HOME": ("CMD", "HAND"),
+    "HAND-TO-MOUSE": ("CMD",),
+    "HAND-TO-KEYPAD": ("CMD",),
+    "MOVE-CURSOR": ("CMD", "OBJECT", "LOC", "HAND"),
+    "CLICK-MOUSE": ("CMD",),
+    "EXECUTE": ("CMD",),
+    "PREPARE": ("CMD", "STYLE", "HAND", "FINGER", "R", "THETA"),
 }
 
 # Slots a request to each buffer takes when it names no chunk-type (ACT-R 7 style).
@@ -96,7 +103,7 @@ SGP_PARAMETERS: frozenset[str] = frozenset(
         # the manual module and the device interface
         "CURSOR-FITTS-COEFF CURSOR-NOISE DEFAULT-TARGET-WIDTH INCREMENTAL-MOUSE-MOVES KEY-CLOSURE-TIME MIN-FITTS-TIME "
         "MOTOR-BURST-TIME MOTOR-FEATURE-PREP-TIME MOTOR-INITIATION-TIME PECK-FITTS-COEFF PIXELS-PER-INCH "
-        "PROCESS-CURSOR STABLE-LOC-NAMES VIEWING-DISTANCE "
+        "VIEWING-DISTANCE "
     ).split())
 
 # The hooks a model may set: each takes a string naming a command or one of the model's defuns.
@@ -115,14 +122,22 @@ SGP_REFUSED: dict[str, str] = {
         "CHUNK-MERGE-HOOK CONFLICT-SET-HOOK CYCLE-HOOK DCSC-HOOK NOISE-HOOK PARTIAL-MATCHING-HOOK PPM-HOOK "
         "RETRIEVAL-REQUEST-HOOK RETRIEVAL-SET-HOOK RETRIEVED-CHUNK-HOOK REWARD-HOOK REWARD-NOTIFY-HOOK "
         "SJI-HOOK SPREADING-HOOK UTILITY-HOOK UTILITY-OFFSETS VISUAL-ENCODING-HOOK W-HOOK").split()},
+    # the cursor is no visicon feature here, and a window always shows its items in ACT-R's stable order
+    ":PROCESS-CURSOR": "the mouse cursor is not a visicon feature here",
+    ":STABLE-LOC-NAMES": "a window's items always enter the visicon in ACT-R's stable order",
 }
 
 # What this project does not have, where the parameter's default (NIL) turns it off: a model may
 # set these only to NIL (traces not printed, partial matching of productions not done).
 SGP_NIL_ONLY: dict[str, str] = {
     ":ACT": "the activation trace is not printed", ":CRT": "the conflict-resolution trace is not printed",
-":UTRACE": "the utility trace is not printed",
+    ":UTRACE": "the utility trace is not printed",
     ":PPM": "partial matching of productions is not implemented",
+}
+
+# Parameters a model may set only to T (their default): the alternative is not built.
+SGP_ONLY_T: dict[str, str] = {
+    ":OPTIMIZE-VISUAL": "text is seen as words; sub-letter features are not built (as in ACT-R 7.27, which warns)",
 }
 
 SPP_PARAMETERS: frozenset[str] = frozenset({":U", ":REWARD", ":AT", ":FIXED-UTILITY", ":NAME"})

@@ -141,6 +141,7 @@ COMMAND_TABLES = {
     n.SetBufferChunk: (CommandName.SET_BUFFER_CHUNK.value, lambda node, chunk: (
         node.buffer.name, node.chunk.name if node.chunk else None, chunk(node.define) if node.define else None,
         node.focus)),
+    n.InstallDevice: (CommandName.INSTALL_DEVICE.value, lambda node, chunk: tuple(s.value for s in node.devices)),
     n.SetBaseLevels: (CommandName.SET_BASE_LEVELS.value, lambda node, chunk: tuple(
         (e.chunk.name, encode(e.value), _number(e.creation)) for e in node.entries)),
     n.SetAllBaseLevels: (CommandName.SET_ALL_BASE_LEVELS.value, lambda node, chunk: (encode(node.value), _number(node.creation))),

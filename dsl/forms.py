@@ -473,6 +473,26 @@ def _features(found: list[Datum], span: Span) -> n.Node:
 
 def _visloc_default(found: list[Datum], span: Span) -> n.Node:
     return n.SetVislocDefault(span, _slot_tests(Cursor(tuple(found), span), True))
+def _device_strings(datum: Datum) -> tuple[Datum, ...]:
+    """The items of '(...), (quote (...)) or (list ...): how Lisp files write a device list."""
+    if isinstance(datum, Quote):
+        return datum.datum.items if isinstance(datum.datum, SList) else ()
+    if isinstance(datum, SList) and datum.head() == "QUOTE" and len(datum.items) == 2:
+        return _device_strings(Quote(datum.items[1], datum.span))
+    if isinstance(datum, SList) and datum.head() == "LIST":
+        return datum.items[1:]
+    return ()
+
+
+def _install_device(found: dict[str, Any], span: Span) -> n.Node:
+    given = found["devices"]
+    if isinstance(given, Symbol) or (isinstance(given, SList) and given.head() not in ("QUOTE", "LIST")):
+        # a device list the model's Lisp computes (`(install-device *window*)`): called where it stands
+        return n.ModelCall(span, SList((Symbol("INSTALL-DEVICE", "install-device", span), given), span))
+    items = _device_strings(given)
+    if not 2 <= len(items) <= 3 or not all(isinstance(item, String) for item in items):
+        raise ShapeError(given.span, "a device list is two or three strings: '(\"interface\" \"device\" [\"detail\"])")
+    return n.InstallDevice(span, [item for item in items if isinstance(item, String)])
 
 
 MODEL_FORMS: dict[str, AnyForm] = {
@@ -495,6 +515,8 @@ MODEL_FORMS: dict[str, AnyForm] = {
     "DECLARE-BUFFER-USAGE": Form(Seq((("buffer", NAME), ("type", NAME), ("slots", Many(NAME, least=1)))),
                                  lambda f, s: n.DeclareBufferUsage(s, f["buffer"], f["type"], f["slots"]),
                                  "(declare-buffer-usage buffer chunk-type slot ...) or ... chunk-type :all"),
+    "INSTALL-DEVICE": Form(Seq((("devices", AnyDatum("a device list")),)), _install_device,
+                           "(install-device '(\"interface\" \"device\" [\"detail\"]))"),
     "SET-BASE-LEVELS": Form(Many(BASE_LEVEL), lambda f, s: n.SetBaseLevels(
         s, [n.BaseLevel(e["_span"], e["chunk"], e["value"], e["creation"]) for e in f]), "(set-base-levels (chunk level [time]) ...)"),
     "SET-ALL-BASE-LEVELS": Form(Seq((("value", NUMBER), ("creation", Opt(NUMBER)))), lambda f, s: n.SetAllBaseLevels(
@@ -519,9 +541,9 @@ def _model_item(lst: SList, errors: list[Diagnostic]) -> n.Node | None:
     operator = lst.operator()
     if operator is not None and operator.name in ("P", "P*"):
         return _production(lst, errors)
-    if operator is not None and operator.name in MODEL_CALLS:
-        return n.ModelCall(lst.span, lst)
     form = MODEL_FORMS.get(operator.name) if operator is not None else None
+    if form is None and operator is not None and operator.name in MODEL_CALLS:
+        return n.ModelCall(lst.span, lst)
     if operator is None or form is None:
         what = describe(lst.items[0]) if lst.items else "an empty list"
         known = ", ".join(sorted(k.lower() for k in MODEL_FORMS) + ["p"])

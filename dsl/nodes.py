@@ -143,6 +143,11 @@ class DeleteAllVisiconFeatures(Node):
 
 
 @dataclass
+class InstallDevice(Node):
+    devices: list[String]
+
+
+@dataclass
 class BaseLevel(Node):
     chunk: Symbol
     value: Datum

@@ -45,6 +45,7 @@ class CommandName(StrEnum):
     SET_BUFFER_CHUNK = "set-buffer-chunk"
     SCHEDULE_EVENT = "schedule-event"
     LISP = "lisp"
+    INSTALL_DEVICE = "install-device"
     SET_BASE_LEVELS = "set-base-levels"
     SET_ALL_BASE_LEVELS = "set-all-base-levels"
     SET_SIMILARITIES = "set-similarities"

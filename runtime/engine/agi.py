@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 from runtime.engine import lisp
 from runtime.engine.devices import DeviceList, DeviceType, Devices, Interface, plain
@@ -122,7 +122,7 @@ class Agi(Module):
     def _show(self, item: Item) -> None:
         vision = self._vision()
         if vision is not None:
-            self.features[id(item)] = vision.add_visicon_features(item.features())
+            self.features[id(item)] = vision.add_visicon_features(item.features(vision.string_features))
 
     def _hide(self, item: Item) -> None:
         names = [n for n in self.features.pop(id(item), []) if n is not None]
@@ -340,7 +340,7 @@ class Agi(Module):
         names = self.features.get(id(line))
         vision = self._vision()
         if names and names[0] is not None and vision is not None:
-            vision.modify_visicon_features([[names[0], *line.features()[0][2:]]])
+            vision.modify_visicon_features([[names[0], *line.features(vision.string_features)[0][2:]]])
         return key
 
     def add_items(self, reference: Any, *keys: Any) -> Any:
@@ -390,15 +390,26 @@ class Agi(Module):
             return key if key is not None and self.add_items(reference, key) else None
         return add
 
+    # the ACT-R commands the module serves, by name: the method of each, and the add-…-to-exp-window
+    # commands, each a create-… command whose item is added to the window at once
+    COMMANDS: ClassVar[dict[str, str]] = {
+        "open-exp-window": "open", "close-exp-window": "close", "close-all-exp-windows": "close_all",
+        "select-exp-window": "select", "clear-exp-window": "clear",
+        "create-text-for-exp-window": "create_text", "create-button-for-exp-window": "create_button",
+        "create-line-for-exp-window": "create_line", "modify-line-for-exp-window": "modify_line",
+        "add-items-to-exp-window": "add_items", "remove-items-from-exp-window": "remove_items",
+        "visible-virtuals-available?": "visible_virtuals",
+    }
+    ADDERS: ClassVar[dict[str, str]] = {
+        "add-text-to-exp-window": "create_text", "add-button-to-exp-window": "create_button",
+        "add-line-to-exp-window": "create_line",
+    }
+
+    @staticmethod
+    def visible_virtuals() -> Any:
+        """No display handler: windows are virtual."""
+        return None
+
     def commands(self) -> dict[str, Callable[..., Any]]:
-        return {
-            "open-exp-window": self.open, "close-exp-window": self.close, "close-all-exp-windows": self.close_all,
-            "select-exp-window": self.select, "clear-exp-window": self.clear,
-            "create-text-for-exp-window": self.create_text, "create-button-for-exp-window": self.create_button,
-            "create-line-for-exp-window": self.create_line,
-            "add-text-to-exp-window": self._create_and_add(self.create_text),
-            "add-button-to-exp-window": self._create_and_add(self.create_button),
-            "add-line-to-exp-window": self._create_and_add(self.create_line),
-            "modify-line-for-exp-window": self.modify_line, "add-items-to-exp-window": self.add_items, "remove-items-from-exp-window": self.remove_items,
-            "visible-virtuals-available?": lambda: None,  # no display handler: windows are virtual
-        }
+        return {**{name: getattr(self, method) for name, method in self.COMMANDS.items()},
+                **{name: self._create_and_add(getattr(self, method)) for name, method in self.ADDERS.items()}}

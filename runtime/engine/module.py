@@ -96,6 +96,8 @@ class Module:
     parameters: ClassVar[tuple[Parameter, ...]] = ()
     # slot names the module's chunks use beyond ACT-R's own (no "undefined slots" warning for them)
     slots: ClassVar[tuple[str, ...]] = ()
+    # whether `request_selected` is called when a production that requests to it is selected
+    warned_on_selection: ClassVar[bool] = False
     # the model that took the module; set once by `attach`, before any other method runs
     model: Model
     # `schedule` in whole milliseconds (set by `attach`): the way every event of the module
@@ -123,6 +125,10 @@ class Module:
         """Handle a `+buffer>` request for one of this module's buffers."""
         raise ModuleError(f"the {self.name} module takes no requests (+{request.buffer.lower()}>)")
 
+    def request_selected(self, buffer: str) -> None:
+        """A production that will request to `buffer` was just selected (ACT-R's module warning,
+        which a module heeds by setting `warned_on_selection`); its request follows when it fires."""
+
     def mod_request(self, buffer: str, slots: tuple[tuple[str, Any], ...]) -> None:
         """Handle a `*buffer>` modification request (the slots with their values)."""
         raise ModuleError(f"the {self.name} module takes no modification requests (*{buffer.lower()}>)")
@@ -149,6 +155,11 @@ class Module:
         if query == "ERROR":  # ACT-R 6's `error t`, still accepted by ACT-R 7
             return self.error == (value is True)
         raise ModuleError(f"the {self.name} module has no query {query} for ?{buffer.lower()}>")
+
+    def status(self, buffer: str) -> list[tuple[str, Any]]:
+        """What buffer-status prints for the module after the buffer's own queries (Lisp's
+        status function of the buffer): (label, value) pairs."""
+        return []
 
     def commands(self) -> dict[str, Callable[..., Any]]:
         """ACT-R commands the module serves (`install-device` ...), by lower-case name: called

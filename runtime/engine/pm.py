@@ -69,6 +69,7 @@ class PmModule(Module):
 
     # the name in ACT-R's jam warning (Module :MOTOR jammed ...)
     lisp_name: ClassVar[str] = ""
+    # the sgp parameters of its times ("": ACT-R's fixed 50 ms)
     feature_prep_param: ClassVar[str] = ""
     initiation_param: ClassVar[str] = ""
     burst_param: ClassVar[str] = ""
@@ -90,21 +91,26 @@ class PmModule(Module):
 
     # ------------------------------------------------------------------ parameters in seconds
 
+    def _seconds(self, param: str) -> float:
+        # a module without the parameter has ACT-R's pm-module time, 50 ms
+        return single(self.param(param) if param else 0.05)
+
     def feature_prep_s(self) -> float:
-        return single(self.param(self.feature_prep_param))
+        return self._seconds(self.feature_prep_param)
 
     def initiation_s(self) -> float:
-        return single(self.param(self.initiation_param))
+        return self._seconds(self.initiation_param)
 
     def burst_s(self) -> float:
-        return single(self.param(self.burst_param))
+        return self._seconds(self.burst_param)
 
     def randomize(self, seconds: float) -> float:
         return self.rng.randomize_s(single(seconds), self.param(":RANDOMIZE-TIME"))
 
     def schedule_s(self, seconds: float, action: Any, *args: Any, details: str | None = None,
-                   output: str | None = "low", priority: float = 0) -> None:
-        """Schedule `seconds` (a single float) from now, in whole ms as Lisp's seconds->ms."""
+                   output: str | None = "high", priority: float = 0) -> None:
+        """Schedule `seconds` (a single float) from now, in whole ms as Lisp's seconds->ms; the
+        movements' own events show at :trace-detail high only, as in Lisp ACT-R."""
         self.schedule_ms(round(single(seconds * 1000)), action, *args, details=details, output=output,
                          priority=priority)
 
@@ -130,6 +136,11 @@ class PmModule(Module):
             return states[query] == value
         raise ModuleError(f"?{buffer.lower()}> {query.lower()} {lisp_princ(value)}: not a query of the "
                           f"{buffer.lower()} buffer")
+
+    def status(self, buffer: str) -> list[tuple[str, Any]]:
+        states = (("preparation", self.preparation), ("processor", self.processor), ("execution", self.execution))
+        return [(f"{name} {value}", state == value.upper()) for name, state in states for value in ("free", "busy")] \
+            + [("last-command", self.last_command)]
 
     def jammed(self) -> bool:
         """A movement asked for while features are being prepared is lost (ACT-R's jam)."""

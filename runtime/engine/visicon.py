@@ -15,8 +15,9 @@ decides which of several equal features a random draw picks.
 """
 from __future__ import annotations
 
+import bisect
 import math
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
@@ -40,6 +41,7 @@ class Feature:
     loc_slots: tuple[str, str, str] = LOC_SLOTS
     tstamp: int = 0  # when the feature entered the visicon (ms)
     new: bool = False  # attended NEW: entered less than :visual-onset-span ago and not attended yet
+    shown: bool = False  # in the visicon now (kept by Visicon, so membership costs no search)
 
     @property
     def name(self) -> str:
@@ -132,17 +134,87 @@ def build_feature(store: ChunkStore, items: Sequence[Any], loc_slots: Sequence[s
             obj_spec.append((s[0], s[1]))
     entry_slots = {s[0]: (s[2] if len(s) == 3 and s[2] is not None else s[1] if len(s) > 1 else None)
                    for s in chunk_specs if s[0] != ISA}
-    if not (has_x and has_y):
-        raise FeatureError("did not contain a valid feature")
     loc_type = next((v for slot, v in loc_spec if slot == ISA), None)
     loc = store.create(loc_type, {slot: v for slot, v in loc_spec if slot != ISA})
     entry = store.create(None, {slot: v for slot, v in entry_slots.items() if v is not None}, "VISICON-ID")
+    if not (has_x and has_y):
+        # Lisp makes both chunks before it checks the coordinates, so their names are used up
+        store.discard(loc.name)
+        store.discard(entry.name)
+        raise FeatureError("did not contain a valid feature")
     for chunk in (loc, entry):
         if not is_number(chunk.get(slots[2])):
             chunk.slots[slots[2]] = view_dist
         if not is_number(chunk.get("SIZE")):
             chunk.slots["SIZE"] = size_of(chunk, slots[2])
     return Feature(entry, loc, obj_spec or [(ISA, "VISUAL-OBJECT")], (slots[0], slots[1], slots[2]))
+
+
+# ------------------------------------------------------------------------------ text
+
+WORD, SPACE, MISC = "word", "space", "misc"
+
+
+def chop_string(text: str, word_chars: Iterable[str] = ()) -> list[str | int]:
+    """ACT-R's chop-string: a line as words and runs of other marks (strings) and the number of
+    spaces between them (integers), as vision.lisp carves it."""
+    if not text:
+        return []
+    extra = set(word_chars)
+
+    def state(c: str) -> str:
+        if c.isalnum() or c in extra:
+            return WORD
+        return SPACE if c == " " or not c.isprintable() else MISC
+
+    old = state(text[0])
+    word, count = "", 0
+    out: list[str | int] = []
+    for c in text:
+        now = state(c)
+        if now == old and now in (WORD, MISC):
+            word += c
+            count = 0
+        elif old in (WORD, MISC) and now != old:
+            out.append(word)
+            word = c if now != SPACE else ""
+        elif old == SPACE and now != old:
+            out.append(count + 1)
+            word += c
+        else:
+            count += 1
+        old = now
+    if word:
+        out.append(word)
+    if out and isinstance(out[0], int):
+        out[0] -= 1
+    return out
+
+
+def string_features(text: str, start_x: int, y: float, width_of: Callable[[str], int], height: float,
+                    line_height: float = 0, x_off: int = 0, y_off: int = 0, loc_slots: Sequence[str] = LOC_SLOTS,
+                    word_chars: Iterable[str] = (), x_of: Callable[[str, int], Any] | None = None) -> list[list[Any]]:
+    """ACT-R's build-string-feats: one text feature per word of each line, centred on the word,
+    in the flat form add-visicon-features takes — what a window shows for a text item."""
+    features: list[list[Any]] = []
+    if not text:
+        return features
+    space = width_of(" ")
+    chars = tuple(word_chars)
+    for line in text.split("\n"):
+        x = x_of(line, start_x) if x_of is not None else start_x
+        x = x if is_number(x) else start_x
+        for word in chop_string(line, chars):
+            if isinstance(word, str):
+                width = width_of(word)
+                features.append([ISA, ("list", ("VISUAL-LOCATION", "TEXT")), loc_slots[1], y + y_off, "HEIGHT", height,
+                                 "VALUE", ("list", ("TEXT", ("str", word))), "WIDTH", width,
+                                 loc_slots[0], x + x_off + round(width / 2)])
+                x += width
+            else:
+                x += word * space
+        y += line_height
+    return features
 
 
 # ------------------------------------------------------------------------------ searching
@@ -156,14 +228,18 @@ def objs_extreme(items: Iterable[T], key: Callable[[T], Any], lowest: bool) -> l
         if best is None or (value < best if lowest else value > best):
             best, out = value, [item]
         elif value == best:
-            out.insert(0, item)
+            out.append(item)
+    out.reverse()  # Lisp pushes each tie onto the front
     return out
 
 
 def matching(features: Iterable[Feature], tests: Sequence[tuple[str, str, Any]],
              compare: Callable[[str, Any, Any], bool]) -> list[Feature]:
     """The features whose visicon chunk passes every test, in reverse order (find-matching-chunks)."""
-    out = [f for f in features if all(compare(op, f.entry.get(slot), value) for op, slot, value in tests)]
+    if tests:
+        out = [f for f in features if all(compare(op, f.entry.slots.get(slot), value) for op, slot, value in tests)]
+    else:
+        out = list(features)
     out.reverse()
     return out
 
@@ -200,22 +276,27 @@ class Visicon:
     features: list[Feature] = field(default_factory=list)
     pending: list[tuple[str, Any]] = field(default_factory=list)  # (":add"|":delete"|":delete-all"|":update", …)
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[Feature]:
         return iter(self.features)
 
     def __len__(self) -> int:
         return len(self.features)
 
     def __contains__(self, feature: object) -> bool:
-        return any(f is feature for f in self.features)
+        return isinstance(feature, Feature) and feature.shown
 
     def insert(self, feature: Feature) -> None:
-        key = feature.sort_key()
-        at = next((i for i, f in enumerate(self.features) if key < f.sort_key()), len(self.features))
-        self.features.insert(at, feature)
+        bisect.insort(self.features, feature, key=Feature.sort_key)
+        feature.shown = True
 
     def remove(self, feature: Feature) -> None:
         self.features = [f for f in self.features if f is not feature]
+        feature.shown = False
+
+    def clear(self) -> None:
+        for f in self.features:
+            f.shown = False
+        self.features = []
 
     def named(self, name: str) -> Feature | None:
         found = next((f for f in self.features if f.name == name), None)

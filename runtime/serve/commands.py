@@ -23,28 +23,36 @@ from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath
 from typing import Any
 
+from runtime.engine.agi import Agi
 from runtime.engine.audio import Audio
 from runtime.engine.chunks import Chunk
 from runtime.engine.devices import Devices
+from runtime.engine.errors import ModuleError
 from runtime.engine.slotmath import compare
 from runtime.engine.lisp import lisp_princ, lisp_repr
 from runtime.engine.model import Model
 from runtime.engine.scheduler import BREAK, MAX, MIN, seconds_to_ms
 from runtime.engine.trace import actr_line
+from runtime.engine.vision import Vision
 from runtime.serve.dispatcher import CommandError, Dispatcher
 from runtime.serve.values import decode, encode, from_json, name
-from ruletables.lisp_forms import MODEL_COMMANDS
 
 TRACES = ("model-trace", "command-trace", "warning-trace", "general-trace")
 DEVICES = ("SPEECH", "MICROPHONE")
-# What the model's devices signal (Devices.signal), passed on to the clients that monitor them.
-SIGNALS = {"output-key": "The model's key press on the keyboard. Params: model key",
-           "click-mouse": "The model's mouse click. Params: model (x y z) finger",
-           "move-cursor": "The model's cursor moved. Params: model cursor (x y z)",
-           "delete-cursor": "The model's cursor removed. Params: model cursor"}
-# The commands the current model's own modules serve (Module.commands): devices, hands, the
-# visicon, experiment windows.
-MODULE_COMMANDS = tuple(name.lower() for name in MODEL_COMMANDS)
+# What devices signal (Lisp ACT-R's commands that exist to be monitored), with their parameters.
+SIGNALS = {
+    "output-key": "A key the model pressed on the virtual keyboard. Params: model key",
+    "click-mouse": "A click of the model's virtual mouse. Params: model (x y z) finger",
+    "move-cursor": "The model's virtual cursor moved. Params: model cursor (x y z)",
+    "delete-cursor": "The model's virtual cursor was removed. Params: model cursor",
+}
+# The model's own commands a client may call (Model.commands), and whether their strings stay
+# strings (Lisp's device lists) rather than becoming names.
+MODEL_COMMANDS = {"install-device": True, "remove-device": True, "current-devices": True,
+                  "defined-devices": True, "defined-interfaces": True, "start-hand-at-mouse": False,
+                  "start-hands-at-home": False, "start-hand-at-key": True, "start-hand-at-keypad": False,
+                  "set-hand-location": False, "set-hand-location-fct": False, "set-cursor-position": True,
+                  **{name: True for name in (*Agi.COMMANDS, *Agi.ADDERS)}}
 
 
 def resolve_path(text: str, root: Path | None) -> Path:
@@ -139,7 +147,7 @@ class Session:
         model.dispatch = lambda command, values: self._dispatch(model, command, values)
         speech: Any = model.modules.get("SPEECH")
         if speech is not None:
-            speech.microphone = self.microphone
+            speech.made_with_microphone(self.microphone)
             speech.microphone_hooks.append(self._output_speech)
         model.procedural.reward_listeners.append(lambda amount: self._rewarded(model, amount))
         devices = model.find(Devices)
@@ -153,21 +161,6 @@ class Session:
         if self.dispatcher.monitored("trigger-reward"):
             self.dispatcher.evaluate("trigger-reward", model.name, [encode(amount)], run=False)
 
-    def _signal(self, model: Model, signal: str, params: tuple[Any, ...]) -> None:
-        if self.dispatcher.monitored(signal):
-            self.dispatcher.evaluate(signal, model.name, [encode(p) for p in params])
-
-    def module_command(self, command: str, *args: Any) -> list[Any]:
-        """A command of the current model's modules, with the client's values read as Lisp reads
-        them (strings stay strings) and its answer sent back."""
-        served = self.current().commands.get(command)
-        if served is None:
-            raise CommandError(f"{command}: the current model has no module that serves it")
-        try:
-            return [encode(served(*(from_json(a) for a in args)))]
-        except TypeError as exc:
-            raise CommandError(f"{command}: {exc}") from None
-
     def _dispatch(self, model: Model, command: str, values: list[Any]) -> Any:
         """A model's `!eval! ("command" ...)`: as ACT-R's dispatch-eval, a failure is a warning and NIL."""
         try:
@@ -180,6 +173,11 @@ class Session:
     def _output_speech(self, model_name: str, text: str) -> None:
         # the microphone device's call, evaluated as ACT-R's is: its monitors hear the words now
         self.dispatcher.evaluate("output-speech", model_name, [model_name, text])
+
+    def _signal(self, model: Model, signal: str, params: tuple[Any, ...]) -> None:
+        # a device's signal, evaluated as ACT-R evaluates it: its monitors get the parameters now
+        if self.dispatcher.monitored(signal):
+            self.dispatcher.evaluate(signal, model.name, [encode(p) for p in params])
 
     def reset(self) -> list[Any]:
         with self.exclusive("reset"):
@@ -298,16 +296,32 @@ class Session:
         return [encode(model.params[key], True)]
 
     def install_device(self, device: Any) -> list[Any]:
+        self._microphone(device, True)
+        return self.model_command("install-device", True, device)
+
+    def remove_device(self, device: Any) -> list[Any]:
+        self._microphone(device, False)
+        return self.model_command("remove-device", True, device)
+
+    def _microphone(self, device: Any, on: bool) -> None:
+        """Here the speech microphone a client installs stays through resets and for the models
+        loaded after this one, until the client removes it."""
         items = [decode(d) for d in device] if isinstance(device, list) else [decode(device)]
-        names = [i for i in items if isinstance(i, str)]
-        if not names or names[0] not in DEVICES:
-            return self.module_command("install-device", device)
-        self.microphone = True
-        model = self.current()
-        speech: Any = model.modules.get("SPEECH")
-        if speech is not None:
-            speech.microphone = True
-        return [device]
+        if items[:2] == list(DEVICES):
+            self.microphone = on
+            speech: Any = self.current().modules.get("SPEECH")
+            if speech is not None:
+                speech.made_with_microphone(on)
+
+    def model_command(self, command: str, strings: bool, *params: Any) -> list[Any]:
+        """One of the commands the model's modules serve, with the client's values as Lisp's."""
+        served = self.current().commands.get(command)
+        if served is None:
+            raise CommandError(f"the current model has no module serving {command}")
+        try:
+            return [encode(served(*[from_json(p) if strings else decode(p) for p in params]))]
+        except TypeError as exc:
+            raise CommandError(f"{command}: {exc}") from None
 
     # ---- sounds
 
@@ -346,6 +360,84 @@ class Session:
         self._audio().new_tone_sound(frequency, seconds, self._onset(onset, time_in_ms))
         return [True]
 
+    # ---- the visicon (ACT-R's vision commands; a feature's values are decoded as the wire encodes them)
+
+    def _vision(self) -> Vision:
+        vision = self.current().find(Vision)
+        if vision is None:
+            raise CommandError("the model has no vision module")
+        return vision
+
+    @staticmethod
+    def _lists(what: str, items: tuple[Any, ...]) -> list[list[Any]]:
+        if not all(isinstance(item, list) for item in items):
+            raise CommandError(f"{what} takes lists of slots and values, not {list(items)!r}")
+        return [[decode(v) for v in item] for item in items]
+
+    def add_visicon_features(self, *features: Any) -> list[Any]:
+        return [self._vision().add_visicon_features(self._lists("add-visicon-features", features))]
+
+    def modify_visicon_features(self, *mods: Any) -> list[Any]:
+        return [self._vision().modify_visicon_features(self._lists("modify-visicon-features", mods))]
+
+    def delete_visicon_features(self, *names: Any) -> list[Any]:
+        return [self._vision().delete_visicon_features([decode(n) for n in names])]
+
+    def delete_all_visicon_features(self) -> list[Any]:
+        self._vision().delete_all_visicon_features()
+        return [True]
+
+    def set_visloc_default(self, *spec: Any) -> list[Any]:
+        items = [decode(v) for v in spec]
+        tests = []
+        while items:
+            op = items.pop(0) if isinstance(items[0], str) and items[0] in ("=", "-", "<", ">", "<=", ">=") else "="
+            if len(items) < 2 or not isinstance(items[0], str):
+                raise CommandError(f"set-visloc-default: a slot without a value in {list(spec)!r}")
+            tests.append((op, items.pop(0), items.pop(0)))
+        try:
+            self._vision().set_visloc_default(tests)
+        except ModuleError as exc:
+            raise CommandError(f"set-visloc-default: {exc}") from None
+        return [True]
+
+    def set_default_vis_loc_slots(self, x: Any, y: Any, z: Any) -> list[Any]:
+        self._vision().set_default_vis_loc_slots(name(x), name(y), name(z))
+        return [True]
+
+    def add_word_characters(self, *chars: Any) -> list[Any]:
+        if not all(isinstance(c, str) and len(c.strip("'")) == 1 for c in chars):
+            raise CommandError(f"add-word-characters takes single characters, not {list(chars)!r}")
+        return [self._vision().add_word_characters([c.strip("'") for c in chars])]
+
+    @staticmethod
+    def _number(what: str, value: Any) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise CommandError(f"{what}: the coordinates must be numbers, not {value!r}")
+        return value
+
+    def set_visual_center_point(self, x: Any, y: Any) -> list[Any]:
+        self._vision().set_visual_center_point(self._number("set-visual-center-point", x),
+                                               self._number("set-visual-center-point", y))
+        return [[x, y]]
+
+    def attend_visual_coordinates(self, x: Any, y: Any, distance: Any = None) -> list[Any]:
+        what = "attend-visual-coordinates"
+        self._vision().attend_visual_coordinates(self._number(what, x), self._number(what, y),
+                                                 None if distance is None else self._number(what, distance))
+        return [True]
+
+    def remove_visual_finsts(self, set_new: Any = None, restuff: Any = None) -> list[Any]:
+        self._vision().remove_visual_finsts(set_new not in (None, False), restuff not in (None, False))
+        return [None]
+
+    def print_visicon(self) -> list[Any]:
+        self.say("command-trace", self._vision().print_visicon())
+        return [None]
+
+    def printed_visicon(self) -> list[Any]:
+        return [self._vision().print_visicon() + "\n"]
+
     # ---- buffers and chunks
 
     def goal_focus(self, chunk: Any = None) -> list[Any]:
@@ -380,10 +472,11 @@ class Session:
         names = [self._buffer_name(b) for b in buffers] or sorted(model.buffers.buffers)
         for buffer in names:
             query = model.buffers.query
-            lines = [f"{buffer}:"]
-            for q, v in (("BUFFER", "EMPTY"), ("BUFFER", "FULL"), ("BUFFER", "FAILURE"), ("BUFFER", "REQUESTED"),
-                         ("BUFFER", "UNREQUESTED"), ("STATE", "FREE"), ("STATE", "BUSY"), ("STATE", "ERROR")):
-                lines.append(f"  {q.lower()} {v.lower():<13}: {'T' if query(buffer, q, v) else 'NIL'}")
+            status = [(f"{q.lower()} {v.lower()}", query(buffer, q, v))
+                      for q, v in (("BUFFER", "EMPTY"), ("BUFFER", "FULL"), ("BUFFER", "FAILURE"), ("BUFFER", "REQUESTED"),
+                                   ("BUFFER", "UNREQUESTED"), ("STATE", "FREE"), ("STATE", "BUSY"), ("STATE", "ERROR"))]
+            status += model.buffers[buffer].module.status(buffer)
+            lines = [f"{buffer}:", *(f"  {label:<22}: {lisp_repr(value)}" for label, value in status)]
             self.say("command-trace", "\n".join(lines))
         return [names]
 
@@ -700,13 +793,22 @@ class Session:
             "act-r-output": self.act_r_output, "print-warning": self.print_warning,
             "act-r-random": self.act_r_random, "act-r-running-p": self.running,
             "correlation": self.correlation, "mean-deviation": self.mean_deviation,
+            **{command: (lambda *params, command=command, strings=strings: self.model_command(command, strings, *params))
+               for command, strings in MODEL_COMMANDS.items() if command not in ("install-device", "remove-device")},
+            "remove-device": self.remove_device,
             "permute-list": self.permute_list, "schedule-event": self.schedule_event,
             "set-buffer-chunk": self.set_buffer_chunk, "chunk-p": self.chunk_p, "copy-chunk": self.copy_chunk,
             "model-output": self.model_output, "schedule-set-buffer-chunk": self.schedule_set_buffer_chunk,
             "spp": self.spp, "trigger-reward": self.trigger_reward,
             "schedule-event-relative": self.schedule_event_relative, "schedule-event-now": self.schedule_event_now,
-            **{command: (lambda *args, command=command: self.module_command(command, *args))
-               for command in MODULE_COMMANDS if command != "install-device"},
+            "add-visicon-features": self.add_visicon_features, "modify-visicon-features": self.modify_visicon_features,
+            "delete-visicon-features": self.delete_visicon_features,
+            "delete-all-visicon-features": self.delete_all_visicon_features,
+            "set-visloc-default": self.set_visloc_default, "print-visicon": self.print_visicon,
+            "printed-visicon": self.printed_visicon, "set-default-vis-loc-slots": self.set_default_vis_loc_slots,
+            "add-word-characters": self.add_word_characters, "set-visual-center-point": self.set_visual_center_point,
+            "attend-visual-coordinates": self.attend_visual_coordinates,
+            "remove-visual-finsts": self.remove_visual_finsts,
         }
 
 

@@ -51,17 +51,19 @@ MODELS = {
                         "requested again, an unharvested retrieval buffer, the goal's buffer variable",
     "compile_imaginal": "production compilation of the imaginal style (+imaginal>, =imaginal>, *imaginal>, "
                         "-imaginal>), paired associates with rewards, compiled productions firing",
+    "compile_manual": "production compilation of the motor style on the manual buffer: requests composed "
+                      "with the next step, a state-free query after a request preventing it",
     "compile_voice": "production compilation of the perceptual (aural, aural-location) and motor (vocal) styles",
     "compile_edges": "production compilation: an indirect request (invalid), retrieval modifications "
                      "(a style's reason in each direction), the buffer's variable in an action",
     "compile_noise": "production compilation with utility and activation noise (seeded), :nu, :alpha",
+    "compile_vision": "production compilation of the perceptual style with the visual and visual-location buffers, "
+                      "with utility learning and noise (seeded)",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
     "conflict_set": ":cst: each matching production instantiated, its noisy utility and :u; requests, queries, "
                      "modifiers, strings, !bind!, !eval!, !output!, a chunk request, a clear",
-    "vis_isa": "vision requests written isa visual-location and isa move-attention (the chunk-type's cmd); the "
-               "unneeded unstuff check dropped so the run ends when the model is done",
-    "compile_vision": "production compilation with the visual, visual-location and manual buffers: an experiment "
+    "compile_window": "production compilation with the visual, visual-location and manual buffers: an experiment "
                       "window's words read, keys retrieved and pressed, compiled productions firing",
     "utility_trace": ":ult: rewards from productions and trigger-reward, a fixed utility skipped, a non-numeric "
                      "reward; utilities learned in single floats",
@@ -86,14 +88,38 @@ MODELS = {
                     "re-used, click-mouse, a move to where the cursor is (aborted), hand-to-home",
     "manual_states": "jamming, prepare and execute, clear, processor / execution / last-command queries, "
                      "the motor timing parameters, an unknown key and command",
+    "manual_hands": "set-hand-location-fct, start-hand-at-key, start-hand-at-mouse at the file's top level, "
+                    "press-key off the home row and off the keyboard, point-hand-at-key with standard offsets, "
+                    "a peck's moved finger, hand-to-home already home, a click and a cursor move on the wrong "
+                    "device, a prepared peck executed twice",
+    "speech_clear": "the vocal module's clear while preparing (no jam) and when free, as the manual module's",
+    "manual_detail": "the manual module's events at :trace-detail medium, strokes on no device "
+                     "(MOTOR-ACTION-PERFORMED), press-key without a keyboard",
+    "manual_keypad": "start-hand-at-keypad, the keypad's keys, hand-to-home and hand-to-keypad",
+    "manual_last_command": "an invalid command and a request missing a feature: Lisp's warnings, and still "
+                           "the last command",
     "manual_noise": ":randomize-time with the manual module, :cursor-noise and :incremental-mouse-moves (seeded)",
+    "vis_attend": "vision: :visual-num-finsts running out, re-encoding when the attended feature changes and "
+                  "when it goes away (state error), a scene change, +visual> cmd clear, state and last-command "
+                  "queries, visicon commands from !eval! and a top-level form",
+    "vis_track": "vision: start-tracking, the tracked feature moved (both buffers follow it), the module busy "
+                 "while tracking, the tracked feature deleted (tracking fails, state error)",
+    "vis_lock": "vision: a production with a +visual> request holds the display from its selection to its request "
+                "(ACT-R's module warning)",
+    "vis_more": "vision: a stuffing tie broken by the seed, :nearest counterclockwise/current-x/current-distance, "
+                "lowest over features lacking the slot, a feature's own :x-slot, attention on a location near a "
+                "feature, scene-change-value, clear-scene-change, clear-all-finsts, a finst expiring",
+    "vis_isa": "vision: requests in the isa style (isa move-attention, isa set-visloc-default)",
+    "vis_stuff": "vision: set-visloc-default (command and request), :overstuff-visual-location, "
+                 ":unstuff-visual-location after a time, re-encoding when a feature appears where attention rests, "
+                 ":auto-attend, assign-finst, :randomize-time on the attention latency (seeded)",
     "retrieval_defaults": "retrieval requests isa a chunk-type with default slot values (inherited too): the "
                           "defaults requested, replaced by a test of the slot, kept beside a negated one",
     "compile_ult": "production compilation with :ult: a production made again pulled towards its first parent's "
                    "utility, traced as Lisp traces it",
     "utility_alpha": "utility learning's α·(R − U) as a product of single floats (the default :alpha 0.2)",
 }
-NOISY = ["conflict_set", "vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent",
+NOISY = ["conflict_set", "vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent", "vis_more", "compile_vision", "vis_attend", "vis_stuff",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 

@@ -125,7 +125,7 @@ def test_memory_and_buffers(client):
     client.evaluate("run", 0)
     assert client.evaluate("buffer-slot-value", "goal", "state") == ["HEARING"]
     client.evaluate("buffer-status", "goal")
-    assert "  state free         : T\n" in printed
+    assert "  state free            : T\n" in printed  # Lisp ACT-R's columns
     assert client.evaluate("whynot", "say-it") == [None]
     assert "Production SAY-IT does NOT match.\n" in printed
     assert client.evaluate("pdisable", "attend") == [True]
@@ -389,3 +389,88 @@ def test_the_papers_demo_over_the_protocol(client):
     assert [t for t, _ in heard][:4] == [5275, 7275, 9075, 11025]
     assert heard[4] in ((14875, "Would you like I do that action anyway?"), (14825, "Would you like I do that action anyway?"))
     assert client.evaluate("chunk-slot-value", client.evaluate("buffer-read", "goal")[0], "state") == ["ATTENDING-CONF"]
+
+
+def test_the_visicon_over_the_protocol_as_actr_py_calls_it(client):
+    # actr.add_visicon_features / modify / delete / print_visicon, features as the wire encodes them
+    client.evaluate("load-act-r-model", str(REFERENCE / "vis_print.lisp"))
+    printed = []
+    client.add_command("printed", lambda text: printed.append(text))
+    client.call("monitor", "command-trace", "printed")
+    assert client.evaluate("add-visicon-features", ["screen-x", 1, "screen-y", 2]) == [["VISICON-ID4"]]
+    assert client.evaluate("run", 1)[0] == 0.5  # the stuffed location is erased at 0.5, then nothing is left
+    client.evaluate("print-visicon")
+    assert "".join(printed) == (REFERENCE / "vis_print.visicon").read_text()
+    assert client.evaluate("modify-visicon-features", ["visicon-id4", "value", "'moved'"]) == [["VISICON-ID4"]]
+    assert client.evaluate("delete-visicon-features", "visicon-id0", "nothing") == [["VISICON-ID0", None]]
+    assert client.evaluate("set-visloc-default", "kind", "text", ":attended", "nil") == [True]
+    client.evaluate("run", 1)
+    text = client.evaluate("printed-visicon")[0]
+    assert '"moved"' in text and "VISUAL-LOCATION0" not in text
+    assert client.evaluate("set-visual-center-point", 10, 20) == [[10, 20]]
+    assert client.evaluate("attend-visual-coordinates", 5, 6) == [True]
+    assert client.evaluate("remove-visual-finsts", True) == [None]
+    with pytest.raises(RemoteError, match="coordinates must be numbers"):
+        client.evaluate("attend-visual-coordinates", "here", 6)
+    assert client.evaluate("add-word-characters", "'-'") == [["-"]]
+    assert client.evaluate("set-default-vis-loc-slots", "x", "y", "z") == [True]
+    assert client.evaluate("add-visicon-features", ["x", 5, "y", 6, "kind", "dot"]) == [["VISICON-ID5"]]
+    assert client.evaluate("delete-all-visicon-features") == [True]
+    client.evaluate("run", 1)
+    assert client.evaluate("printed-visicon")[0].splitlines()[0].split() == ["Name", "Att", "Loc"]
+
+
+def test_a_client_monitors_the_keys_the_model_presses(client):
+    # the keys and times Lisp ACT-R 7.27 prints for manual_keys (KEYBOARD output-key MANUAL-KEYS a at 0.260 ...)
+    pressed = []
+    client.add_command("key-pressed", lambda model, key: pressed.append((model, key, client.evaluate("get-time")[0])))
+    client.evaluate("load-act-r-model", str(REFERENCE / "manual_keys.lisp"))
+    assert client.evaluate("current-devices", "motor") == [[["motor", "keyboard"]]]
+    assert client.call("monitor", "output-key", "key-pressed") == ["key-pressed"]
+    client.evaluate("run", 20)
+    assert pressed[:4] == [("MANUAL-KEYS", "a", 260), ("MANUAL-KEYS", "s", 510), ("MANUAL-KEYS", "j", 660),
+                           ("MANUAL-KEYS", "j", 860)]
+    assert [key for _, key, _ in pressed] == ["a", "s", "j", "j", "g", "h", "1", "space", "return", "d", "k", "x",
+                                              "b", "k"]
+    printed = []
+    client.add_command("printed", lambda text: printed.append(text))
+    client.call("monitor", "command-trace", "printed")
+    client.evaluate("buffer-status", "manual")
+    # as Lisp ACT-R prints it after the run: the buffer's queries, then the module's states
+    assert printed[0] == "MANUAL:\n" and printed[-7:] == [
+        "  preparation free      : T\n", "  preparation busy      : NIL\n",
+        "  processor free        : T\n", "  processor busy        : NIL\n",
+        "  execution free        : T\n", "  execution busy        : NIL\n",
+        "  last-command          : PRESS-KEY\n"]
+
+
+def test_devices_installed_and_removed_by_a_client(client):
+    clicks, warnings = [], []
+    client.add_command("clicked", lambda model, loc, finger: clicks.append((loc, finger, client.evaluate("get-time")[0])))
+    client.add_command("warned", lambda text: warnings.append(text))
+    client.call("monitor", "click-mouse", "clicked")
+    client.call("monitor", "model-trace", "warned")
+    client.evaluate("load-act-r-model", str(REFERENCE / "manual_mouse.lisp"))
+    assert client.evaluate("remove-device", ["motor", "cursor", "mouse"]) == [True]
+    assert client.evaluate("current-devices", "motor") == [[["motor", "keyboard"]]]
+    assert client.evaluate("install-device", ["motor", "cursor", "mouse"]) == [["motor", "cursor", "mouse"]]
+    assert client.evaluate("install-device", ["motor", "cursor", "mouse"]) == [None]
+    client.evaluate("run", 20)
+    # Lisp ACT-R: MOUSE click-mouse MANUAL-MOUSE (100 50 1080) INDEX at 1.309, (320 160 1080) at 2.604
+    assert clicks == [([100, 50, 1080], "INDEX", 1309), ([320, 160, 1080], "INDEX", 2604)]
+    assert '#|Warning: The device ("motor" "cursor" "mouse") is already installed. No device installed. |#\n' in warnings
+    client.evaluate("reset")
+    assert client.evaluate("current-devices", "motor") == [[["motor", "cursor", "mouse"], ["motor", "keyboard"]]]
+    assert client.evaluate("set-hand-location", "right", 28, 2, ["motor", "cursor", "mouse"]) == [True]
+    assert client.evaluate("set-cursor-position", 10, 20) == [[10, 20, 1080]]
+
+
+def test_the_microphone_removed_hears_nothing(client):
+    heard = []
+    client.add_command("speech-heard", lambda model, text: heard.append(text))
+    client.call("monitor", "output-speech", "speech-heard")
+    gather(client)
+    assert client.evaluate("current-devices", "speech") == [[["speech", "microphone"]]]
+    assert client.evaluate("remove-device", ["speech", "microphone"]) == [True]
+    client.evaluate("run", 10)
+    assert heard == []

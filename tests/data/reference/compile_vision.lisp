@@ -1,38 +1,33 @@
-;; Production compilation with the visual, visual-location and manual buffers (the perceptual and
-;; motor styles): a word read from an experiment window, its key retrieved and pressed, the
-;; window changed by scheduled events, compiled productions firing on the later words.
+;; Production compilation of the perceptual style with the visual and visual-location buffers:
+;; a loop that finds an unattended word, attends it and reads it, composed as it repeats.
 (clear-all)
-(defvar *window* (open-exp-window "Pairs" :visible nil :x 0 :y 0 :width 300 :height 300))
-(defun show (word) (clear-exp-window) (add-text-to-exp-window *window* word :x 100 :y 100))
-(show "dog")
 (define-model compile-vision
-  (sgp :esc t :epl t :pct t :ul t :lf .5 :trace-detail high :v t)
-  (install-device *window*)
-  (schedule-event 3 'show :params '("cat"))
-  (schedule-event 6 'show :params '("dog"))
-  (schedule-event 9 'show :params '("cat"))
-  (chunk-type pair word key)
-  (chunk-type task state)
-  (add-dm (p1 isa pair word "dog" key "d") (p2 isa pair word "cat" key "c")
-          (attend isa chunk) (read isa chunk) (recall isa chunk) (g isa task state attend))
+  (sgp :v t :trace-detail medium :esc t :epl t :pct t :ul t :egs 0.1 :seed (5 0))
+  (chunk-type goal state)
+  (define-chunks (find) (attend) (read))
+  (add-dm (g isa goal state find))
   (goal-focus g)
+  (add-visicon-features '(isa (visual-location text) screen-x 10 screen-y 10 value (text "one"))
+                        '(isa (visual-location text) screen-x 60 screen-y 10 value (text "two"))
+                        '(isa (visual-location text) screen-x 110 screen-y 10 value (text "three"))
+                        '(isa (visual-location text) screen-x 160 screen-y 10 value (text "four"))
+                        '(isa (visual-location text) screen-x 210 screen-y 10 value (text "five")))
+  (p find
+     =goal> state find
+     ==>
+     +visual-location> :attended nil screen-x lowest
+     =goal> state attend)
   (p attend
-     =goal> isa task state attend
+     =goal> state attend
      =visual-location>
      ?visual> state free
-   ==>
+     ==>
      +visual> cmd move-attention screen-pos =visual-location
      =goal> state read)
   (p read
-     =goal> isa task state read
-     =visual> value =w
-   ==>
-     +retrieval> isa pair word =w
-     =goal> state recall)
-  (p recall
-     =goal> isa task state recall
-     =retrieval> key =k
-     ?manual> state free
-   ==>
-     +manual> cmd press-key key =k
-     =goal> state attend))
+     =goal> state read
+     =visual> value =word
+     ==>
+     !output! (=word)
+     =goal> state find)
+  (spp read :reward 1))

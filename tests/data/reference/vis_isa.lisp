@@ -1,28 +1,23 @@
-;; Vision requests written with ACT-R 7's request chunk-types: isa visual-location, isa
-;; move-attention (its cmd the chunk-type's default), as the tutorial's models write them.
+;; Vision: requests in the isa style (isa move-attention, isa set-visloc-default): the chunk-type supplies the command.
 (clear-all)
-(define-model vis-isa
-  (sgp :trace-detail high)
-  (add-visicon-features '(isa (visual-location text) screen-x 40 screen-y 50 value (text "a"))
-                        '(isa (visual-location text) screen-x 90 screen-y 50 value (text "b")))
-  (chunk-type task state)
-  (add-dm (find isa chunk) (attend isa chunk) (done isa chunk) (g isa task state find))
+(define-model isa-style
+  (sgp :v t :trace-detail high)
+  (chunk-type goal state)
+  (define-chunks (attend) (stop))
+  (add-dm (g isa goal state attend))
   (goal-focus g)
-  (p find
-     =goal> isa task state find
-   ==>
-     +visual-location> isa visual-location :attended nil screen-x highest
-     =goal> state attend)
+  (add-visicon-features '(isa (visual-location text) screen-x 10 screen-y 10 value (text "a")))
   (p attend
-     =goal> isa task state attend
+     =goal> state attend
      =visual-location>
      ?visual> state free
-   ==>
+     ==>
      +visual> isa move-attention screen-pos =visual-location
-     =goal> state done)
-  (p done
-     =goal> isa task state done
+     =goal> state stop)
+  (p stop
+     =goal> state stop
      =visual> value =v
-   ==>
+     ==>
      !output! (=v)
+     +visual-location> isa set-visloc-default kind text
      -goal>))
