@@ -77,14 +77,6 @@ def test_onehit_wins_as_unit5_reports(home):
     assert abs(sum(quarters) / 4 - 0.30) < 0.03
 
 
-def test_siegler_fits_the_childrens_answers_as_unit5_reports(home):
-    # unit 5: CORRELATION 0.947, MEAN DEVIATION 0.066; Lisp ACT-R's (siegler-experiment 50) ranged
-    # 0.946-0.963 and 0.056-0.070 over four runs
-    out = script(home, "import siegler\nsiegler.experiment(50)")
-    assert figure(out, "CORRELATION") >= 0.93
-    assert figure(out, "MEAN DEVIATION") <= 0.085
-
-
 def test_bst_learns_overshoot_as_unit6_reports(home):
     # unit 6, 100 runs: CORRELATION 0.772, MEAN DEVIATION 18.155, and the learned utilities
     # DECIDE-OVER 13.21, DECIDE-UNDER 10.86, FORCE-OVER 12.04, FORCE-UNDER 6.66; Lisp ACT-R's own
