@@ -78,14 +78,19 @@ class Request:
         return default
 
     def with_defaults(self, defaults: dict[str, Any]) -> Request:
-        """The request with its chunk-type's default slot values as `=` tests, as ACT-R 7.27
-        builds an `isa` spec: a default yields to any test of its slot that asks for a value or
-        for nil (a `- slot value` test leaves it in)."""
-        decided = {slot for op, slot, value in self.tests if op != "-" or value is None}
-        extra = tuple(("=", slot, value) for slot, value in defaults.items() if slot not in decided)
+        """The request with its chunk-type's default slot values as tests (see `default_tests`)."""
+        extra = default_tests(self.tests, defaults)
         if not extra:
             return self
         return Request(self.buffer, self.isa, self.tests + extra, self.params, self.chunk, self.production)
+
+
+def default_tests(tests: tuple[tuple[str, str, Any], ...], defaults: dict[str, Any]) -> tuple[tuple[str, str, Any], ...]:
+    """The `=` tests a chunk-type's default slot values add to an `isa` spec, as ACT-R 7.27 builds
+    one (a condition's or a request's): a default yields to any test of its slot that asks for a
+    value or for nil (a `- slot value` test leaves it in)."""
+    decided = {slot for op, slot, value in tests if op != "-" or value is None}
+    return tuple(("=", slot, value) for slot, value in defaults.items() if slot not in decided)
 
 
 class Module:

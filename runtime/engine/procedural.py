@@ -30,7 +30,7 @@ from runtime.engine.buffers import Buffer, harvested
 from runtime.engine.compilation import Compilation, production_text
 from runtime.engine.conflict_set import instantiation_text, parameters_text
 from runtime.engine.errors import LispError, ModuleError, ProductionError
-from runtime.engine.module import Module, Request
+from runtime.engine.module import Module, Request, default_tests
 from runtime.engine.scheduler import MAX, MIN, Event, Waiting, seconds_to_ms
 from runtime.engine.slot_equality import slot_equal, slot_key
 from runtime.engine.slotmath import compare
@@ -192,6 +192,7 @@ class Procedural(Module):
 
     def _compile(self, order: int, table: ProductionTable) -> Production:
         where = self.model.where(table.get("loc"))
+        table = {**table, "lhs": tuple(self._with_type_defaults(c) for c in table["lhs"])}
         lhs = _Lhs(self, table["name"], where)
         for cond in table["lhs"]:
             handler = _CONDITIONS.get(cond["kind"])
@@ -614,6 +615,13 @@ class Procedural(Module):
             if traced:
                 self.model.output(f"   U(n) = {_f(p.utility)}")
         self._fired_since_reward = []
+
+    def _with_type_defaults(self, cond: Condition) -> Condition:
+        """`=buffer> isa type` tests the type's default slot values too, as in ACT-R 7.27."""
+        if cond["kind"] != ConditionKind.MATCH or not cond.get("isa"):
+            return cond
+        extra = default_tests(cond["tests"], self.model.type_defaults(cond["isa"]))
+        return {**cond, "tests": cond["tests"] + extra} if extra else cond
 
     def _linear_update(self, p: Production, target: float) -> None:
         """U ← U + α(target − U), in single floats as Lisp computes with the model's numbers."""

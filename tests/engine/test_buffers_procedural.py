@@ -284,7 +284,8 @@ def test_fixed_utility_is_not_learned():
 
 
 def test_a_goal_request_starts_from_the_chunk_types_defaults():
-    t = one_step([match("goal", "task", "state a")], [request("goal", "task", "x 5")])
+    # the condition names no type: `isa task` would test the default x 0 too, which g (x 1) fails
+    t = one_step([match("goal", None, "state a")], [request("goal", "task", "x 5")])
     t["CHUNK_TYPES"]["TASK"]["defaults"] = (("STATE", "FRESH"), ("X", 0))
     m, _ = run(t)
     assert m.buffers.chunk("GOAL").slots == {"STATE": "FRESH", "X": 5}

@@ -117,6 +117,8 @@ MODELS = {
                           "defaults requested, replaced by a test of the slot, kept beside a negated one",
     "compile_ult": "production compilation with :ult: a production made again pulled towards its first parent's "
                    "utility, traced as Lisp traces it",
+    "condition_defaults": "conditions isa a chunk-type with default slot values (inherited): the defaults tested, "
+                          "replaced by a test of the slot, kept beside a negated one",
     "utility_alpha": "utility learning's α·(R − U) as a product of single floats (the default :alpha 0.2)",
 }
 NOISY = ["conflict_set", "vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent", "vis_more", "compile_vision", "vis_attend", "vis_stuff",
