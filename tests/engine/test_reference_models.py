@@ -115,6 +115,13 @@ MODELS = {
     "vis_stuff": "vision: set-visloc-default (command and request), :overstuff-visual-location, "
                  ":unstuff-visual-location after a time, re-encoding when a feature appears where attention rests, "
                  ":auto-attend, assign-finst, :randomize-time on the attention latency (seeded)",
+    "retrieval_defaults": "retrieval requests isa a chunk-type with default slot values (inherited too): the "
+                          "defaults requested, replaced by a test of the slot, kept beside a negated one",
+    "compile_ult": "production compilation with :ult: a production made again pulled towards its first parent's "
+                   "utility, traced as Lisp traces it",
+    "condition_defaults": "conditions isa a chunk-type with default slot values (inherited): the defaults tested, "
+                          "replaced by a test of the slot, kept beside a negated one",
+    "utility_alpha": "utility learning's α·(R − U) as a product of single floats (the default :alpha 0.2)",
 }
 NOISY = ["vis_merge", "conflict_set", "vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent", "vis_more", "compile_vision", "vis_attend", "vis_stuff",
          "noise_recent_partial", "spreading", "procedural_params"]
