@@ -333,6 +333,7 @@ class DomainCheck:
             for obj in context.table:
                 if things is not None and obj.name not in things:
                     self.report.error(obj.span, f"context {context.id.text} puts an unknown object {obj.text} on the table")
+            self._moves(context)
         seen: dict[Any, n.Trial] = {}
         for trial in self.trials:
             if trial.id.value in seen:
@@ -356,6 +357,28 @@ class DomainCheck:
                     self.report.error(command.say.span, f"a command of {what} says nothing")
                 if command.after is not None and command.after.value < 0:
                     self.report.error(command.after.span, f"{what}: :after must be seconds, 0 or more")
+
+    def _moves(self, context: n.Context) -> None:
+        """A move puts an object where the robot does not remember it: on the setting when the
+        context has it elsewhere, back where it starts when the context has it on the setting."""
+        setting = self.scenes[0].props["setting"].name if self.scenes else None
+        moved: set[str] = set()
+        for obj, place in context.moved:
+            decl = self.objects.get(obj.name)
+            if decl is None:
+                self.report.error(obj.span, f"context {context.id.text} moves an unknown object {obj.text}")
+                continue
+            if obj.name in moved:
+                self.report.error(obj.span, f"context {context.id.text} moves {obj.text} twice")
+            moved.add(obj.name)
+            start = decl.props["on"].name
+            on_table = any(o.name == obj.name for o in context.table)
+            wanted = start if on_table else setting
+            if place.name != wanted:
+                where = "on the table" if on_table else "where it starts"
+                self.report.error(place.span, f"context {context.id.text} has {obj.text} {where}: the partner can "
+                                              f"move it to {wanted.lower() if wanted else 'the setting'} only, "
+                                              f"not {place.text}")
 
     def _known_context(self, what: str, span: Span, context: Symbol | None) -> None:
         if context is None:
@@ -522,7 +545,8 @@ def lower_domain(check: DomainCheck, sources: Sources) -> tuple[list[dict], dict
                                                        for e in check.etiquette for r in e.rules),
                       "sources": {r.obj.name: _at(r.span) for e in check.etiquette for r in e.rules}},
         "contexts": {name: {"state": c.state.name, "table": tuple(o.name for o in c.table), "loc": sources.loc(c.span),
-                            "source": _at(c.span)}
+                            "source": _at(c.span),
+                            **({"moved": tuple((o.name, p.name) for o, p in c.moved)} if c.moved else {})}
                      for name, c in check.contexts.items()},
         "trials": tuple({"id": t.id.value, "context": t.context.name if t.context else None,
                          "say": t.say.value if t.say else None, "replies": tuple(r.value for r in t.replies),

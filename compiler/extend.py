@@ -3,8 +3,10 @@
 `(define-model NAME (:extends LIBRARY) ...)` starts from the library model's items; an item of
 the domain's model that declares a production or a chunk-type the library has replaces it in
 place, every other item is added after the library's. A domain (files with a scene) that has
-no model at all runs on the default library. The library's file may also hold domain forms —
-its default chains and its tags; a domain's chain of the same name replaces the library's.
+no model at all runs on the default library, or on its looking variant (VISION_LIBRARY) when
+its scene says `:vision t`. A library model may itself extend another library model. The
+library's file may also hold domain forms — its default chains and its tags; a domain's chain
+of the same name replaces the library's.
 
 Library models are ACT-R source files `NAME.lisp` in the library directories: the runtime's
 models/ folder, after any folders listed in INNERSPEECH_LIBRARY.
@@ -24,6 +26,7 @@ from dsl.source import read_source
 from compiler.check import Report
 
 DEFAULT_LIBRARY = "INNER-SPEECH"
+VISION_LIBRARY = "INNER-SPEECH-VISION"
 
 
 def library_dirs() -> list[Path]:
@@ -96,13 +99,15 @@ def _models(files: list[n.ModelFile]) -> list[n.Model]:
     return [item for f in files for item in f.items if isinstance(item, n.Model)]
 
 
-def _has_scene(files: list[n.ModelFile]) -> bool:
-    return any(isinstance(item, n.Scene) for f in files for item in f.items)
+def _scene(files: list[n.ModelFile]) -> n.Scene | None:
+    return next((item for f in files for item in f.items if isinstance(item, n.Scene)), None)
 
 
-def _implicit_model(path: str, name: str) -> n.Model:
+def _implicit_model(path: str, name: str, scene: n.Scene) -> n.Model:
     span = Span.point(path, 1, 1)
-    return n.Model(span, n.Symbol(name.upper(), name.lower(), span), [], n.Symbol(DEFAULT_LIBRARY, DEFAULT_LIBRARY.lower(), span))
+    vision = scene.props.get("vision")
+    library = VISION_LIBRARY if isinstance(vision, n.Symbol) and vision.name == "T" else DEFAULT_LIBRARY
+    return n.Model(span, n.Symbol(name.upper(), name.lower(), span), [], n.Symbol(library, library.lower(), span))
 
 
 def resolve(files: list[n.ModelFile], report: Report, name: str) -> list[n.ModelFile]:
@@ -110,9 +115,10 @@ def resolve(files: list[n.ModelFile], report: Report, name: str) -> list[n.Model
     domain's, its other forms added unless the domain replaces them. `name` names a model
     made for a domain that has none."""
     models = _models(files)
-    if not models and _has_scene(files):
+    scene = _scene(files)
+    if not models and scene is not None:
         first = files[0]
-        files = [replace(first, items=first.items + [_implicit_model(first.path, name)]), *files[1:]]
+        files = [replace(first, items=first.items + [_implicit_model(first.path, name, scene)]), *files[1:]]
         models = _models(files)
     extending = next(((m, m.extends) for m in models if m.extends is not None), None)
     if extending is None:
@@ -121,10 +127,13 @@ def resolve(files: list[n.ModelFile], report: Report, name: str) -> list[n.Model
     library_file = _library(library, report)
     if library_file is None:
         return files
-    library_model = next((m for m in _models([library_file])), None)
+    # a library that extends another comes resolved, its base's other forms after it
+    library_files = resolve([library_file], report, library.text)
+    library_model = next((m for m in _models(library_files)), None)
     merged = merge_models(library_model, own) if library_model is not None else replace(own, extends=None)
     chains = {c.name.name for f in files for c in f.items if isinstance(c, n.Chain)}
-    library_rest = [item for item in library_file.items if not isinstance(item, (n.Model, n.ClearAll))
-                    and not (isinstance(item, n.Chain) and item.name.name in chains)]
+    rest = [replace(f, items=[item for item in f.items if not isinstance(item, (n.Model, n.ClearAll))
+                              and not (isinstance(item, n.Chain) and item.name.name in chains)])
+            for f in library_files]
     resolved = [replace(f, items=[merged if item is own else item for item in f.items]) for f in files]
-    return resolved + [replace(library_file, items=library_rest)]
+    return resolved + rest

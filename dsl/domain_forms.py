@@ -27,7 +27,12 @@ OBJECT_PROPS = {k: _SCENE_PROPS[k] for k in ("shape", "size", "mass", "color", "
 SPACING = ListOf(Many(ListOf(Seq((("relation", NAME), ("distance", NUMBER))), "(relation metres)")),
                  "a list of (relation metres)")
 SCENE_PROPS = {":setting": NAME, ":diner-yaw": NUMBER, ":anchor-at": NUMBERS, ":spacing": SPACING,
-               ":hand-over": NUMBERS}
+               ":hand-over": NUMBERS,
+               # t: the robot looks (its head camera fills the visicon) to find where things are
+               ":vision": Sym("t or nil", names=("T", "NIL"))}
+# Where the partner moved an object before the trial, in the body's scene only: (object place).
+MOVES = ListOf(Many(ListOf(Seq((("object", NAME), ("place", NAME))), "(object place)")),
+               "a list of (object place)")
 
 
 def _props(found: dict[str, Any]) -> dict[str, Any]:
@@ -136,7 +141,8 @@ def _unkey(found: dict[str, Any]) -> dict[str, Any]:
 
 def _context(found: dict[str, Any], span: Span) -> n.Node:
     keys = _unkey(found["keys"])
-    return n.Context(span, found["id"], keys["state"][1], keys.get("table", (None, []))[1])
+    moved = [(m["object"], m["place"]) for m in keys.get("moved", (None, []))[1]]
+    return n.Context(span, found["id"], keys["state"][1], keys.get("table", (None, []))[1], moved)
 
 
 def _trial(found: dict[str, Any], span: Span) -> n.Node:
@@ -180,7 +186,7 @@ TOPLEVEL_FORMS.update({
                   "(robot [:grip-width metres] [:payload kg] [:hearing-threshold 0..1])"),
     "SCENE": Form(Keywords(SCENE_PROPS, required=(":setting", ":diner-yaw", ":anchor-at", ":spacing", ":hand-over")),
                   lambda f, s: n.Scene(s, _unkey(_props(f))),
-                  "(scene :setting SURFACE :diner-yaw rad :anchor-at (x y) :spacing ((rel m) ...) :hand-over (x y z))"),
+                  "(scene :setting SURFACE :diner-yaw rad :anchor-at (x y) :spacing ((rel m) ...) :hand-over (x y z) [:vision t])"),
     "OBJECT": Form(Seq((("name", NAME), ("props", Keywords(_keys(OBJECT_PROPS), required=(":shape", ":size", ":mass", ":on", ":at"))))),
                    lambda f, s: n.ObjectDecl(s, f["name"], _unkey(_props(f["props"]))),
                    "(object NAME :shape box|cylinder :size (x y z)|(r h) :mass kg :on CONTAINER|SURFACE :at (x y) [:yaw rad] [:color (r g b)])"),
@@ -208,9 +214,10 @@ TOPLEVEL_FORMS.update({
                                 ":tr": NUMBER, ":source": STRING}, required=(":n", ":ts", ":ri", ":td-ms", ":te-ms", ":tr"))))),
         lambda f, s: n.ReferenceResults(s, f["block"], _unkey(_props(f["keys"]))),
         "(reference-results inner-speech|no-inner-speech :n N :ts N :ri x :td-ms ms :te-ms ms :tr N [:source \"...\"])"),
-    "CONTEXT": Form(Seq((("id", NAME), ("keys", Keywords({":state": STATE, ":table": ListOf(Many(NAME), "a list of objects")},
+    "CONTEXT": Form(Seq((("id", NAME), ("keys", Keywords({":state": STATE, ":table": ListOf(Many(NAME), "a list of objects"),
+                                                          ":moved": MOVES},
                                                          required=(":state",))))), _context,
-                    "(context ID :state STATE :table (object ...))"),
+                    "(context ID :state STATE :table (object ...) [:moved ((object place) ...)])"),
     "TRIAL": Form(Seq((("id", Of((Number,), "a trial number")),
                        ("keys", Keywords({":context": NAME, ":say": STRING,
                                           ":replies": ListOf(Many(STRING), "a list of strings"), ":conflict": CONFLICT})))),

@@ -441,6 +441,8 @@ class Context(Node):
     id: Symbol
     state: Symbol
     table: list[Symbol]
+    # what the partner moved before the trial, in the body's scene only: (object, place)
+    moved: list[tuple[Symbol, Symbol]] = field(default_factory=list)
 
 
 @dataclass

@@ -8,7 +8,7 @@ handler per kind in a table keyed by these enums, and a test checks that none is
 from __future__ import annotations
 
 from enum import StrEnum
-from typing import Any, TypeAlias, TypedDict
+from typing import Any, NotRequired, TypeAlias, TypedDict
 
 # (index into SOURCES, line); None where the compiler made the thing itself
 Loc: TypeAlias = tuple[int, int]
@@ -119,6 +119,8 @@ class ContextTable(TypedDict):
     table: tuple[str, ...]
     loc: Loc
     source: str
+    # only where the context moves something: (object, place) in the body's scene
+    moved: NotRequired[tuple[tuple[str, str], ...]]
 
 
 class TrialTable(TypedDict):

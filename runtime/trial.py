@@ -14,20 +14,24 @@ from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any
 
+from runtime.body.camera import HeadCamera
 from runtime.body.interface import Body, LayoutError
 from runtime.body.robot import RobotState
 from runtime.body.spec import SceneSpec, Target
 from runtime.engine.audio import Audio
+from runtime.engine.devices import Devices
 from runtime.engine.fault import fault_of
 from runtime.engine.model import Model
 from runtime.engine.motor import Motor
 from runtime.engine.speech import Speech, Utterance, Voice
 from runtime.engine.trace import TraceSink
+from runtime.engine.vision import Vision
 from runtime.judge import Command, Verdict, judge
 from runtime.middleware import Middleware
 from runtime.partner import Answerer, Heard, Partner, protocol_answers
 from runtime.robot_port import RobotPort
 from runtime.scene_from_domain import DomainError, layout_message, name
+from runtime.vision_source import RobotEyes
 
 # A trial that has not ended by then is stopped (model seconds).
 TIME_LIMIT_S = 600.0
@@ -182,6 +186,20 @@ def context_facts(domain: dict[str, Any], context: dict[str, Any]) -> tuple[dict
     return tuple(facts)
 
 
+def body_table(context: dict[str, Any]) -> set[str]:
+    """What stands on the setting surface in the body's scene: the context's table, with what
+    the partner moved onto it or off it before the trial (the robot's memory keeps the table)."""
+    table = {name(o) for o in context["table"]}
+    for obj, _ in context.get("moved", ()):
+        table ^= {name(obj)}  # the compiler lets an object move only onto the setting or off it
+    return table
+
+
+def looks(domain: dict[str, Any]) -> bool:
+    """The domain asks the robot to look: its scene says :vision t."""
+    return (domain.get("scene") or {}).get("vision") is True
+
+
 @dataclass
 class TrialRunner:
     """Runs trials of one compiled domain. Each trial gets a fresh body (a new PyBullet world,
@@ -238,7 +256,7 @@ class TrialRunner:
         `body` is a fresh body the caller keeps (to film it, say) instead of one made here;
         `state` is the robot's state as a real robot reports it, instead of the context's."""
         context = self.domain["contexts"][spec.context]
-        table = {name(o) for o in context["table"]}
+        table = body_table(context)
         own = body is None
         if body is None:
             body = self.new_body()
@@ -268,8 +286,13 @@ class TrialRunner:
                               lambda record: live_action(record.to_json()), progress=self.live_progress)
         mind.speech, mind.audio = Speech(), Audio()
         mind.speech.measure = self.measure_speech
-        mind.model = Model(tables, modules=[mind.speech, mind.audio, Motor(mind.port)], seed=self.seed,
+        eyes = looks(self.domain)
+        mind.model = Model(tables, modules=[mind.speech, mind.audio, Motor(mind.port),
+                                            *((Devices(), Vision()) if eyes else ())], seed=self.seed,
                            sinks=[mind.firings, *sinks], sgp=self.sgp)
+        if eyes:
+            x, y = self.domain["scene"]["anchor-at"]
+            mind.eyes = RobotEyes.install(mind.model, HeadCamera.of(body), self.scene, (x, y))
         mind.middleware = Middleware.for_domain(self.domain, lambda w: mind.speech.articulation_ms(w) / 1000)
         mind.speech.add_listener(mind.heard)
         return mind
@@ -289,6 +312,8 @@ class TrialRunner:
                                                              said.duration_s)))
         mind.partner = partner
         partner.start(mind.audio, start_s)
+        if mind.eyes is not None:
+            mind.eyes.look()  # what the robot sees as the partner speaks
         error, stop = None, ""
         try:
             stop = mind.model.run(start_s - mind.model.time + TIME_LIMIT_S)
@@ -335,6 +360,8 @@ class Mind:
     middleware: Middleware = field(init=False)
     lines: list[Line] = field(default_factory=list)
     partner: Partner | None = None
+    # the head camera as the model's vision device, in a domain that looks
+    eyes: RobotEyes | None = None
 
     def emit(self, line: Line) -> None:
         self.lines.append(line)
