@@ -374,11 +374,10 @@ class DomainCheck:
             start = decl.props["on"].name
             on_table = any(o.name == obj.name for o in context.table)
             wanted = start if on_table else setting
-            if place.name != wanted:
+            if wanted is not None and place.name != wanted:
                 where = "on the table" if on_table else "where it starts"
                 self.report.error(place.span, f"context {context.id.text} has {obj.text} {where}: the partner can "
-                                              f"move it to {wanted.lower() if wanted else 'the setting'} only, "
-                                              f"not {place.text}")
+                                              f"move it to {wanted.lower()} only, not {place.text}")
 
     def _known_context(self, what: str, span: Span, context: Symbol | None) -> None:
         if context is None:

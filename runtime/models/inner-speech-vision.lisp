@@ -8,7 +8,8 @@
 ;; when the thing stands on the scene's setting surface.
 ;; * Nothing seen (the location request or the attention shift fails): the fact decides, as
 ;;   in the model without vision.
-;; * Seen where it is remembered: the fact decides, as in the model without vision.
+;; * Seen where it is remembered: the fact decides, as in the model without vision (the
+;;   retrieval buffer kept, not harvested, for the productions that read it next).
 ;; * Seen elsewhere: the robot says so aloud, the fact in the retrieval buffer is changed to
 ;;   what was seen (so that, cleared, it is a belief of its own in memory), and that belief is
 ;;   recalled to decide, so the robot acts on where it sees the thing.
@@ -51,6 +52,7 @@
      =visual> on-setting t
      =retrieval> isa inner-where on-setting t
    ==>
+     =retrieval>
      =goal> state where)
 
   (p seen-elsewhere-as-remembered
@@ -58,6 +60,7 @@
      =visual> on-setting nil
      =retrieval> isa inner-where on-setting nil
    ==>
+     =retrieval>
      =goal> state where)
 
   (p seen-not-remembered
