@@ -51,6 +51,7 @@ bench: $(BIN)/innerspeech
 	$(BIN)/python bench/experiment.py
 	$(BIN)/python bench/serve.py
 	$(BIN)/python bench/vision.py
+	$(BIN)/python bench/camera.py
 	$(BIN)/python bench/sweep.py
 
 clean:
