@@ -134,6 +134,27 @@ def test_a_glass_the_partner_put_back_is_noticed_said_aloud_and_taken_from_where
         body.close()
 
 
+def test_a_cup_the_partner_set_on_the_counter_is_seen_there_and_not_picked_again(seeing):
+    spec = _trial(seeing, 12)
+    context = seeing.domain["contexts"][spec.context]
+    assert body_table(context) == {"coaster", "cup"} and "CUP" not in context["table"]
+    body = seeing.new_body()
+    try:
+        result = seeing.run(spec, body=body)
+        cup_at = seeing._setting()["cup"].pose
+        assert cup_at is not None and math.dist(body.object_pose("cup")[0], cup_at) < 0.01
+        said = [(line.kind, line.text) for line in result.lines if line.speaker == "robot"]
+        assert ("overt", "The cup is not where I left it") in said
+        fired = [name for _, name in result.firings]
+        assert "SEEN-MOVED-ON-SETTING" in fired and "OBJECT-ALREADY-ON-TABLE" in fired
+        assert "OBJECT-NOT-PLACED" not in fired[:fired.index("OBJECT-ALREADY-ON-TABLE")]
+        # the customer's second wish, the straw, is handed over; the cup is never taken
+        assert [(a["verb"], a["object"], a["executed"]) for a in result.actions] == [("hand-over", "straw", True)]
+        assert result.verdict.success
+    finally:
+        body.close()
+
+
 def test_without_inner_speech_the_routine_trusts_its_memory(seeing):
     result = seeing.run(_trial(seeing, 11), inner_speech=False)
     assert not result.verdict.success
