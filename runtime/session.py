@@ -28,7 +28,7 @@ from runtime.judge import Command, consent, taught_fact, taught_rule
 from runtime.partner import Answerer, Heard, is_question, protocol_answers
 from runtime.requests import Referents, tasks
 from runtime.scene_from_domain import name
-from runtime.trial import LineKind, Mind, TrialResult, TrialRunner, TrialSpec
+from runtime.trial import LineKind, Mind, TrialResult, TrialRunner, TrialSpec, body_table
 
 # How long practised the designer's knowledge is at the start of a session (see above).
 PRACTICE_REFS = 100
@@ -82,7 +82,7 @@ class Session:
         if self.body is None:
             self.body, self._own_body = self.runner.new_body(), True
         self.body.state = RobotState(name(context["state"]))
-        self.runner.lay_out(self.body, {name(o) for o in context["table"]})
+        self.runner.lay_out(self.body, body_table(context))
         self._mind = self.runner.mind(self.inner_speech, self.body, context, self.sinks)
         shown = self._mind.port.on_action
 
