@@ -186,3 +186,33 @@ def test_only_a_domain_that_asks_for_vision_runs_the_looking_model(seeing, blind
         assert blind.mind(True, body, blind.domain["contexts"]["B1"]).model.find(Vision) is None
     finally:
         body.close()
+
+
+def test_a_domain_model_extends_the_looking_model_which_extends_the_library(seeing, tmp_path):
+    domain = tmp_path / "bar"
+    domain.mkdir()
+    for source in (DOMAINS / "bar_counter_vision").glob("*.actr"):
+        (domain / source.name).write_text(source.read_text(encoding="utf-8"), encoding="utf-8")
+    (domain / "model.actr").write_text(
+        "(define-model bar (:extends inner-speech-vision)\n"
+        "  (p object-not-in-view\n"
+        "     =goal> isa task state looking\n"
+        "     ?visual-location> buffer failure\n"
+        "   ==>\n"
+        "     +vocal> cmd subvocalize string \"I cannot see it\"\n"
+        "     =goal> state where))\n", encoding="utf-8")
+    tables = load_model(domain)
+    names = [p["name"] for p in tables["PRODUCTIONS"]]
+    assert names == [p["name"] for p in seeing.tables["PRODUCTIONS"]], "replaced in place, nothing added"
+    assert names.count("ASK-WHERE") == 1 and "LOOK-AT-OBJECT" in names
+    own = next(p for p in tables["PRODUCTIONS"] if p["name"] == "OBJECT-NOT-IN-VIEW")
+    assert tables["SOURCES"][own["loc"][0]] == str(domain / "model.actr")
+    tags = tables["DOMAIN"]["tags"]
+    assert {"ASK-WHERE", "LOOK-AT-OBJECT"} <= set(tags["INNER-SPEECH"])
+    assert "SEEN-MOVED-OFF-SETTING" in tags["CONFLICT"] and "OBJECT-UNKNOWN" in tags["CONFLICT"]
+
+
+def test_the_same_seed_sees_and_says_the_same(seeing):
+    first, second = (seeing.run(_trial(seeing, 11)) for _ in range(2))
+    assert first.firings == second.firings
+    assert [(line.t, line.text) for line in first.lines] == [(line.t, line.text) for line in second.lines]
