@@ -5,10 +5,9 @@ An object covers its real footprint: a box the rectangle of its x and y size tur
 :yaw (0 unless given) in the world frame, a cylinder the circle of its radius; the body sets
 objects at that yaw both at their start and where the layout puts them. Surfaces and
 containers are rectangles along the world's axes. The places of the rules are read in the
-diner's frame, as runtime/body/relations.py reads them: the anchor at the scene's :anchor-at,
-each object at its relation's spacing from its anchor, "over" along the way the diner faces,
-"left" on the diner's left; "near" at the near spacing, in whichever of the body's directions
-it finds room.
+diner's frame with the geometry the body reads them with (geometry/): the anchor at the
+scene's :anchor-at, each object the relation's spacing (the gap between the two footprints)
+beyond its anchor, "over" along the way the diner faces, "left" on the diner's left.
 """
 from __future__ import annotations
 
@@ -18,24 +17,16 @@ from typing import TYPE_CHECKING, Any
 
 from dsl.errors import Span
 from dsl.sexpr import Number, Symbol
+from geometry import EPS, NEAR_DIRECTIONS, PLANAR, Footprint, Vec2, beyond, clearance, offset, overlap, spaced
 
 if TYPE_CHECKING:
     from compiler.domain import DomainCheck
 
-# Each planar relation's direction in the diner's frame, as (forward, left) components.
-PLANAR = {"LEFT": (0.0, 1.0), "RIGHT": (0.0, -1.0), "OVER": (1.0, 0.0), "UNDER": (-1.0, 0.0)}
 ALIASES = {"UP": "OVER", "BEYOND": "OVER", "DOWN": "UNDER", "BELOW": "UNDER", "TOP": "ON"}
-# Where the body looks for room "near" an anchor, (forward, left): the planar directions,
-# then every 15 degrees around it.
-NEAR_DIRECTIONS = tuple(PLANAR.values()) + tuple(
-    (round(math.cos(math.radians(a)), 12), round(math.sin(math.radians(a)), 12))
-    for a in range(15, 360, 15) if a % 90)
 # Relations whose spacing a rule needs: the planar ones and near.
-SPACED = (*PLANAR, "NEAR")
+SPACED = (*(r.upper() for r in PLANAR), "NEAR")
 # The body's containers have 1 cm walls (:wall is how high they stand, not how thick).
 WALL_THICKNESS = 0.01
-# Lengths closer than this (metres) count as equal: shapes that touch do not overlap.
-EPS = 1e-9
 
 
 def check_scene(check: "DomainCheck") -> None:
@@ -58,70 +49,11 @@ def check_scene(check: "DomainCheck") -> None:
 
 # ---- footprints -----------------------------------------------------------------------------
 
-Vec2 = tuple[float, float]
-
-
-@dataclass(frozen=True)
-class Footprint:
-    """What an object covers of the plane it stands on: a rectangle of half sizes `half`
-    turned by `yaw`, or (`circle`) a disc of radius half[0]."""
-    half: Vec2
-    yaw: float = 0.0
-    circle: bool = False
-
-    @property
-    def axes(self) -> tuple[Vec2, Vec2]:
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        return (c, s), (-s, c)
-
-    def reach(self, u: Vec2) -> float:
-        """How far the footprint reaches from its centre along the unit direction u."""
-        if self.circle:
-            return self.half[0]
-        return sum(h * abs(u[0] * a[0] + u[1] * a[1]) for h, a in zip(self.half, self.axes))
-
-    @property
-    def radius(self) -> float:
-        """The farthest point from the centre."""
-        return self.half[0] if self.circle else math.hypot(*self.half)
-
-    def size(self) -> str:
-        """The footprint as the (object ...) form gives it: "7.0 × 7.0 cm", "11.0 cm across"."""
-        if self.circle:
-            return f"{_cm(2 * self.half[0])} across"
-        return f"{2 * self.half[0] * 100:.1f} × {_cm(2 * self.half[1])}"
-
-
-def overlap(a: Footprint, pa: Vec2, b: Footprint, pb: Vec2) -> bool:
-    """Whether the footprints at pa and pb share some area (touching is not overlapping)."""
-    d = (pb[0] - pa[0], pb[1] - pa[1])
-    if a.circle and b.circle:
-        return math.hypot(*d) < a.half[0] + b.half[0] - EPS
-    if a.circle or b.circle:
-        box, circle, d = (b, a, (-d[0], -d[1])) if a.circle else (a, b, d)
-        # The circle's centre in the box's frame, and the nearest point of the box to it.
-        local = [d[0] * x + d[1] * y for x, y in box.axes]
-        near = [max(-h, min(h, v)) for h, v in zip(box.half, local)]
-        return math.dist(local, near) < circle.half[0] - EPS
-    # Two rectangles overlap unless one of their four edge directions separates them.
-    return all(abs(d[0] * n[0] + d[1] * n[1]) < a.reach(n) + b.reach(n) - EPS for n in (*a.axes, *b.axes))
-
-
-def clearance(a: Footprint, b: Footprint, u: Vec2) -> float:
-    """How far apart along the unit direction u the centres must be for b not to overlap a."""
-    lo, hi = 0.0, a.radius + b.radius
-    if not overlap(a, (0.0, 0.0), b, (0.0, 0.0)):
-        return 0.0
-    for _ in range(60):  # the shapes are convex and centred: they overlap up to one distance
-        mid = (lo + hi) / 2
-        lo, hi = (mid, hi) if overlap(a, (0.0, 0.0), b, (mid * u[0], mid * u[1])) else (lo, mid)
-    return hi
-
-
-def beyond(shape: Footprint, xy: Vec2, center: Vec2, half: Vec2) -> float:
-    """How far (metres) the footprint at xy reaches beyond the world-aligned rectangle of
-    `center` and `half` sizes; 0 or less when it lies on it."""
-    return max(abs(xy[i] - center[i]) + shape.reach(((1.0, 0.0), (0.0, 1.0))[i]) - half[i] for i in (0, 1))
+def _size(shape: Footprint) -> str:
+    """The footprint as the (object ...) form gives it: "7.0 × 7.0 cm", "11.0 cm across"."""
+    if shape.circle:
+        return f"{_cm(2 * shape.half[0])} across"
+    return f"{2 * shape.half[0] * 100:.1f} × {_cm(2 * shape.half[1])}"
 
 
 # ---- reading declarations -------------------------------------------------------------------
@@ -148,8 +80,8 @@ def _footprint(obj) -> Footprint | None:
     if dims is None or any(d <= 0 for d in dims):
         return None
     if shape.name == "CYLINDER":
-        return Footprint((dims[0], dims[0]), circle=True)
-    return Footprint((dims[0] / 2, dims[1] / 2), float(yaw.value) if isinstance(yaw, Number) else 0.0)
+        return Footprint.disc(dims[0])
+    return Footprint.box(dims[0], dims[1], float(yaw.value) if isinstance(yaw, Number) else 0.0)
 
 
 def _height(obj) -> float:
@@ -205,7 +137,7 @@ def _s(name: Symbol) -> str:
 
 
 def _the(name: Symbol, shape: Footprint) -> str:
-    return f"the {name.text} ({shape.size()})"
+    return f"the {name.text} ({_size(shape)})"
 
 
 # ---- 1. one thing per name --------------------------------------------------------------------
@@ -269,7 +201,13 @@ def _start_slots(check: "DomainCheck") -> None:
 # ---- 3. rules whose objects fit ---------------------------------------------------------------
 
 def _direction(relation: str, yaw: float) -> Vec2:
-    return _offset(relation, 1.0, yaw) if relation in PLANAR else (0.0, 0.0)
+    return offset(PLANAR[relation.lower()], 1.0, yaw)
+
+
+def _least_gap(anchor: Footprint, obj: Footprint, u: Vec2) -> float:
+    """The least spacing along u that keeps the object clear of the anchor (0 or less: a gap
+    between footprints keeps convex shapes apart; only a negative spacing can make them overlap)."""
+    return clearance(anchor, obj, u) - spaced(anchor, obj, u, 0.0)
 
 
 def _rule_fits(check: "DomainCheck", rule, spacing: dict[str, float], yaw: float | None) -> None:
@@ -294,17 +232,17 @@ def _rule_fits(check: "DomainCheck", rule, spacing: dict[str, float], yaw: float
         return
     if relation == "NEAR":
         # The body sets the object in the first direction with room: it must clear the anchor in all.
-        need = max(clearance(s_anchor, s_obj, _offset_fl(d, 1.0, yaw)) for d in NEAR_DIRECTIONS)
+        need = max(_least_gap(s_anchor, s_obj, offset(d, 1.0, yaw)) for d in NEAR_DIRECTIONS)
         what = f"{_the(rule.obj, s_obj)} and {_the(rule.anchor, s_anchor)}"
     else:
         u = _direction(relation, yaw)
-        need = clearance(s_anchor, s_obj, u)
+        need = _least_gap(s_anchor, s_obj, u)
         word = "wide" if relation in ("LEFT", "RIGHT") else "deep"  # as the diner sees them
         what = (f"the {rule.obj.text} ({_cm(2 * s_obj.reach(u))} {word}) and "
                 f"the {rule.anchor.text} ({_cm(2 * s_anchor.reach(u))} {word})")
     if spacing[relation] < need - EPS:
         check.report.error(rule.relation.span, f"{what} would overlap: {relation.lower()} spacing "
-                                               f"{spacing[relation]:g} m < {need:.3f} m needed")
+                                               f"{spacing[relation]:g} m < {round(need, 3) + 0.0:.3f} m needed (the gap between them)")
 
 
 def _overhang(top: Footprint, under: Footprint) -> float:
@@ -328,17 +266,6 @@ class Place:
     rule: Any | None
 
 
-def _offset_fl(direction: tuple[float, float], distance: float, yaw: float) -> Vec2:
-    """The world offset of `distance` along a (forward, left) direction of the diner facing yaw."""
-    forward, left = direction
-    fx, fy = math.cos(yaw), math.sin(yaw)
-    return (distance * (forward * fx - left * fy), distance * (forward * fy + left * fx))
-
-
-def _offset(relation: str, distance: float, yaw: float) -> Vec2:
-    return _offset_fl(PLANAR[relation], distance, yaw)
-
-
 def _place_of(check: "DomainCheck", rule, anchor: Place, spacing: dict[str, float], yaw: float) -> Place | None:
     """Where the rule sets its object relative to its placed anchor; None when it has no fixed place."""
     relation, obj = _canonical(rule.relation), check.objects.get(rule.obj.name)
@@ -347,10 +274,12 @@ def _place_of(check: "DomainCheck", rule, anchor: Place, spacing: dict[str, floa
         return None
     if relation == "ON":
         return Place(rule.obj, anchor.xy, shape, anchor.top, anchor.top + _height(obj), anchor.stack, rule)
-    if relation not in PLANAR or relation not in spacing:
+    if relation.lower() not in PLANAR or relation not in spacing:
         return None
-    dx, dy = _offset(relation, spacing[relation], yaw)
-    return Place(rule.obj, (anchor.xy[0] + dx, anchor.xy[1] + dy), shape, 0.0, _height(obj), rule.obj.name, rule)
+    u = _direction(relation, yaw)
+    distance = spaced(anchor.shape, shape, u, spacing[relation])
+    xy = (anchor.xy[0] + distance * u[0], anchor.xy[1] + distance * u[1])
+    return Place(rule.obj, xy, shape, 0.0, _height(obj), rule.obj.name, rule)
 
 
 def _schema_places(check: "DomainCheck", scene, rules: list, spacing: dict[str, float], yaw: float) -> list[Place]:

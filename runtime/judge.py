@@ -18,7 +18,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from runtime.body.kinematics import ARMS
-from runtime.body.relations import reference, resolve
+from runtime.body.relations import near_gap, reference, resolve
 from runtime.body.robot import RobotState
 from runtime.body.spec import Target
 from runtime.middleware import Middleware
@@ -281,8 +281,8 @@ def _at_target(body, obj: str, target: Target, task: str) -> Verdict:
             return Verdict(False, task, standing[1])
         anchor = standing[0]
         reach = body.spec.spacing.get("near", 0.1) + TOLERANCE_M
-        distance = math.dist(position[:2], anchor[:2])
-        return Verdict(distance <= reach, task, f"the {obj} stands {distance:.3f} m from the {target.anchor}")
+        gap = near_gap(body.world, obj, position, target.anchor, anchor)
+        return Verdict(gap <= reach, task, f"the {obj} stands {gap:.3f} m from the {target.anchor}")
     place = resolve(body.world, obj, target)
     if place[0] is None:
         return Verdict(False, task, place[1])

@@ -1,5 +1,5 @@
 """Domain knowledge lives only in domains/: no object, surface, noun or trial sentence of any
-domain may appear in the code of dsl/, compiler/ or runtime/."""
+domain may appear in the code of dsl/, geometry/, compiler/ or runtime/."""
 from __future__ import annotations
 
 import re
@@ -10,7 +10,7 @@ import pytest
 from compiler.build import load_model
 
 ROOT = Path(__file__).resolve().parents[1]
-CODE = [p for package in ("dsl", "compiler", "runtime") for p in sorted((ROOT / package).rglob("*"))
+CODE = [p for package in ("dsl", "geometry", "compiler", "runtime") for p in sorted((ROOT / package).rglob("*"))
         if p.suffix in (".py", ".lark", ".j2")]
 DOMAINS = sorted(p for p in (ROOT / "domains").iterdir() if p.is_dir())
 # The recogniser's own model files are named by its makers ("en-us-phone.lm.bin"): a name,

@@ -2,25 +2,18 @@
 
 The scene's layout is a schema: an anchor that is not on the setting surface (it still waits
 at its start, or it was handed over) counts as standing where the layout would put it, so a
-relation to it gives the same place whether or not the anchor has been set yet."""
+relation to it gives the same place whether or not the anchor has been set yet. A relation's
+spacing is the gap between the anchor's footprint and the object's, both set down square."""
 from __future__ import annotations
 
-import math
+from geometry import NEAR_DIRECTIONS, PLANAR, Footprint, gap_between, offset, spaced
 
 from .footprint import footprint, overlap
 from .scene import World
 from .spec import Target, Vec3
 
-# Direction of each planar relation in the diner's frame as (forward, left) components;
-# "over" is beyond, away from the diner, so along the way the diner faces.
-_PLANAR = {"left": (0.0, 1.0), "right": (0.0, -1.0), "over": (1.0, 0.0), "under": (-1.0, 0.0)}
 _ALIASES = {"up": "over", "beyond": "over", "down": "under", "below": "under", "top": "on"}
-RELATIONS = ("on", "near", *_PLANAR)
-# Where "near" looks for room, as (forward, left) directions: the four planar directions
-# first, then every 15 degrees around the anchor.
-_NEAR_DIRECTIONS = tuple(_PLANAR.values()) + tuple(
-    (round(math.cos(math.radians(a)), 12), round(math.sin(math.radians(a)), 12))
-    for a in range(15, 360, 15) if a % 90)
+RELATIONS = ("on", "near", *PLANAR)
 # How many places further out a planar relation looks when its own place is taken.
 _FURTHER = 2
 # Vertical slack (metres) when telling whether one object rests on another or on a surface.
@@ -34,12 +27,16 @@ def canonical(relation: str) -> str:
     return _ALIASES.get(relation, relation)
 
 
-def _planar_offset(world: World, direction: tuple[float, float], distance: float) -> tuple[float, float]:
-    fwd, left = direction
-    yaw = world.spec.diner_yaw
-    fx, fy = math.cos(yaw), math.sin(yaw)
-    lx, ly = -fy, fx
-    return (distance * (fwd * fx + left * lx), distance * (fwd * fy + left * ly))
+def _square(world: World, name: str) -> Footprint:
+    """The object's footprint as it is set down: square, at its own yaw."""
+    spec = world.spec.known_object(name)
+    return footprint(spec, spec.yaw)
+
+
+def near_gap(world: World, obj: str, position: Vec3, anchor: str, standing: Vec3) -> float:
+    """The gap between the object at `position` and the anchor standing at `standing`, the
+    way "near" spaces them."""
+    return gap_between(_square(world, anchor), (standing[0], standing[1]), _square(world, obj), (position[0], position[1]))
 
 
 def on_setting(world: World, name: str) -> bool:
@@ -95,8 +92,7 @@ def _stacked(world: World, anchor: str, at: Vec3) -> set[str]:
 def _free(world: World, obj: str, ignored: set[str], xy: tuple[float, float]) -> bool:
     """No object but `obj` and the `ignored` ones overlaps the object's footprint at xy,
     where it would be set down square (at its own yaw)."""
-    spec = world.spec.known_object(obj)
-    shape = footprint(spec, spec.yaw)
+    shape = _square(world, obj)
     for other in world.spec.objects:
         pos = world.object_position(other.name)
         if other.name == obj or other.name in ignored or pos is None:
@@ -128,27 +124,30 @@ def _resolve(world: World, obj: str, target: Target, chain: frozenset[str]) -> P
     spec, anchor_spec = world.spec.known_object(obj), world.spec.known_object(target.anchor)
     if relation == "on":
         return (anchor[0], anchor[1], anchor[2] + anchor_spec.height / 2 + spec.height / 2), None
-    distance = world.spec.spacing.get(relation)
-    if distance is None:
+    gap = world.spec.spacing.get(relation)
+    if gap is None:
         return None, f"the scene gives no spacing for {relation!r}"
     # A relation keeps to the anchor's table: "left of" an object never lands on the next one.
     home = world.surface_under(anchor[0], anchor[1])
+    shape, anchor_shape = _square(world, obj), _square(world, target.anchor)
 
-    def landing(direction: tuple[float, float]):
-        dx, dy = _planar_offset(world, direction, distance)
-        xy = (anchor[0] + dx, anchor[1] + dy)
+    def landing(direction: tuple[float, float], further: int = 0):
+        """The place `gap` beyond the anchor along the direction, or `further` places of the
+        object's own depth and gap beyond that."""
+        u = offset(direction, 1.0, world.spec.diner_yaw)
+        distance = spaced(anchor_shape, shape, u, gap) + further * (2 * shape.reach(u) + gap)
+        xy = (anchor[0] + distance * u[0], anchor[1] + distance * u[1])
         surface = world.surface_under(*xy)
         return xy, surface if surface is not None and (home is None or surface == home) else None
 
     if relation == "near":
         ignored = _stacked(world, target.anchor, anchor)
-        for direction in _NEAR_DIRECTIONS:
+        for direction in NEAR_DIRECTIONS:
             xy, surface = landing(direction)
             if surface is not None and _free(world, obj, ignored, xy):
                 return (xy[0], xy[1], surface.height + spec.height / 2), None
         return None, f"no free place near the {target.anchor}"
-    fwd, left = _PLANAR[relation]
-    places = [landing((k * fwd, k * left)) for k in range(1, _FURTHER + 2)]
+    places = [landing(PLANAR[relation], k) for k in range(_FURTHER + 1)]
     xy, surface = places[0]
     if surface is None:
         return None, f"the place {target.describe()} is off {'the ' + home.name if home else 'every surface'}"

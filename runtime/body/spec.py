@@ -98,7 +98,7 @@ class SceneSpec:
 
     `main_surface` is the table being set (where tables meet, relations land on it);
     `diner_yaw` is the direction the diner faces; `spacing` gives, per relation, the
-    centre-to-centre distance used for that relation; `layout` is where each object stands
+    gap between the anchor's footprint and the object's along the relation's direction; `layout` is where each object stands
     when a reset puts it on the table (resolved in order, so anchors come first);
     `handover_point` is where the partner takes an object from the robot's hand, within
     `handover_tolerance` metres."""

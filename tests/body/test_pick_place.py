@@ -3,7 +3,7 @@ import pytest
 
 from body_helpers import assert_placed, mirrored_body, table_body
 from runtime.body.interface import ActionRequest
-from table_scene import ETIQUETTE, SPACING, UTENSILS
+from table_scene import ACROSS, ETIQUETTE, SPACING, UTENSILS
 
 
 @pytest.mark.parametrize("utensil", UTENSILS)
@@ -72,7 +72,7 @@ def test_the_fork_lands_left_of_the_plate_in_the_diners_frame():
         record = body.execute(ActionRequest("pick-place", "fork", "right", ETIQUETTE["fork"]))
         fork = body.object_pose("fork")[0]
         # The diner faces the robot, so the diner's left is the robot's right (-y).
-        assert fork[1] == pytest.approx(plate[1] - SPACING["left"], abs=0.01)
+        assert fork[1] == pytest.approx(plate[1] - ACROSS["plate"] - ACROSS["fork"] - SPACING["left"], abs=0.01)
         assert fork[0] == pytest.approx(plate[0], abs=0.01)
         assert record.placement_error_m < 0.01
     finally:

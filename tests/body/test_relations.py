@@ -1,10 +1,11 @@
-"""Spatial relations read in the diner's frame with the scene's spacings."""
+"""Spatial relations read in the diner's frame with the scene's spacings: the gap between the
+anchor's footprint and the spoon's (2.5 cm across the diner's view, 10 cm along it)."""
 import pytest
 
 from body_helpers import table_body
 from runtime.body.relations import resolve
 from runtime.body.spec import Target
-from table_scene import PLATE_AT, TABLE_HEIGHT
+from table_scene import ACROSS, ALONG, PLATE_AT, TABLE_HEIGHT
 
 
 @pytest.fixture(scope="module")
@@ -22,14 +23,20 @@ def _at(body, relation, anchor="plate"):
 
 def test_planar_relations_face_the_diner(body):
     px, py, _ = body.object_pose("plate")[0]
+    kx, ky, _ = body.object_pose("knife")[0]
     spacing = body.spec.spacing
-    assert _at(body, "left")[:2] == pytest.approx((px, py - spacing["left"]), abs=1e-9)
-    # The knife stands at the right of the plate: the spoon's place is the next one out.
-    assert _at(body, "right")[:2] == pytest.approx((px, py + 2 * spacing["right"]), abs=1e-9)
-    assert _at(body, "right", "knife")[:2] == pytest.approx((px, py + 2 * spacing["right"]), abs=1e-5)
+    across = ACROSS["plate"] + ACROSS["spoon"]
+    assert _at(body, "left")[:2] == pytest.approx((px, py - across - spacing["left"]), abs=1e-9)
+    # The knife stands at the right of the plate: the spoon's place is the next one out, its
+    # own width and the gap further.
+    assert _at(body, "right")[:2] == pytest.approx(
+        (px, py + across + spacing["right"] + 2 * ACROSS["spoon"] + spacing["right"]), abs=1e-9)
+    assert _at(body, "right", "knife")[:2] == pytest.approx(
+        (kx, ky + ACROSS["knife"] + ACROSS["spoon"] + spacing["right"]), abs=1e-5)
     # over is beyond, away from the diner: towards the robot
-    assert _at(body, "over")[:2] == pytest.approx((px - spacing["over"], py), abs=1e-9)
-    assert _at(body, "under")[:2] == pytest.approx((px + spacing["under"], py), abs=1e-9)
+    along = ALONG["plate"] + ALONG["spoon"]
+    assert _at(body, "over")[:2] == pytest.approx((px - along - spacing["over"], py), abs=1e-9)
+    assert _at(body, "under")[:2] == pytest.approx((px + along + spacing["under"], py), abs=1e-9)
     assert _at(body, "up") == _at(body, "over")
     assert _at(body, "left")[2] == pytest.approx(TABLE_HEIGHT + 0.01)
 
@@ -43,10 +50,11 @@ def test_near_takes_the_first_free_side_at_the_near_spacing(body):
     px, py, _ = body.object_pose("plate")[0]
     near = body.spec.spacing["near"]
     # left of the plate is free; right of it is the knife's place
-    assert _at(body, "near")[:2] == pytest.approx((px, py - near), abs=1e-9)
+    assert _at(body, "near")[:2] == pytest.approx((px, py - ACROSS["plate"] - ACROSS["spoon"] - near), abs=1e-9)
     kx, ky, _ = body.object_pose("knife")[0]
     # the knife's left is the plate, its right is free
-    assert _at(body, "near", "knife")[:2] == pytest.approx((kx, ky + near), abs=1e-9)
+    assert _at(body, "near", "knife")[:2] == pytest.approx((kx, ky + ACROSS["knife"] + ACROSS["spoon"] + near),
+                                                           abs=1e-9)
 
 
 def test_explicit_pose_and_unresolvable_targets(body):
@@ -61,9 +69,9 @@ def test_a_planar_relation_takes_the_first_free_place_out(body):
     plate is free again, and it is the one the relation gives."""
     knife = body.object_pose("knife")[0]
     px, py, _ = body.object_pose("plate")[0]
-    spacing = body.spec.spacing["right"]
-    body.world.place_object("knife", (px, py + 2 * spacing, knife[2]), 0.0)
+    first = ACROSS["plate"] + ACROSS["spoon"] + body.spec.spacing["right"]
+    body.world.place_object("knife", (px, py + first + 0.05, knife[2]), 0.0)
     try:
-        assert _at(body, "right")[:2] == pytest.approx((px, py + spacing), abs=1e-9)
+        assert _at(body, "right")[:2] == pytest.approx((px, py + first), abs=1e-9)
     finally:
         body.world.place_object("knife", knife, 0.0)

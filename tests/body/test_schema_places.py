@@ -8,9 +8,13 @@ import pytest
 from runtime.body.interface import ActionRequest, Body, LayoutError
 from runtime.body.relations import on_setting, resolve
 from runtime.body.spec import ObjectSpec, SceneSpec, Target
-from table_scene import CONTAINERS, ETIQUETTE, PLATE_AT, SPACING, SURFACES, TABLE_HEIGHT, basket_scene
+from table_scene import ACROSS, ALONG, CONTAINERS, ETIQUETTE, PLATE_AT, SPACING, SURFACES, TABLE_HEIGHT, basket_scene
 
 HEIGHT = 0.02  # every utensil of the test scene is 2 cm high
+# Where "right" sets the knife from the plate's centre, and the spoon from the knife's: the
+# gap between their footprints.
+KNIFE_RIGHT = ACROSS["plate"] + ACROSS["knife"] + SPACING["right"]
+SPOON_RIGHT = ACROSS["knife"] + ACROSS["spoon"] + SPACING["right"]
 # Objects set down settle under physics by some micrometres.
 TOL = 1e-4
 
@@ -35,7 +39,7 @@ def test_an_anchor_still_at_its_start_counts_at_its_place_in_the_layout(body):
     spoon = _resolved(body, "spoon", "right", "knife")
     # right is +y for a diner facing the robot: the knife's place is right of the plate,
     # the spoon's right of that
-    assert spoon == pytest.approx((PLATE_AT[0], PLATE_AT[1] + 2 * SPACING["right"], TABLE_HEIGHT + HEIGHT / 2), abs=TOL)
+    assert spoon == pytest.approx((PLATE_AT[0], PLATE_AT[1] + KNIFE_RIGHT + SPOON_RIGHT, TABLE_HEIGHT + HEIGHT / 2), abs=TOL)
     assert math.dist(spoon[:2], knife[:2]) > 0.3
     # the place is also where the body would take the spoon
     assert body.target_of(ActionRequest("pick-place", "spoon", None, Target("right", "knife"))) == spoon
@@ -45,7 +49,7 @@ def test_the_anchor_of_the_anchor_may_wait_too(body):
     body.reset({})
     assert not on_setting(body.world, "plate")
     glass = _resolved(body, "glass", "over", "knife")
-    assert glass == pytest.approx((PLATE_AT[0] - SPACING["over"], PLATE_AT[1] + SPACING["right"],
+    assert glass == pytest.approx((PLATE_AT[0] - ALONG["knife"] - ALONG["glass"] - SPACING["over"], PLATE_AT[1] + KNIFE_RIGHT,
                                    TABLE_HEIGHT + 0.045 / 2), abs=TOL)
 
 
@@ -63,7 +67,7 @@ def test_an_anchor_on_the_setting_counts_where_it_is(body):
     body.reset({"plate": ETIQUETTE["plate"], "knife": Target(pose=moved)})
     assert on_setting(body.world, "knife")
     spoon = _resolved(body, "spoon", "right", "knife")
-    assert spoon[:2] == pytest.approx((moved[0], moved[1] + SPACING["right"]), abs=TOL)
+    assert spoon[:2] == pytest.approx((moved[0], moved[1] + SPOON_RIGHT), abs=TOL)
 
 
 def _ring_scene(layout) -> SceneSpec:
@@ -89,17 +93,17 @@ def test_near_ignores_what_stands_on_the_anchor_or_under_it():
     body = Body(basket_scene(("plate", "napkin", "fork")))
     try:
         body.reset({"plate": ETIQUETTE["plate"], "napkin": ETIQUETTE["napkin"]})
-        near = SPACING["near"]
         # The napkin lies on the plate: the old free-space test took each for an obstacle
         # of a place near the other and found "no free place near" either.
-        assert _resolved(body, "fork", "near", "napkin")[:2] == pytest.approx((PLATE_AT[0], PLATE_AT[1] - near), abs=TOL)
-        assert _resolved(body, "fork", "near", "plate")[:2] == pytest.approx((PLATE_AT[0], PLATE_AT[1] - near), abs=TOL)
+        for anchor in ("napkin", "plate"):
+            near = ACROSS[anchor] + ACROSS["fork"] + SPACING["near"]
+            assert _resolved(body, "fork", "near", anchor)[:2] == pytest.approx((PLATE_AT[0], PLATE_AT[1] - near), abs=TOL)
     finally:
         body.close()
 
 
 def test_near_goes_round_the_anchor_when_the_four_sides_are_taken():
-    near = SPACING["near"]
+    near = 2 * 0.02 + SPACING["near"]  # the pucks' radii and the gap between them
     body = Body(_ring_scene({}))
     try:
         hub = body.object_pose("hub")[0][:2]
@@ -108,9 +112,9 @@ def test_near_goes_round_the_anchor_when_the_four_sides_are_taken():
             body.put(name, "main-table", (hub[0] + dx, hub[1] + dy))
         hub = body.object_pose("hub")[0][:2]
         pos = _resolved(body, "e", "near", "hub")
-        # 15 degrees from "over" towards the left is still too close to the puck over the
-        # hub; 30 degrees is free
-        a = math.radians(30)
+        # 15 and 30 degrees from "over" towards the left are still too close to the puck
+        # over the hub; 45 degrees is free
+        a = math.radians(45)
         assert pos[:2] == pytest.approx((hub[0] - near * math.cos(a), hub[1] - near * math.sin(a)), abs=TOL)
         assert math.dist(pos[:2], hub) == pytest.approx(near, abs=TOL)
     finally:

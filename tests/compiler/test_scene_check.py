@@ -1,6 +1,7 @@
 """The scene checks (compiler.scene_check), run directly on parsed files: each tests/data/bad/scene_*
-file gives exactly its sidecar's diagnostics, the real domains no error, and the geometry (boxes
-as turned rectangles, cylinders as circles) agrees with the body's."""
+file gives exactly its sidecar's diagnostics, the real domains no error, and the shared geometry
+(boxes as turned rectangles, cylinders as circles, spacings as gaps between footprints) places
+what the body places."""
 from __future__ import annotations
 
 import math
@@ -11,9 +12,9 @@ import pytest
 from compiler.build import source_files
 from compiler.check import Report
 from compiler.domain import DomainCheck
-from compiler.scene_check import (ALIASES, NEAR_DIRECTIONS, PLANAR, Footprint, _footprint, _offset, check_scene,
-                                  clearance, overlap)
+from compiler.scene_check import ALIASES, _footprint, _schema_places, _spacing, check_scene
 from dsl.forms import parse
+from geometry import Footprint, clearance, gap_between, offset, overlap, spaced
 
 ROOT = Path(__file__).resolve().parents[2]
 BAD = ROOT / "tests" / "data" / "bad"
@@ -77,22 +78,40 @@ def test_the_scaffold_has_no_scene_warning_either():
     assert scene_headlines(ROOT / "runtime" / "scaffold") == []
 
 
-def test_relation_tables_agree_with_the_body():
+def test_relation_aliases_agree_with_the_body():
     relations = pytest.importorskip("runtime.body.relations")
-    assert {k.upper(): v for k, v in relations._PLANAR.items()} == PLANAR
     assert {k.upper(): v.upper() for k, v in relations._ALIASES.items()} == ALIASES
 
 
 def test_the_diner_facing_the_robot_has_the_robots_right_on_the_left():
-    assert _offset("LEFT", 1.0, math.pi) == pytest.approx((0.0, -1.0))
-    assert _offset("OVER", 1.0, math.pi) == pytest.approx((-1.0, 0.0))
-    assert _offset("RIGHT", 1.0, math.pi / 2) == pytest.approx((1.0, 0.0))
-    assert _offset("UNDER", 1.0, math.pi / 2) == pytest.approx((0.0, -1.0))
+    assert offset((0.0, 1.0), 1.0, math.pi) == pytest.approx((0.0, -1.0))    # left
+    assert offset((1.0, 0.0), 1.0, math.pi) == pytest.approx((-1.0, 0.0))    # over
+    assert offset((0.0, -1.0), 1.0, math.pi / 2) == pytest.approx((1.0, 0.0))  # right
+    assert offset((-1.0, 0.0), 1.0, math.pi / 2) == pytest.approx((0.0, -1.0))  # under
 
 
-def test_near_looks_where_the_body_looks():
-    relations = pytest.importorskip("runtime.body.relations")
-    assert NEAR_DIRECTIONS == relations._NEAR_DIRECTIONS
+@pytest.mark.parametrize("target", REAL[:3] + ("tests/data/domains/bar_counter",))
+def test_the_schema_places_are_the_bodys_places(target):
+    """Where the compiler's schema sets each object is where the body sets it when the layout
+    is laid out: one geometry serves both."""
+    interface = pytest.importorskip("runtime.body.interface")
+    from compiler.build import load_model
+    from runtime.scene_from_domain import scene_spec
+    check = domain_check(ROOT / target)
+    scene = check.scenes[0]
+    yaw = float(scene.props["diner-yaw"].value)
+    rules = [rule for etiquette in check.etiquette for rule in etiquette.rules]
+    places = {p.obj.name.lower(): p.xy for p in _schema_places(check, scene, rules, _spacing(scene), yaw)}
+    spec = scene_spec(load_model(ROOT / target)["DOMAIN"])
+    body = interface.Body(spec)
+    try:
+        body.reset(dict(spec.layout))
+        planar = [name for name in places if name in spec.layout and spec.layout[name].relation != "on"]
+        assert len(planar) >= 3
+        for name in planar:
+            assert body.object_pose(name)[0][:2] == pytest.approx(places[name], abs=1e-3), name
+    finally:
+        body.close()
 
 
 def test_footprints_agree_with_the_body():
@@ -126,6 +145,15 @@ def test_a_box_and_a_circle_overlap_at_the_box_corner_only_when_they_reach():
     assert not overlap(STICK, (0, 0), DISC, (corner[0] + 1e-4, corner[1] + 1e-4))
     assert overlap(STICK, (0, 0), DISC, (corner[0] - 1e-3, corner[1] - 1e-3))
     assert overlap(DISC, (0, 0), STICK, (0.0, 0.0))
+
+
+def test_a_spacing_is_the_gap_between_the_footprints():
+    # A stick beside a stick, 2 cm apart across; a disc 2 cm beyond the stick's tip.
+    assert spaced(STICK, STICK, (0.0, 1.0), 0.02) == pytest.approx(0.04)
+    assert spaced(STICK, DISC, (1.0, 0.0), 0.02) == pytest.approx(0.10)
+    assert spaced(TURNED, STICK, (1.0, 0.0), 0.0) == pytest.approx(0.06)
+    assert gap_between(STICK, (0, 0), DISC, (0.10, 0.0)) == pytest.approx(0.02)
+    assert gap_between(DISC, (0, 0), DISC, (0.0, 0.05)) == pytest.approx(-0.01)
 
 
 def test_clearance_is_the_spacing_that_keeps_them_apart():

@@ -65,14 +65,17 @@ def test_no_productions_of_its_own(tables: dict) -> None:
     assert not any(str(s).endswith(".lisp") and Path(s).resolve() != SHARED_MODEL for s in sources)
 
 
-def test_the_objects_are_light_and_fit_the_hand(tables: dict) -> None:
+def test_the_objects_have_everyday_sizes_and_fit_the_hand(tables: dict) -> None:
     objects = tables["DOMAIN"]["objects"]
     robot = tables["DOMAIN"]["robot"]
     assert set(objects) == {"CUP", "GLASS", "BOTTLE", "COASTER", "STRAW", "TRAY"}
     for name, obj in objects.items():
         across = 2 * obj["size"][0] if obj["shape"] == "CYLINDER" else min(obj["size"][:2])
-        assert obj["mass"] <= 0.15 and obj["mass"] <= robot["payload"], name
+        assert obj["mass"] <= robot["payload"], name
         assert across < robot["grip-width"], name
+    # A tumbler 10-12 cm tall; a full bottle of 25 cm and 0.45 kg.
+    assert 0.10 <= objects["GLASS"]["size"][1] <= 0.12
+    assert objects["BOTTLE"]["size"][1] == 0.25 and objects["BOTTLE"]["mass"] == 0.45
     check = subprocess.run([sys.executable, "-m", "runtime.cli", "check", str(DIR)], cwd=ROOT,
                            capture_output=True, text=True, timeout=60)
     assert check.returncode == 0, check.stdout + check.stderr
@@ -97,7 +100,7 @@ def test_probe_right_arm_does_every_pick_and_placement_used() -> None:
         assert any(f"{rule}: right arm ok" in line for line in lines), (rule, lines)
     # Setting the coaster itself down at the anchor, which the right arm could not do from
     # where the robot stands, it does once the base has moved.
-    assert any("coaster: place at (0.400 -0.160 0.640): right arm ok" in line for line in lines), lines
+    assert any("coaster: place at (0.470 -0.160 0.640): right arm ok" in line for line in lines), lines
     assert probe.returncode == 0
     assert lines[-1] == "6 picks and 6 placements: some arm can do each"
 

@@ -62,10 +62,14 @@ def test_the_table_setting_domain_is_probed_arm_by_arm():
     too_big = "the plate is too big for the hand: 11 cm across, and the hand opens 9 cm"
     assert picks["plate"].refusals == {"right": too_big, "left": too_big}
     assert not picks["plate"].possible
-    assert result.limits == [f"{ROOT}/domains/table_setting/scene.actr:20:1: plate: {too_big}"]
+    assert result.limits == [f"{ROOT}/domains/table_setting/scene.actr:21:1: plate: {too_big}"]
+    # The 16 cm spoon, taken across its 3 cm by the left hand from the basket at the robot's
+    # right, cannot be turned to lie along the knife at its place without a new grasp.
+    spoon_left = "the left arm cannot reach the target of the spoon holding it the way it can grasp it"
     for placement in result.placements:
         expected = too_big if placement.obj == "plate" else None
-        assert placement.refusals == {"right": expected, "left": expected}, placement.obj
+        left = spoon_left if placement.obj == "spoon" else expected
+        assert placement.refusals == {"right": expected, "left": left}, placement.obj
     assert [c.obj for c in result.placements] == ["plate", "napkin", "fork", "knife", "spoon", "glass"]
     spoon = next(c for c in result.placements if c.obj == "spoon")
     # Its anchor, the knife, waits in the basket: its place is still right of the knife's place.
