@@ -26,7 +26,7 @@ CHUNK_TYPES: dict[str, tuple[str, ...]] = {
     "SUBVOCALIZE": ("CMD", "STRING"),
     "VOCAL-COMMAND": ("CMD", "STRING"),
     "MOTOR-ACTION": ("CMD", "VERB", "OBJECT", "ARM", "RELATION", "ANCHOR"),
-    "MOTOR-RESULT": ("CMD", "STATUS", "CAUSE", "REASON", "ARM", "OBJECT"),
+    "MOTOR-RESULT": ("CMD", "STATUS", "CAUSE", "REASON", "ARM", "OBJECT", "BASE"),
 }
 
 # Slots a request to each buffer takes when it names no chunk-type (ACT-R 7 style).

@@ -3,7 +3,7 @@
 `cmd check` asks whether an arm can do the action now (the body answers by IK and collision
 checking) and `cmd execute` does it. Answers carry a status and a cause the model can match
 on (battery, broken, hot, too-big, too-heavy, no-place, unreachable, unknown), and the body's own reason
-as text. Model time for an action is the duration of its time-parameterised trajectory; a check takes a fixed
+as text; a check the arm passes also says whether the base must move for it (base move or stay). Model time for an action is the duration of its time-parameterised trajectory; a check takes a fixed
 short time, since the planner's wall-clock time would make runs differ.
 """
 from __future__ import annotations
@@ -69,12 +69,13 @@ class RobotPort:
 
     def _check(self, request, action: ActionRequest | None, problem: str | None) -> dict[str, Any]:
         arm = request.get("arm")
-        reason = problem
+        reason, moves = problem, False
         if action is not None:
-            reason = self.body.arm_refusal(action, arm)
+            reason, moves = self.body.arm_check(action, arm)
         if reason is None:
             status, cause = ("risky", "hot") if self.body.state.hot(arm) else ("ok", None)
-            answer = {"status": status, "cause": cause, "reason": self.body.state.risk(arm), "executed": True}
+            answer = {"status": status, "cause": cause, "reason": self.body.state.risk(arm), "executed": True,
+                      "base": "move" if moves else "stay"}
         else:
             answer = {"status": "refused", "cause": self._cause(action, arm), "reason": reason, "executed": False}
         self.checks.append({"t": request.get("t"), "arm": arm, **answer})

@@ -380,14 +380,20 @@ class Body:
 
     def arm_refusal(self, request: ActionRequest, arm: str) -> str | None:
         """None if this arm can do the request now, else the reason it cannot (plans only it)."""
+        return self.arm_check(request, arm)[0]
+
+    def arm_check(self, request: ActionRequest, arm: str) -> tuple[str | None, bool]:
+        """Whether this arm can do the request now, as `arm_refusal` answers it, and whether
+        doing it moves the base (so that the robot can say so before it moves)."""
         if arm not in ARMS:
-            return f"the robot has no {arm} arm"
+            return f"the robot has no {arm} arm", False
         problem = self._check_request(request)
         target, reason = self._target_position(request) if problem is None else (None, problem)
         refusal = self.state.refusal(arm) or reason
-        if refusal is None:
-            _, refusal = self._plan(arm, request, target)
-        return refusal
+        if refusal is not None:
+            return refusal, False
+        plan, refusal = self._plan(arm, request, target)
+        return refusal, plan is not None and any(s.moves_base for s in plan.segments)
 
     def risk(self, arm: str) -> str | None:
         """The risk of using an arm that the state allows but endangers (overheated)."""

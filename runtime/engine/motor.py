@@ -15,7 +15,7 @@ from runtime.engine.module import BufferSpec, Module, ModuleError, Request, regi
 
 RESULT_TYPE = "MOTOR-RESULT"
 # Answer keys a body may add that enter the result chunk as symbols, for productions to match.
-SYMBOL_KEYS = ("status", "cause")
+SYMBOL_KEYS = ("status", "cause", "base")
 
 
 class BodyPort(Protocol):
@@ -56,7 +56,7 @@ class ActionRecord:
 class Motor(Module):
     name = "MOTOR"
     buffers = (BufferSpec("MOTOR"),)
-    slots = ("VERB", "ARM", "RELATION", "ANCHOR", "CAUSE", "REASON")
+    slots = ("VERB", "ARM", "RELATION", "ANCHOR", "CAUSE", "REASON", "BASE")
 
     def __init__(self, port: BodyPort | None = None) -> None:
         super().__init__()

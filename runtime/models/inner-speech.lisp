@@ -30,7 +30,7 @@
   (chunk-type task state step mode verb act vtext obj otext rel rtext anchor atext
               erel eanchor absent arm question answer turn why risk benefit negotiable unclear
               partner recalled kept resume taught consent plan plan-at missed wished
-              owner owner-text owner-act owned)
+              owner owner-text owner-act owned base)
   ;; What a partner answered to a conflict (a session's partner, named in its goals): to an
   ;; etiquette question (obj rel anchor), or to a negotiable evaluation (act obj [anchor]).
   (chunk-type partner-wish wish-of act obj rel anchor answer)
@@ -713,14 +713,14 @@
      ?motor> state free
    ==>
      +motor> cmd check verb =a object =o relation =r anchor =y arm right
-     =goal> state checking step right)
+     =goal> state checking step right base nil)
 
   (p check-right-arm-to-hand
      =goal> isa task state ready step arm act =a obj =o rel nil
      ?motor> state free
    ==>
      +motor> cmd check verb =a object =o arm right
-     =goal> state checking step right)
+     =goal> state checking step right base nil)
 
   (p right-arm-ok
      =goal> isa task state checking step right
@@ -795,14 +795,14 @@
      ?motor> state free
    ==>
      +motor> cmd check verb =a object =o relation =r anchor =y arm left
-     =goal> state checking step left-result)
+     =goal> state checking step left-result base nil)
 
   (p check-left-arm-to-hand
      =goal> isa task state ready step left act =a obj =o rel nil
      ?motor> state free
    ==>
      +motor> cmd check verb =a object =o arm left
-     =goal> state checking step left-result)
+     =goal> state checking step left-result base nil)
 
   (p left-arm-ok
      =goal> isa task state checking step left-result
@@ -834,6 +834,16 @@
      +retrieval> isa turns-link chain no-arm inner-turn-1 nil
      =goal> state next step refuse)
 
+  ;; The body's answer to a check says whether the arm reaches only after the base moves:
+  ;; the robot keeps that in mind (before the answer is read as ok, risky or refused) and says
+  ;; so aloud before it moves (the chain base-move).
+  (p note-base-move
+     =goal> isa task state checking base nil
+     =motor> isa motor-result base move
+   ==>
+     =goal> base move
+     =motor> base noted)
+
   ;; ---- doing it -------------------------------------------------------------------------
   (p announce-action
      =goal> isa task state ready step execute vtext =v otext =o
@@ -843,15 +853,22 @@
      +vocal> cmd subvocalize string =turn
      =goal> state echo-wait step act)
 
+  (p announce-base-move
+     =goal> isa task state ready step act base move
+     ?vocal> state free
+   ==>
+     +retrieval> isa turns-link chain base-move inner-turn-1 nil
+     =goal> state next base moving)
+
   (p act
-     =goal> isa task state ready step act act =a obj =o rel =r anchor =y arm =arm
+     =goal> isa task state ready step act act =a obj =o rel =r anchor =y arm =arm - base move
      ?motor> state free
    ==>
      +motor> cmd execute verb =a object =o relation =r anchor =y arm =arm
      =goal> state acting)
 
   (p hand-over
-     =goal> isa task state ready step act act =a obj =o rel nil arm =arm
+     =goal> isa task state ready step act act =a obj =o rel nil arm =arm - base move
      ?motor> state free
    ==>
      +motor> cmd execute verb =a object =o arm =arm
@@ -1264,6 +1281,8 @@
         recall-partner-consent recall-partner-consent-with keep-partner-consent keep-partner-consent-with) :u 10)
   (spp (say-taught-rule say-taught-fact plan-the-goal) :u 20)
   (spp plan-goes-on :u 5)
+  ;; The base's move is noted before the check's answer is read.
+  (spp note-base-move :u 30)
 )
 
 ;; ---- the chains this model starts by name: a domain's chain of the same name replaces one -
@@ -1344,6 +1363,8 @@
 (chain failed
   "Something went wrong"
   (say "Sorry, I could not do it"))
+(chain base-move
+  (say "I will move a little to reach it"))
 
 ;; ---- what each production means to the experiment -------------------------------------------
 ;; Inner-speech productions are switched off in the block without inner speech; a conflict
@@ -1375,7 +1396,7 @@
   check-right-arm check-right-arm-to-hand right-arm-ok right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy explain-limit
   check-left-arm check-left-arm-to-hand left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails
-  announce-action act hand-over action-done action-failed finished give-up)
+  note-base-move announce-action announce-base-move act hand-over action-done action-failed finished give-up)
 
 (tag conflict
   taught-fact-differs remembered-wish-contradicted taught-rule-differs taught-rule-differs-in-anchor recall-partner-consent recall-partner-consent-with heard-unclearly answer-unclear action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
