@@ -51,9 +51,10 @@ ETIQUETTE = {
     "spoon": Target("right", "knife"),
     "glass": Target("over", "knife"),
 }
-# Gaps between the footprints: the fork 9.5 cm from the plate's centre, the knife 9 cm, the
-# glass 6.5 cm beyond the knife's, as the paper's setting had them.
-SPACING = {"left": 0.03, "right": 0.025, "over": 0.007, "under": 0.025, "near": 0.035}
+# Gaps between the footprints: the fork 9.5 cm from the plate's centre, the glass 6.5 cm
+# beyond the knife's, the knife 11 cm from the plate's centre, and 4.5 cm between the knife
+# and the spoon for the fingers.
+SPACING = {"left": 0.03, "right": 0.045, "over": 0.007, "under": 0.025, "near": 0.035}
 # How far each footprint reaches across the diner's view (along y) and along it (x).
 ACROSS = {"plate": 0.055, "napkin": 0.035, "fork": 0.01, "knife": 0.01, "spoon": 0.0125, "glass": 0.028}
 ALONG = {"plate": 0.055, "knife": 0.03, "spoon": 0.05, "glass": 0.028}

@@ -99,7 +99,12 @@ def test_a_box_goes_beside_the_neighbour_that_holds_its_place():
         request = ActionRequest("pick-place", "napkin", "right", Target("right", "plate"))
         target = np.array(body.target_of(request))
         knife, plate = (np.array(body.object_pose(n)[0]) for n in ("knife", "plate"))
-        assert abs(target[1] - knife[1]) == pytest.approx(body.spec.spacing["right"], abs=1e-5)
+        gap = body.spec.spacing["right"]
+        # The first place, the gap beyond the plate's rim, is the knife's; the next one is the
+        # napkin's own 7 cm and the gap further out.
+        first = 0.055 + 0.035 + gap
+        assert abs(target[1] - plate[1]) == pytest.approx(first + 0.07 + gap, abs=1e-5)
+        assert abs(target[1] - knife[1]) - 0.035 - 0.01 >= gap - 1e-9
         record = body.execute(request)
         assert record.executed, record.reason
         assert np.linalg.norm(np.array(body.object_pose("napkin")[0]) - target) < 0.01
