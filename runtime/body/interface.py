@@ -382,9 +382,10 @@ class Body:
         """None if this arm can do the request now, else the reason it cannot (plans only it)."""
         return self.arm_check(request, arm)[0]
 
-    def arm_check(self, request: ActionRequest, arm: str) -> tuple[str | None, bool]:
+    def arm_check(self, request: ActionRequest, arm: str, move: bool = True) -> tuple[str | None, bool]:
         """Whether this arm can do the request now, as `arm_refusal` answers it, and whether
-        doing it moves the base (so that the robot can say so before it moves)."""
+        doing it moves the base (so that the robot can say so before it moves); with `move`
+        False, whether it can from where the base stands."""
         if arm not in ARMS:
             return f"the robot has no {arm} arm", False
         problem = self._check_request(request)
@@ -392,7 +393,7 @@ class Body:
         refusal = self.state.refusal(arm) or reason
         if refusal is not None:
             return refusal, False
-        plan, refusal = self._plan(arm, request, target)
+        plan, refusal = self._plan(arm, request, target, move)
         return refusal, plan is not None and any(s.moves_base for s in plan.segments)
 
     def risk(self, arm: str) -> str | None:
