@@ -62,7 +62,9 @@ def test_the_table_setting_domain_is_probed_arm_by_arm():
     too_big = "the plate is too big for the hand: 11 cm across, and the hand opens 9 cm"
     assert picks["plate"].refusals == {"right": too_big, "left": too_big}
     assert not picks["plate"].possible
-    assert result.limits == [f"{ROOT}/domains/table_setting/scene.actr:21:1: plate: {too_big}"]
+    scene = ROOT / "domains" / "table_setting" / "scene.actr"
+    line = next(n for n, text in enumerate(scene.read_text().splitlines(), 1) if text.startswith("(object plate"))
+    assert result.limits == [f"{scene}:{line}:1: plate: {too_big}"]
     # The 16 cm spoon, taken across its 3 cm by the left hand from the basket at the robot's
     # right, cannot be turned to lie along the knife at its place without a new grasp.
     spoon_left = "the left arm cannot reach the target of the spoon holding it the way it can grasp it"
