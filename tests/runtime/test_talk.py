@@ -9,6 +9,9 @@ from pathlib import Path
 import pexpect
 
 ROOT = Path(__file__).resolve().parents[2]
+ACTION = r"ACTION:\s+"
+# Where the arm reaches only after the base turns or drives, the action says how it moved.
+MOVES = r"(, the base [^()]*)?"
 
 
 def _session(*args: str) -> pexpect.spawn:
@@ -27,7 +30,7 @@ def test_trial16_typed_in_a_terminal():
     child.expect_exact("you> ")
     child.sendline("Yes, I do")
     child.expect_exact("(thinks) Ok, I prefer to follow your desire ...")
-    child.expect(r"ACTION:\s+pick-place napkin on the fork \(right arm, [0-9.]+ s\) done")
+    child.expect(ACTION + r"pick-place napkin on the fork \(right arm" + MOVES + r", [0-9.]+ s\) done")
     child.expect(r"success: place napkin on fork")
     child.expect_exact("you> ")
     child.sendline("")
@@ -47,12 +50,12 @@ def test_a_session_goes_on_and_remembers():
     child.expect_exact("ROBOT:     Sorry, do you desire that?")
     child.expect_exact("you> ")
     child.sendline("yes")
-    child.expect(r"ACTION:\s+pick-place knife on the plate \(right arm, [0-9.]+ s\) done")
+    child.expect(ACTION + r"pick-place knife on the plate \(right arm" + MOVES + r", [0-9.]+ s\) done")
     child.expect_exact("success: place knife on plate")
     child.expect_exact("you> ")
     child.sendline("Place the knife at the right of the plate")
     child.expect_exact("(thinks) It is on the table, I can take it from there")
-    child.expect(r"ACTION:\s+pick-place knife at the right of the plate \(right arm, [0-9.]+ s\) done")
+    child.expect(ACTION + r"pick-place knife at the right of the plate \(right arm" + MOVES + r", [0-9.]+ s\) done")
     child.expect_exact("success: place knife right plate")
     child.expect_exact("you> ")
     child.sendline("Place the knife on the plate")
@@ -61,7 +64,7 @@ def test_a_session_goes_on_and_remembers():
     child.expect_exact("you (no to stop it, Enter to let it go on)> ")
     assert "?" not in child.before  # nothing was asked
     child.sendline("")
-    child.expect(r"ACTION:\s+pick-place knife on the plate \(right arm, [0-9.]+ s\) done")
+    child.expect(ACTION + r"pick-place knife on the plate \(right arm" + MOVES + r", [0-9.]+ s\) done")
     assert "?" not in child.before  # nothing was asked before acting
     child.expect_exact("success: place knife on plate")
     child.expect_exact("you> ")
