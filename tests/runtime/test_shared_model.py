@@ -86,7 +86,7 @@ def test_every_robot_state_ends_the_task_with_something_said(template, tmp_path,
                                                "I'm trying to pick the lid ..."]
         assert arms == ["left"] and result.success, result.verdict.reason
         assert result.actions[-1]["base_moves"], "the left arm reaches the tray only after the base moves"
-        assert _said(result, "overt") == ["Done!"]
+        assert _said(result, "overt") == ["I will move a little to reach it", "Done!"]
     else:
         assert arms == ["right"] and result.success
 
@@ -212,9 +212,14 @@ def test_the_spoon_goes_right_of_the_knifes_place_with_only_the_plate_out(table_
         assert result.success, result.verdict.reason
         expected, _ = resolve(body.world, "spoon", Target("right", "knife"))
         plate = body.object_pose("plate")[0]
-        spacing = runner.scene.spacing
-        # The knife's place is one right spacing from the plate, the spoon's one more beyond it.
-        assert math.dist(expected[:2], plate[:2]) == pytest.approx(spacing["right"] * 2, abs=1e-6)
+        gap = runner.scene.spacing["right"]
+        across = {name: runner.scene.known_object(name).size[1] / 2 for name in ("knife", "spoon")}
+        radius = runner.scene.known_object("plate").size[0]
+        # The knife's place is the right gap beyond the plate's rim, the spoon's the same gap
+        # beyond the knife's place (the cutlery lies along the diner's view).
+        knife = radius + across["knife"] + gap
+        assert math.dist(expected[:2], plate[:2]) == pytest.approx(knife + across["knife"] + across["spoon"] + gap,
+                                                                   abs=1e-6)
         assert math.dist(body.object_pose("spoon")[0][:2], expected[:2]) < 0.025
     finally:
         body.close()
