@@ -32,6 +32,11 @@ class DomainTrials:
 
 
 @pytest.fixture(scope="session")
+def table_setting() -> DomainTrials:
+    return DomainTrials("table_setting")
+
+
+@pytest.fixture(scope="session")
 def household() -> DomainTrials:
     return DomainTrials("household")
 

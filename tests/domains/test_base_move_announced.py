@@ -3,16 +3,7 @@ moves, the robot says so aloud (the shared model's chain base-move) after it has
 is trying to do and before the action starts; when the base stays, it says nothing of a move."""
 from __future__ import annotations
 
-import pytest
-
-from conftest import DomainTrials
-
 MOVE = "I will move a little to reach it"
-
-
-@pytest.fixture(scope="module")
-def table_setting() -> DomainTrials:
-    return DomainTrials("table_setting")
 
 
 def test_a_move_of_the_base_is_announced_before_the_action(table_setting):
