@@ -37,7 +37,7 @@ CHUNK_TYPES: dict[str, tuple[str, ...]] = {
     "SUBVOCALIZE": ("CMD", "STRING"),
     "VOCAL-COMMAND": ("CMD", "STRING"),
     "MOTOR-ACTION": ("CMD", "VERB", "OBJECT", "ARM", "RELATION", "ANCHOR"),
-    "MOTOR-RESULT": ("CMD", "STATUS", "CAUSE", "REASON", "ARM", "OBJECT"),
+    "MOTOR-RESULT": ("CMD", "STATUS", "CAUSE", "REASON", "ARM", "OBJECT", "BASE"),
     **{name: type_slots(name) for name in VISION_TYPES},
     # the manual module's requests, as ACT-R 7.27 defines their chunk-types
     "MOTOR-COMMAND": ("CMD",),
