@@ -17,6 +17,8 @@ from typing import Any
 
 import compiler
 import dsl
+import geometry
+import ruletables
 from compiler import cache, codegen
 from compiler.check import Report
 from compiler.extend import library_files
@@ -64,11 +66,17 @@ def source_files(target: str | Path, trials: str | Path | None = None) -> list[P
     return [path]
 
 
+# The packages the compiler's output depends on: the language, the compiler, the tables' schema
+# and the scene geometry.
+LANGUAGE_PACKAGES = (dsl, compiler, ruletables, geometry)
+
+
 @lru_cache(maxsize=1)
 def _language_digest() -> str:
-    """A digest of the dsl and compiler packages, so a changed compiler never reuses a cache."""
+    """A digest of LANGUAGE_PACKAGES, so a changed compiler never reuses a cache."""
     digest = hashlib.sha256()
-    for root in (Path(dsl.__file__).parent, Path(compiler.__file__).parent):
+    for package in LANGUAGE_PACKAGES:
+        root = Path(str(package.__file__)).parent
         for path in sorted(root.rglob("*")):
             if path.suffix in (".py", ".lark", ".j2"):
                 digest.update(path.relative_to(root).as_posix().encode())

@@ -180,6 +180,24 @@ def test_cache_rebuilds_a_changed_source(cache):
     assert len(cached_files()) == 2
 
 
+def first_party_imports(package_dir: Path, first_party: set[str]) -> set[str]:
+    found = set()
+    for path in package_dir.rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            names = [alias.name for alias in node.names] if isinstance(node, ast.Import) else (
+                [node.module] if isinstance(node, ast.ImportFrom) and node.module and not node.level else [])
+            found |= {name.split(".")[0] for name in names} & first_party
+    return found
+
+
+def test_the_cache_key_covers_every_package_the_compiler_reads():
+    root = Path(build.__file__).resolve().parents[1]
+    first_party = {d.name for d in root.iterdir() if (d / "__init__.py").is_file()}
+    hashed = {package.__name__ for package in build.LANGUAGE_PACKAGES}
+    read = set().union(*(first_party_imports(Path(p.__file__).parent, first_party) for p in build.LANGUAGE_PACKAGES))
+    assert read <= hashed, f"the compiler reads {sorted(read - hashed)}, which its cache key does not cover"
+
+
 def test_cache_rebuilds_a_tampered_entry(cache):
     original = load_model(cache)
     [entry] = cached_files()
