@@ -1,7 +1,7 @@
 """Voice benchmark: word error rate, sentence accuracy and decode time of the closed loop
 espeak-ng → pocketsphinx, per domain, on the development or the held-out voices.
 
-    .venv/bin/python bench/voice.py [DOMAIN_DIR...] [--voices held-out|development|robot]
+    .venv/bin/python bench/voice.py [DOMAIN_DIR...] [--voices held-out|development|tuning|robot]
                                     [--snr DB] [--seed N] [--set OPTION=VALUE]... [--floor DB|none]
                                     [--unadapted] [--errors] [--jobs N] [--cache DIR] [--json OUT]
 

@@ -75,34 +75,49 @@ class Repeat:
 
 
 @dataclass(frozen=True)
+class Rare:
+    """A part the shapes allow but a partner seldom says (a second task, a pronoun, a polite
+    opening): as an option or an alternative it is weighted RARE_WEIGHT against 1, so that it
+    wins only where the sound clearly holds it."""
+    item: "Expr"
+
+
+@dataclass(frozen=True)
 class IfListed:
     """The item where the domain has its words, nothing where it lacks them: a word English
     wants there but a domain may leave out (pruning replaces it by the item or by nothing)."""
     item: "Expr"
 
 
-Expr = Union[str, Ref, Seq, Opt, Alt, Repeat, IfListed]
+Expr = Union[str, Ref, Seq, Opt, Alt, Repeat, Rare, IfListed]
 
 PUBLIC = "utterance"
 SHAPES: dict[str, Expr] = {
     PUBLIC: Alt((Ref("command"), Ref("answer"))),
-    "command": Seq((Opt(Ref("opening")), Ref("action"), Opt(Ref("closing")))),
+    "command": Seq((Opt(Rare(Ref("opening"))), Ref("action"), Opt(Rare(Ref("closing"))))),
     "opening": Alt((Seq((Alt(("could", "can", "would")), "you", Opt("please"))), "please", "now")),
     "action": Alt((Ref("giving"), Ref("placing"), Ref("acting"), Ref("teaching"))),
     "giving": Seq((Ref("give-verb"), Opt("me"), Ref("object"), Opt(Ref("recipient")))),
-    "placing": Seq((Ref("place-verb"), Ref("object"), Opt(Ref("relation")), Opt(Ref("also")))),
-    "acting": Seq((Ref("verb"), Ref("object"), Opt(Alt((Ref("relation"), Ref("then")))))),
+    "placing": Seq((Ref("place-verb"), Ref("object"), Opt(Ref("relation")), Opt(Rare(Ref("also"))))),
+    "acting": Seq((Ref("verb"), Ref("object"), Opt(Rare(Alt((Ref("relation"), Ref("then"))))))),
     "teaching": Seq((Ref("object"), Ref("teach-verb"), Alt((Ref("relation"), Ref("owner"))))),
     "then": Seq(("and", Ref("place-verb"), "it", Ref("relation"))),
     "also": Seq(("and", Ref("object"), Ref("relation"))),
-    "relation": Alt((Seq((Ref("position"), Ref("object"))), Ref("place-pronoun"))),
-    "object": Alt((Seq((IfListed("the"), Ref("noun"))), Ref("object-pronoun"))),
+    "relation": Alt((Seq((Ref("position"), Ref("object"))), Rare(Ref("place-pronoun")))),
+    "object": Alt((Seq((IfListed("the"), Ref("noun"))), Rare(Ref("object-pronoun")))),
     "recipient": Seq((Alt(("to", "for")), Alt(("me", Seq((Opt(Ref("determiner")), Ref("person"))))))),
     "determiner": Alt(("the", "my")),
     "closing": Alt(("please", "now")),
-    "answer": Seq((Ref("reply"), Opt(Ref("assent")))),
+    "answer": Seq((Ref("reply"), Opt(Rare(Ref("assent"))))),
     "assent": Alt((Seq(("i", "do")), "please")),
 }
+# The weight of a Rare part against the common one beside it (or against leaving it out), chosen
+# with bench/voice.py on the tuning voices (runtime/voice/voices.py; BENCHMARKS.md, Voice). WER over
+# every domain, clean / 20 dB: unweighted 2.9% / 5.2%, 1e-4 2.2% / 4.5%, 1e-14 2.1% / 3.7%,
+# 1e-20 2.1% / 2.9%, 1e-24 2.4% / 3.0% (two-task requests and "yes, I do" begin to be lost),
+# 1e-28 4.7% / 5.6%. A wrong extra phrase can fit a voice the means were not adapted to by far
+# more than a small weight makes up, so the one that helps is far below 1.
+RARE_WEIGHT = 1e-20
 # Word-list rules: the part of speech (DOMAIN vocabulary "pos") that fills them and, for verbs,
 # which acts (None: every act no other verb rule takes; an owner word's act is no verb's).
 WORD_RULES: dict[str, tuple[str, tuple[str, ...] | None]] = {
@@ -135,7 +150,7 @@ def _nodes(expr: Expr | None) -> Iterator[Expr]:
     if isinstance(expr, (Seq, Alt)):
         for item in expr.items:
             yield from _nodes(item)
-    elif isinstance(expr, (Opt, Repeat, IfListed)):
+    elif isinstance(expr, (Opt, Repeat, Rare, IfListed)):
         yield from _nodes(expr.item)
 
 
@@ -210,6 +225,9 @@ class _Pruner:
         if isinstance(expr, IfListed):
             item = self.expr(expr.item)
             return item if item is not None else Seq(())
+        if isinstance(expr, Rare):
+            item = self.expr(expr.item)
+            return Rare(item) if item is not None else None
         if isinstance(expr, Repeat):
             item = self.expr(expr.item)
             return Repeat(item) if item is not None else None
@@ -222,12 +240,21 @@ class _Pruner:
         return Alt(kept) if kept else None
 
 
+def _weight(expr: Expr) -> float:
+    return RARE_WEIGHT if isinstance(expr, Rare) else 1.0
+
+
 def _render(expr: Expr, nested: bool = False) -> str:
     if isinstance(expr, str):
         return expr
     if isinstance(expr, Ref):
         return f"<{expr.rule}>"
+    if isinstance(expr, Rare):
+        return _render(expr.item, nested)
     if isinstance(expr, Opt):
+        if isinstance(expr.item, Rare):
+            # Saying it or not as weighted alternatives; JSGF's <NULL> is the empty one.
+            return f"(/1/ <NULL> | /{RARE_WEIGHT:g}/ {_render(expr.item, nested=True)})"
         return f"[{_render(expr.item)}]"
     if isinstance(expr, Repeat):
         inner = _render(expr.item, nested=True)
@@ -236,7 +263,8 @@ def _render(expr: Expr, nested: bool = False) -> str:
         return " ".join(_render(item, nested=True) for item in expr.items)
     if isinstance(expr, IfListed):
         raise ValueError("pruning replaces every IfListed part before the grammar is written")
-    text = " | ".join(_render(item) for item in expr.items)
+    weighted = len(expr.items) > 1 and any(isinstance(item, Rare) for item in expr.items)
+    text = " | ".join((f"/{_weight(item):g}/ " if weighted else "") + _render(item, nested=weighted) for item in expr.items)
     return f"({text})" if nested and len(expr.items) > 1 else text
 
 

@@ -46,6 +46,10 @@ RATE = 16000  # the acoustic model's sample rate
 ADAPTED_MEANS = Path(__file__).resolve().parent / "adaptation" / "means"
 DECODER_OPTIONS: dict[str, Any] = {"cmn": "batch", "bestpath": False, "fsgusealtpron": False, "pip": 2.5, "topn": 8, "wip": 0.05,
                                    "mean": str(ADAPTED_MEANS)}
+# When the grammar's search ends with no path to a final state (its beams pruned every one of them:
+# a short "no" whose long vowel a voice outside the adaptation stretches), the same search again with
+# these wider beams; the retry costs a second decoder, built the first time it is needed.
+WIDE_BEAMS: dict[str, Any] = {"beam": 1e-80, "wbeam": 1e-60, "pbeam": 1e-80}
 # Synthetic or studio audio has digital silence, which the model (trained on recorded speech)
 # never saw; a noise floor 25 dB below the speech keeps those frames in its range, and leaves
 # audio that is noisier already almost as it is.
@@ -123,17 +127,15 @@ def unadapted() -> dict[str, Any]:
     return {"mean": str(model_dir() / "en-us" / "means")}
 
 
-class Recogniser:
-    """One pocketsphinx decoder bound to one grammar, with a free phoneme loop to compare against."""
+class _Searches:
+    """One pocketsphinx decoder with two searches over the same frames: the grammar, and a free
+    phoneme loop to compare against."""
 
-    def __init__(self, grammar_text: str, options: Mapping[str, Any] | None = None,
-                 floor_snr_db: float | None = FLOOR_SNR_DB):
+    def __init__(self, grammar_text: str, settings: Mapping[str, Any]):
         try:
             from pocketsphinx import Config, Decoder
         except ImportError:
             raise VoiceError("pocketsphinx is not installed: `make` installs the project's dependencies") from None
-        settings = {**DECODER_OPTIONS, **(options or {}), "loglevel": "FATAL"}
-        self.floor_snr_db = floor_snr_db
         self.decoder = Decoder(Config(lm=None, **settings))
         self.logmath = self.decoder.get_logmath()
         missing = [w for w in _grammar_words(grammar_text) if self.decoder.lookup_word(w) is None]
@@ -148,7 +150,7 @@ class Recogniser:
         self.decoder.add_allphone_file("phonemes")
         self.decoder.activate_search("grammar")
 
-    def _run(self, pcm: bytes, search: str) -> tuple[str | None, float]:
+    def run(self, pcm: bytes, search: str) -> tuple[str | None, float]:
         if self.decoder.current_search() != search:
             self.decoder.activate_search(search)
         # The acoustic model's feat.params turns on spectral noise removal, whose noise estimate
@@ -163,18 +165,45 @@ class Recogniser:
             return None, -math.inf
         return hyp.hypstr, float(self.logmath.log(hyp.score))
 
-    def search(self, audio: Audio, phone_loop: bool = True) -> Decoding:
-        if not len(audio.samples):
-            return Decoding("", 0, -math.inf)
-        speech = resampled(audio, RATE)
-        if self.floor_snr_db is not None:
-            speech = with_white_noise(speech, self.floor_snr_db, FLOOR_SEED)
-        pcm = speech.pcm16()
-        text, log_score = self._run(pcm, "grammar")
+    def search(self, pcm: bytes, phone_loop: bool) -> Decoding:
+        text, log_score = self.run(pcm, "grammar")
         frames = self.decoder.n_frames()
         if text is None:
             return Decoding("", frames, -math.inf)
-        return Decoding(text.lower(), frames, log_score, self._run(pcm, "phonemes")[1] if phone_loop else None)
+        return Decoding(text.lower(), frames, log_score, self.run(pcm, "phonemes")[1] if phone_loop else None)
+
+
+class Recogniser:
+    """Decodes audio within one grammar: the decoder's settings first, wider beams where those
+    find no path through the grammar."""
+
+    def __init__(self, grammar_text: str, options: Mapping[str, Any] | None = None,
+                 floor_snr_db: float | None = FLOOR_SNR_DB):
+        self.grammar_text = grammar_text
+        self.settings = {**DECODER_OPTIONS, **(options or {}), "loglevel": "FATAL"}
+        self.floor_snr_db = floor_snr_db
+        self.searches = _Searches(grammar_text, self.settings)
+        self._wide: _Searches | None = None
+
+    @property
+    def wide(self) -> _Searches:
+        if self._wide is None:
+            self._wide = _Searches(self.grammar_text, {**self.settings, **WIDE_BEAMS})
+        return self._wide
+
+    def pcm(self, audio: Audio) -> bytes:
+        """The audio as the decoder takes it: 16-bit samples at the model's rate, on the noise floor."""
+        speech = resampled(audio, RATE)
+        if self.floor_snr_db is not None:
+            speech = with_white_noise(speech, self.floor_snr_db, FLOOR_SEED)
+        return speech.pcm16()
+
+    def search(self, audio: Audio, phone_loop: bool = True) -> Decoding:
+        if not len(audio.samples):
+            return Decoding("", 0, -math.inf)
+        pcm = self.pcm(audio)
+        decoding = self.searches.search(pcm, phone_loop)
+        return decoding if decoding.text else self.wide.search(pcm, phone_loop)
 
     def hear(self, audio: Audio) -> Hearing:
         """What was said in `audio`, with the recogniser's confidence in it."""

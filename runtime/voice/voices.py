@@ -1,8 +1,11 @@
 """The synthetic partners the recogniser is measured on, written down once.
 
-DEVELOPMENT voices are the only ones the decoder's settings (stt.DECODER_OPTIONS, the noise
-floor, the confidence threshold) were chosen on. HELD_OUT voices were never used to choose
-anything: other espeak-ng accents (Received Pronunciation, Caribbean, Lancaster, West Midlands,
+DEVELOPMENT voices are the ones the acoustic model's means were adapted to (runtime/voice/adapt.py)
+and the decoder's settings (stt.DECODER_OPTIONS, the noise floor) first chosen on. TUNING voices are
+development voices too, added when the adapted means heard DEVELOPMENT almost perfectly (so that it
+could no longer tell settings apart): no adaptation ever saw them, and the grammar's weights, the
+empty-hearing retry and the confidence's fit were chosen on them. HELD_OUT voices were never used
+to choose anything: other espeak-ng accents (Received Pronunciation, Caribbean, Lancaster, West Midlands,
 New York), variants absent from the development set, and rates and pitches next to and outside
 its range. bench/voice.py measures both; the goals of issue 16 are judged on HELD_OUT.
 """
@@ -33,6 +36,24 @@ DEVELOPMENT: tuple[Voice, ...] = (
     Voice("en-us+klatt4", 190, 75),
 )
 
+# Variants neither set above has, in the development accents only (en-us, en-gb-scotland, and
+# en: espeak-ng ignores a variant after "en-gb", so en-gb+f3 above is plain en-gb), at rates
+# 120-215 and pitches 25-90, the range the held-out voices span.
+TUNING: tuple[Voice, ...] = (
+    Voice("en-us+Andy", 170, 60),
+    Voice("en+Annie", 150, 85),
+    Voice("en-gb-scotland+robert", 160, 30),
+    Voice("en-us+steph2", 180, 70),
+    Voice("en+travis", 205, 45),
+    Voice("en-us+aunty", 125, 90),
+    Voice("en-us+max", 210, 25),
+    Voice("en+paul", 140, 55),
+    Voice("en-us+Michael", 190, 40),
+    Voice("en-gb-scotland+linda", 165, 75),
+    Voice("en-us+john", 120, 50),
+    Voice("en+Jacky", 215, 60),
+)
+
 # Accents and variants the development set does not have, at other rates and pitches
 # (some outside the development range: 120 and 215 words per minute, pitch 20 and 90).
 HELD_OUT: tuple[Voice, ...] = (
@@ -50,4 +71,4 @@ HELD_OUT: tuple[Voice, ...] = (
     Voice("en-us-nyc+steph", 145, 70),
 )
 
-SETS = {"development": DEVELOPMENT, "held-out": HELD_OUT}
+SETS = {"development": DEVELOPMENT, "tuning": TUNING, "held-out": HELD_OUT}

@@ -1,7 +1,7 @@
 """A tiny recogniser over a generated grammar's structure: does the rule set accept these words?"""
 from __future__ import annotations
 
-from compiler.speech_grammar import PUBLIC, Alt, Expr, Opt, Ref, Repeat, Seq
+from compiler.speech_grammar import PUBLIC, Alt, Expr, Opt, Rare, Ref, Repeat, Seq
 
 
 def _ends(rules: dict[str, Expr], expr: Expr, words: list[str], start: int) -> set[int]:
@@ -12,6 +12,8 @@ def _ends(rules: dict[str, Expr], expr: Expr, words: list[str], start: int) -> s
         return _ends(rules, rules[expr.rule], words, start)
     if isinstance(expr, Opt):
         return {start} | _ends(rules, expr.item, words, start)
+    if isinstance(expr, Rare):
+        return _ends(rules, expr.item, words, start)
     if isinstance(expr, Alt):
         return set().union(*(_ends(rules, item, words, start) for item in expr.items))
     if isinstance(expr, Seq):

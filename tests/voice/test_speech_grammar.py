@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from compiler.speech_grammar import speech_grammar, spoken_words
+from compiler.speech_grammar import RARE_WEIGHT, speech_grammar, spoken_words
 from voice_data import DATA
 from grammar_matcher import accepts
 
@@ -68,7 +68,7 @@ def test_a_domain_without_stop_words_has_no_function_words():
     grammar = speech_grammar({"vocabulary": _words("VERB", "lift") | _words("NOUN", "box") | _words("POSITION", "on"),
                               "stop_words": ()})
     assert not {"opening", "closing", "article", "then"} & set(grammar.rules)
-    assert "<acting> = <verb> <object> [<relation>];" in grammar.text.splitlines()
+    assert f"<acting> = <verb> <object> (/1/ <NULL> | /{RARE_WEIGHT:g}/ <relation>);" in grammar.text.splitlines()
     assert "<object> = <noun>;" in grammar.text.splitlines()
     assert accepts(grammar.rules, ["lift", "box", "on", "box"])
     assert not accepts(grammar.rules, ["lift", "the", "box"])
@@ -92,3 +92,10 @@ def test_a_word_that_cannot_be_spoken_is_refused():
 def test_spoken_words_are_lower_case_without_punctuation():
     assert spoken_words("Yes, I do!") == ["yes", "i", "do"]
     assert spoken_words("  Don't  stop.") == ["don't", "stop"]
+
+
+def test_rare_parts_are_weighted_against_the_common_ones():
+    grammar = speech_grammar({"vocabulary": _words("VERB", "lift") | _words("NOUN", "box")
+                              | {"IT": {"pos": "PRONOUN", "sense": "OBJECT", "act": None}}, "stop_words": ("THE",)})
+    assert f"<object> = /1/ the <noun> | /{RARE_WEIGHT:g}/ <object-pronoun>;" in grammar.text.splitlines()
+    assert accepts(grammar.rules, ["lift", "it"]) and accepts(grammar.rules, ["lift", "the", "box"])

@@ -2,6 +2,8 @@
 hear() from a compiled model's domain."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -11,8 +13,9 @@ from voice_data import DATA
 from runtime.voice import VoiceError
 from runtime.voice.audio import Audio, resampled, write_wav
 from runtime.voice.hear import domain_grammar, hear
-from runtime.voice.stt import recogniser, transcribe
-from runtime.voice.tts import OVERT, synthesize
+import compiler.speech_grammar
+from runtime.voice.stt import Recogniser, recogniser, transcribe
+from runtime.voice.tts import OVERT, Voice, synthesize
 
 pytestmark = pytest.mark.voice
 
@@ -32,6 +35,33 @@ def test_any_rate_and_channel_count_is_heard(tmp_path):
     audio = resampled(synthesize("Lift the box", OVERT), 44100)
     path = write_wav(tmp_path / "lift44k.wav", Audio(audio.samples, 44100))
     assert transcribe(path, speech_grammar(SMALL).text) == "lift the box"
+
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _grammar(domain_dir: Path) -> str:
+    return speech_grammar(load_model(domain_dir)["DOMAIN"]).text
+
+
+def test_a_search_that_reaches_no_end_of_the_grammar_is_tried_again_with_wider_beams():
+    # A tuning voice (runtime/voice/voices.py) whose command the default beams lose entirely; the
+    # wider ones hear the command's shape (the pitch-85 voice's "wallet" comes back as "remote").
+    audio = synthesize("Place the wallet on the mat", Voice("en+Annie", 150, 85))
+    heard = Recogniser(_grammar(ROOT / "domains" / "household"))
+    assert heard.searches.search(heard.pcm(audio), phone_loop=False).text == ""
+    words = heard.decode(audio).split()
+    assert words[:2] == ["place", "the"] and words[3:] == ["on", "the", "mat"], words
+
+
+def test_a_rare_shape_does_not_win_where_the_common_one_fits(monkeypatch):
+    # A tuning voice: with a second task as likely as none, "at the left of the fork" was heard
+    # as "and the plate on the fork"; weighted, the request stays one task.
+    audio = synthesize("Place the napkin at the left of the fork", Voice("en+Annie", 150, 85))
+    weighted = Recogniser(_grammar(ROOT / "domains" / "table_setting")).decode(audio)
+    monkeypatch.setattr(compiler.speech_grammar, "RARE_WEIGHT", 1.0)
+    unweighted = Recogniser(_grammar(ROOT / "domains" / "table_setting")).decode(audio)
+    assert unweighted.split()[3] == "and" and "and" not in weighted.split(), (unweighted, weighted)
 
 
 def test_the_test_vocabulary_is_all_in_the_dictionary(domain):
