@@ -48,7 +48,8 @@ DECODER_OPTIONS: dict[str, Any] = {"cmn": "batch", "bestpath": False, "fsgusealt
                                    "mean": str(ADAPTED_MEANS)}
 # When the grammar's search ends with no path to a final state (its beams pruned every one of them:
 # a short "no" whose long vowel a voice outside the adaptation stretches), the same search again with
-# these wider beams; the retry costs a second decoder, built the first time it is needed.
+# these wider beams, for the words only (Recogniser.search); the retry costs a second decoder, built
+# the first time it is needed. On the tuning voices WER 3.6% -> 2.9% clean, 6.0% -> 5.2% at 20 dB.
 WIDE_BEAMS: dict[str, Any] = {"beam": 1e-80, "wbeam": 1e-60, "pbeam": 1e-80}
 # Synthetic or studio audio has digital silence, which the model (trained on recorded speech)
 # never saw; a noise floor 25 dB below the speech keeps those frames in its range, and leaves
@@ -57,21 +58,22 @@ FLOOR_SNR_DB = 25.0
 FLOOR_SEED = 0
 
 # Confidence (Recogniser.hear): the grammar path's acoustic score against a free phoneme loop's over
-# the same frames (a log-likelihood ratio per frame, `Decoding.llr`), through a logistic whose
-# midpoint and scale were fitted (classes weighted equally) on hearings of development voices the
-# means were not adapted on (the model adapted on every other development voice, heard in the
-# others): every domain's protocol, clean and at 20 dB, and sentences outside each grammar. Of the
+# the same frames (a log-likelihood ratio per frame, `Decoding.llr`), through a logistic. Of the
 # measures tried (on the unadapted model) it separated right from wrong hearings best (area under
 # the ROC 0.86 for protocol sentences misheard, 0.97 for speech outside the grammar; the per-frame
 # score deficit without the phoneme loop 0.85 and 0.96; the worst or median word's ratio
-# 0.74-0.87); with the adapted means 0.99 and 1.00. The phoneme loop doubles the decode time, and
-# runs only when a confidence is asked.
-CONFIDENCE_MIDPOINT = -17.6
-CONFIDENCE_SCALE = 1.1
-# Below this a hearing should be doubted (the robot asks again): on those same hearings it doubts
-# 4.7% of the right ones and catches 98% of the hearings of speech outside the grammar
-# (BENCHMARKS.md, Voice, for the held-out voices).
-DEFAULT_CONFIDENCE_THRESHOLD = 0.7
+# 0.74-0.87). The phoneme loop doubles the decode time, and runs only when a confidence is asked.
+# The logistic's midpoint and scale were fitted (right hearings against wrong ones, the two
+# classes weighted equally) on the tuning voices (runtime/voice/voices.py), which no adaptation
+# saw: every domain's protocol, clean and at 20 dB, and sentences outside each grammar. Fitted
+# before on development voices, which the adapted means now fit almost perfectly, it doubted 41% of
+# the right hearings of the held-out voices (BENCHMARKS.md, Voice).
+CONFIDENCE_MIDPOINT = -24.8
+CONFIDENCE_SCALE = 4.5
+# Below this a hearing should be doubted (the robot asks again): the point where as many right
+# hearings of the tuning voices are doubted (15%) as wrong ones accepted (15%; it catches 60% of
+# the misheard protocol sentences and 88% of the hearings of speech outside the grammar).
+DEFAULT_CONFIDENCE_THRESHOLD = 0.55
 
 
 @dataclass(frozen=True)
@@ -131,7 +133,7 @@ class _Searches:
     """One pocketsphinx decoder with two searches over the same frames: the grammar, and a free
     phoneme loop to compare against."""
 
-    def __init__(self, grammar_text: str, settings: Mapping[str, Any]):
+    def __init__(self, grammar_text: str, settings: Mapping[str, Any], phonemes: bool = True):
         try:
             from pocketsphinx import Config, Decoder
         except ImportError:
@@ -145,9 +147,10 @@ class _Searches:
             self.decoder.add_jsgf_string("grammar", grammar_text)
         except (RuntimeError, ValueError) as error:
             raise VoiceError(f"the recogniser rejected the grammar: {error}") from None
-        # Every phoneme after every other with equal probability: the loop the confidence was
-        # fitted against (the model's phoneme bigram is not what "any sound at all" means here).
-        self.decoder.add_allphone_file("phonemes")
+        if phonemes:
+            # Every phoneme after every other with equal probability: the loop the confidence was
+            # fitted against (the model's phoneme bigram is not what "any sound at all" means here).
+            self.decoder.add_allphone_file("phonemes")
         self.decoder.activate_search("grammar")
 
     def run(self, pcm: bytes, search: str) -> tuple[str | None, float]:
@@ -188,7 +191,7 @@ class Recogniser:
     @property
     def wide(self) -> _Searches:
         if self._wide is None:
-            self._wide = _Searches(self.grammar_text, {**self.settings, **WIDE_BEAMS})
+            self._wide = _Searches(self.grammar_text, {**self.settings, **WIDE_BEAMS}, phonemes=False)
         return self._wide
 
     def pcm(self, audio: Audio) -> bytes:
@@ -203,7 +206,10 @@ class Recogniser:
             return Decoding("", 0, -math.inf)
         pcm = self.pcm(audio)
         decoding = self.searches.search(pcm, phone_loop)
-        return decoding if decoding.text else self.wide.search(pcm, phone_loop)
+        # What only the wider beams find is the decoder's guess, not a hearing it supports: it has
+        # no phoneme loop to compare against, so its confidence is 0 and the robot asks again
+        # (white noise alone is heard there as "no", as well as the word fits it).
+        return decoding if decoding.text else self.wide.search(pcm, phone_loop=False)
 
     def hear(self, audio: Audio) -> Hearing:
         """What was said in `audio`, with the recogniser's confidence in it."""

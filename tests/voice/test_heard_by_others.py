@@ -61,10 +61,9 @@ def _wer(heard, snr_db) -> tuple[float, list[str]]:
     return errors / words, [f"{voice}: {said} -> {text}" for voice, _, said, text in part if spoken_words(said) != text.split()]
 
 
-# Not met yet on this small set, by en-gb-x-rp ("phone" heard as "pen", "no" as "no i do"; on the
-# whole held-out set neither goal is met in every domain since the grammars took two-task requests,
-# BENCHMARKS.md, Voice): strict, so that the day they are met the mark must go.
-NOT_YET = {("household", None), ("household", 20.0), ("bar_counter", None), ("bar_counter", 20.0)}
+# Not met yet on this small set, by en-gb-x-rp ("phone" heard as "pen"; BENCHMARKS.md, Voice):
+# strict, so that the day it is met the mark must go.
+NOT_YET = {("household", None)}
 
 
 @pytest.mark.parametrize("snr_db", GOALS, ids=["clean", "20dB"])
