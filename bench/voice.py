@@ -1,5 +1,5 @@
 """Voice benchmark: word error rate, sentence accuracy and decode time of the closed loop
-espeak-ng → pocketsphinx, per domain, on the development or the held-out voices.
+espeak-ng → pocketsphinx, per domain, on the development, tuning or held-out voices.
 
     .venv/bin/python bench/voice.py [DOMAIN_DIR...] [--voices held-out|development|tuning|robot]
                                     [--snr DB] [--seed N] [--set OPTION=VALUE]... [--floor DB|none]
@@ -11,7 +11,7 @@ domains/ and tests/data/domains/) is spoken by espeak-ng in every voice of the s
 noise at --snr dB (20 by default), and decoded by pocketsphinx within the JSGF grammar the
 compiler generates from that domain (compiler.speech_grammar). --set overrides one decoder
 option of runtime.voice.stt.DECODER_OPTIONS (how the settings were chosen, on the development
-voices only); --floor the noise floor; --unadapted decodes with the model's own means instead
+voices only, and since the adapted means on the tuning voices); --floor the noise floor; --unadapted decodes with the model's own means instead
 of those adapted to the development voices (runtime/voice/adapt.py). Decode times are wall-clock
 seconds of one decode, the recogniser already built, audio resampling and the noise floor
 included; xRT is decode time over audio time, CPU xRT the decoding process's CPU time over it

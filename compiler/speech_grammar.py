@@ -114,7 +114,7 @@ SHAPES: dict[str, Expr] = {
 # The weight of a Rare part against the common one beside it (or against leaving it out), chosen
 # with bench/voice.py on the tuning voices (runtime/voice/voices.py; BENCHMARKS.md, Voice). WER over
 # every domain, clean / 20 dB: unweighted 2.9% / 5.2%, 1e-4 2.2% / 4.5%, 1e-14 2.1% / 3.7%,
-# 1e-20 2.1% / 2.9%, 1e-24 2.4% / 3.0% (two-task requests and "yes, I do" begin to be lost),
+# 1e-20 2.1% / 2.9%, 1e-24 2.4% / 3.0% (two-task requests and an answer with its assent begin to be lost),
 # 1e-28 4.7% / 5.6%. A wrong extra phrase can fit a voice the means were not adapted to by far
 # more than a small weight makes up, so the one that helps is far below 1.
 RARE_WEIGHT = 1e-20

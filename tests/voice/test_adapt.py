@@ -38,8 +38,9 @@ def _means(path: Path) -> np.ndarray:
 def test_the_recogniser_of_run_hear_and_talk_mic_decodes_with_the_adapted_means():
     """Both hear through stt.hear_file, which takes its decoder from stt.recogniser."""
     grammar = domain_grammar(load_model(DATA))
-    assert recogniser(grammar).decoder.config["mean"] == str(ADAPTED_MEANS)
-    assert Recogniser(grammar, unadapted()).decoder.config["mean"] != str(ADAPTED_MEANS)
+    heard = recogniser(grammar)
+    assert heard.searches.decoder.config["mean"] == heard.wide.decoder.config["mean"] == str(ADAPTED_MEANS)
+    assert Recogniser(grammar, unadapted()).searches.decoder.config["mean"] != str(ADAPTED_MEANS)
 
 
 def test_the_adapted_means_are_the_models_own_moved():
