@@ -20,6 +20,11 @@ Stop-words stand only where English commands of these shapes put them:
     closing    = please | now
     answer     = ANSWER [i do | please]
 
+The parts a partner seldom says — opening, closing, "also" and "then", a relation after a verb
+that is not a placing one, the pronouns, an answer's assent — are Rare: weighted far below the
+common shape beside them (RARE_WEIGHT), so that a voice the recogniser fits badly is not heard
+saying a second task or an extra word where the one-task shape fits nearly as well.
+
 The article is "the", and required where the domain lists it: the objects a partner names
 are in the scene, the robot drops articles anyway, and an optional article or a choice of
 "a" and "the" gave the recogniser words to insert or swap ("please move NOUN" for "place the
