@@ -143,11 +143,11 @@ def run(domains: list[Path], voices, snrs, options: dict, floor, seed: int, jobs
             for s, (sentence, known) in enumerate(sentences):
                 for snr in snrs:
                     items.append(Item(path.name, voice, sentence, snr, seed + 100000 * d + 1000 * v + s, known))
-    grammars = {name: grammar.text for name, grammar in grammars.items()}
+    texts = {name: grammar.text for name, grammar in grammars.items()}
     if jobs <= 1:
-        _init(grammars, options, floor, cache)
+        _init(texts, options, floor, cache)
         return [_hear(item) for item in items]
-    with multiprocessing.get_context("fork").Pool(jobs, _init, (grammars, options, floor, cache)) as pool:
+    with multiprocessing.get_context("fork").Pool(jobs, _init, (texts, options, floor, cache)) as pool:
         return pool.map(_hear, items, chunksize=8)
 
 
