@@ -28,6 +28,17 @@ class Carried:
 
 
 @dataclass
+class _Pairs:
+    """What a check compares against a list of obstacles: the fixtures' boxes (the objects'
+    rows are filled at each check), which obstacles move, and the margin the robot keeps
+    from each."""
+    obstacles: list[int]
+    fixture_boxes: np.ndarray
+    moving: list[int]
+    margins: np.ndarray
+
+
+@dataclass
 class CollisionChecker:
     """`placed` puts objects where they will be when the checked motion runs: planning moves
     the carried object about, and a later segment must not see it where a check left it."""
@@ -40,6 +51,7 @@ class CollisionChecker:
     fixture_clearance: float = FIXTURE_CLEARANCE
     # Bounding boxes of the fixtures, which never move: computed at the first check.
     _fixture_boxes: dict[int, np.ndarray] = field(default_factory=dict, init=False, repr=False)
+    _cached: _Pairs | None = field(default=None, init=False, repr=False)
 
     def _obstacles(self) -> list[int]:
         bodies = self.world.fixtures + list(self.world.objects.values())
@@ -62,43 +74,64 @@ class CollisionChecker:
             p.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=client)
         robot.set_config(arm, q)
         self.move_carried(arm)
-        # Bounding boxes first: a pair whose boxes lie further apart than the margin cannot
-        # come within it, so only the pairs whose boxes meet are measured. The answer is the
-        # one measuring every pair gives, at a fraction of the distance queries.
+        # Bounding boxes first: two shapes whose boxes lie further apart than the margin
+        # cannot come within it, so only the pairs of links and bodies whose boxes meet are
+        # measured. The answer is the one measuring every pair gives, at a fraction of the
+        # distance queries.
         links = _boxes(client, robot.body, range(-1, robot.link_count))
-        fixtures = set(self.world.fixtures)
         obstacles = self._obstacles()
-        boxes = np.array([self._fixture_box(b) if b in fixtures else p.getAABB(b, physicsClientId=client)
-                          for b in obstacles]).reshape(-1, 2, 3)
-        margins = np.array([self.fixture_clearance if b in fixtures else OBJECT_CLEARANCE
-                            for b in obstacles])
-        robot_near = _meeting(links, boxes, margins).any(axis=0).reshape(-1)
+        pairs = self._pairs(obstacles)
+        boxes = pairs.fixture_boxes.copy()
+        for k in pairs.moving:
+            boxes[k] = p.getAABB(obstacles[k], physicsClientId=client)
+        robot_near = _meeting(links, boxes, pairs.margins)
         carried = self.carried
-        carried_near: np.ndarray = (_meeting(_boxes(client, carried.body, (-1,)), boxes, 0.0)[0]
-                                    if carried is not None else np.zeros(len(obstacles), dtype=bool))
+        carried_box = None if carried is None else _boxes(client, carried.body, (-1,))
+        carried_near = (np.zeros((1, len(obstacles)), dtype=bool) if carried_box is None
+                        else _meeting(carried_box, boxes, np.zeros(len(obstacles))))
         # Every link counts: the lean carries the trunk and head forward over the table.
-        for k, body in enumerate(obstacles):
-            if robot_near[k] and p.getClosestPoints(robot.body, body, float(margins[k]),
-                                                    physicsClientId=client):
+        for k in np.flatnonzero(robot_near.any(axis=0) | carried_near[0]).tolist():
+            body = obstacles[k]
+            margin = float(pairs.margins[k])
+            if any(p.getClosestPoints(robot.body, body, margin, linkIndexA=row - 1, physicsClientId=client)
+                   for row in np.flatnonzero(robot_near[:, k]).tolist()):
                 return self.name(body)
-            if carried is not None and carried_near[k] and p.getClosestPoints(
+            if carried is not None and carried_near[0, k] and p.getClosestPoints(
                     carried.body, body, -PENETRATION, physicsClientId=client):
                 return f"{self.name(body)} with the object it carries"
-        arm_links = robot.arm_links[arm][1:]
-        self_near = _meeting(links[[link + 1 for link in arm_links]],
-                             links[[trunk + 1 for trunk in robot.trunk_links]], 0.0)
-        for i, link in enumerate(arm_links):
-            for j, trunk in enumerate(robot.trunk_links):
-                if self_near[i, j] and p.getClosestPoints(robot.body, robot.body, 0.0, linkIndexA=link,
-                                                          linkIndexB=trunk, physicsClientId=client):
-                    return "the robot's own body"
-        if self.carried is not None:
-            hand = robot.hand_link[arm]
-            for point in p.getClosestPoints(self.carried.body, robot.body, -PENETRATION,
-                                            physicsClientId=client):
-                if point[4] not in (hand, robot.arm_links[arm][-2]):
-                    return "the robot with the object it carries"
+        arm_links, trunk_links = robot.arm_links[arm][1:], robot.trunk_links
+        self_near = _meeting(links[[link + 1 for link in arm_links]], links[[t + 1 for t in trunk_links]],
+                             np.zeros(len(trunk_links)))
+        for i, j in np.argwhere(self_near).tolist():
+            if p.getClosestPoints(robot.body, robot.body, 0.0, linkIndexA=arm_links[i],
+                                  linkIndexB=trunk_links[j], physicsClientId=client):
+                return "the robot's own body"
+        if carried is None or carried_box is None:
+            return None
+        # What it carries may rest in the hand; any other link it pierces is hit.
+        holding = (robot.hand_link[arm], robot.arm_links[arm][-2])
+        touching = _meeting(carried_box, links, np.zeros(len(links)))[0]
+        for row in np.flatnonzero(touching).tolist():
+            if row - 1 not in holding and p.getClosestPoints(carried.body, robot.body, -PENETRATION,
+                                                            linkIndexB=row - 1, physicsClientId=client):
+                return "the robot with the object it carries"
         return None
+
+    def _pairs(self, obstacles: list[int]) -> _Pairs:
+        """The fixture boxes and margins of a check against these obstacles, worked out once
+        for as long as the obstacles stay the same."""
+        if self._cached is not None and self._cached.obstacles == obstacles:
+            return self._cached
+        fixtures = set(self.world.fixtures)
+        boxes = np.zeros((len(obstacles), 2, 3))
+        for k, body in enumerate(obstacles):
+            if body in fixtures:
+                boxes[k] = self._fixture_box(body)
+        margins = np.array([self.fixture_clearance if b in fixtures else OBJECT_CLEARANCE
+                            for b in obstacles])
+        self._cached = _Pairs(list(obstacles), boxes,
+                              [k for k, b in enumerate(obstacles) if b not in fixtures], margins)
+        return self._cached
 
     def _fixture_box(self, body: int) -> np.ndarray:
         box = self._fixture_boxes.get(body)
@@ -129,13 +162,16 @@ def _boxes(client: int, body: int, links) -> np.ndarray:
     return np.array([p.getAABB(body, link, physicsClientId=client) for link in links])
 
 
-def _meeting(boxes: np.ndarray, others: np.ndarray, margin) -> np.ndarray:
-    """Which of `boxes` (rows) come within `margin` of which of `others` (columns); the
-    margin is one for all or one per column."""
-    reach = np.asarray(margin, dtype=float).reshape(1, -1, 1)
-    lower, upper = boxes[:, None, 0, :], boxes[:, None, 1, :]
-    return ((lower <= others[None, :, 1, :] + reach).all(axis=2)
-            & (upper >= others[None, :, 0, :] - reach).all(axis=2))
+def _meeting(boxes: np.ndarray, others: np.ndarray, margins: np.ndarray) -> np.ndarray:
+    """Which of `boxes` (rows) come within `margins` (one per column) of which of `others`
+    (columns). Each box is read as (lower, -upper) and each other as (upper + margin,
+    margin - lower), so that one comparison of six numbers tells whether two meet."""
+    mine = boxes.reshape(-1, 6) * _SIGNS
+    theirs = others[:, ::-1].reshape(-1, 6) * _SIGNS + margins[:, None]
+    return (mine[:, None, :] <= theirs[None, :, :]).all(axis=2)
+
+
+_SIGNS = np.array((1.0, 1.0, 1.0, -1.0, -1.0, -1.0))
 
 
 def densify(a: np.ndarray, b: np.ndarray, step: float = 0.03) -> list[np.ndarray]:
