@@ -2,6 +2,7 @@
 time, the real-time factor of kinematic and dynamic execution, and the moves of the base.
 
 Run from the repository root:  .venv/bin/python bench/body.py
+(`--base`: only the part with the base moving, the worst case of the planning time.)
 The scene is the table-setting test scene (tests/body/table_scene.py): its six objects are
 put in the basket one at a time, and the robot (right arm) places each at its etiquette
 place, so the later ones are planned around the earlier ones. The real-time factor is
@@ -120,4 +121,7 @@ def _base() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    if "--base" in sys.argv[1:]:
+        _base()
+    else:
+        main()

@@ -2,6 +2,7 @@
 holds a fixed forward lean of knee and hip (an arm alone does not reach the table)."""
 from __future__ import annotations
 
+import functools
 import xml.etree.ElementTree as ET
 from collections.abc import Iterator
 from dataclasses import dataclass
@@ -330,8 +331,16 @@ class Pepper:
         return None
 
 
+@functools.lru_cache(maxsize=None)
+def _eye(n: int) -> np.ndarray:
+    """The n-by-n identity, made once: the IK step wants one thousands of times a plan."""
+    eye = np.eye(n)
+    eye.flags.writeable = False
+    return eye
+
+
 def _damped_pinv(jac: np.ndarray, damping: float) -> np.ndarray:
-    return jac.T @ np.linalg.inv(jac @ jac.T + damping ** 2 * np.eye(jac.shape[0]))
+    return jac.T @ np.linalg.inv(jac @ jac.T + damping ** 2 * _eye(jac.shape[0]))
 
 
 def _prioritised_step(jp: np.ndarray, err: np.ndarray, secondary, q: np.ndarray,
@@ -349,7 +358,7 @@ def _prioritised_step(jp: np.ndarray, err: np.ndarray, secondary, q: np.ndarray,
         step = pinv @ err
         if secondary is not None:
             ja, ea = secondary
-            null = np.eye(int(free.sum())) - pinv @ j1
+            null = _eye(int(free.sum())) - pinv @ j1
             j2 = ja[:, free] @ null
             extra = null @ (_damped_pinv(j2, 0.05) @ (ea - ja[:, free] @ step))
             # The axis task is nonlinear near upright: a half step that stays small converges

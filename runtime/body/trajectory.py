@@ -60,6 +60,24 @@ def _solve(path, velocity_limit, acceleration_limit, gridpoints):
     return instance.compute_trajectory(0.0, 0.0)
 
 
+def _sample(traj, times: np.ndarray) -> Segment:
+    """The trajectory's positions, velocities and accelerations at `times`: what calling it
+    for each order gives, the same arithmetic on the same numbers, but with the path
+    parameter worked out once, not once per order, and for all times at once."""
+    # ParametrizeConstAccel holds the parameter's grid (_ts, _ss, _velocities, _us): between
+    # two grid times the parameter accelerates constantly.
+    grid_t, us = traj._ts, traj._us
+    index = np.minimum(np.searchsorted(grid_t, times, side="right") - 1, len(us) - 1)
+    dt = times - grid_t[index]
+    u = us[index]
+    v = traj._velocities[index] + dt * u
+    s = traj._ss[index] + dt * traj._velocities[index] + 0.5 * dt ** 2 * u
+    path = traj._path
+    first = path(s, 1)
+    return Segment(times, path(s), first * v[:, np.newaxis],
+                   path(s, 2) * v[:, np.newaxis] ** 2 + first * u[:, np.newaxis], 0.0)
+
+
 def parametrize(waypoints: list[np.ndarray], velocity_limit: np.ndarray,
                 acceleration_limit: np.ndarray, dt: float,
                 gridpoints: int = 100) -> Segment | None:
@@ -87,7 +105,7 @@ def parametrize(waypoints: list[np.ndarray], velocity_limit: np.ndarray,
         duration = float(traj.duration)
         times = np.arange(0.0, duration, dt)
         times = np.append(times, duration) if duration - times[-1] > 1e-9 else times
-        segment = Segment(times, traj(times), traj(times, 1), traj(times, 2), 0.0)
+        segment = _sample(traj, times)
         vel_ratio, acc_ratio = segment.ratios(velocity_limit, acceleration_limit)
         if vel_ratio <= 1.0 and acc_ratio <= 1.0:
             segment.planning_ms = (time.perf_counter() - start) * 1000.0
