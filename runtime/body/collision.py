@@ -30,8 +30,8 @@ class Carried:
 @dataclass
 class _Pairs:
     """What a check compares against a list of obstacles: the fixtures' boxes (the objects'
-    rows are filled at each check), which obstacles move, and the margin the robot keeps
-    from each."""
+    rows are filled at each check), which obstacles move, and the margin of each column of a
+    check's comparison (see `collides`)."""
     obstacles: list[int]
     fixture_boxes: np.ndarray
     moving: list[int]
@@ -84,36 +84,39 @@ class CollisionChecker:
         boxes = pairs.fixture_boxes.copy()
         for k in pairs.moving:
             boxes[k] = p.getAABB(obstacles[k], physicsClientId=client)
-        robot_near = _meeting(links, boxes, pairs.margins)
-        carried = self.carried
-        carried_box = None if carried is None else _boxes(client, carried.body, (-1,))
-        carried_near = (np.zeros((1, len(obstacles)), dtype=bool) if carried_box is None
-                        else _meeting(carried_box, boxes, np.zeros(len(obstacles))))
+        held = None if self.carried is None else self.carried.body
+        rows = links if held is None else np.concatenate([links, _boxes(client, held, (-1,))])
+        # One comparison for every pair: the rows are the robot's links and what it carries;
+        # the columns the obstacles with the robot's margins, the obstacles again with none
+        # (what it carries may not touch them) and the robot's own links (nor them).
+        meeting = _meeting(rows, np.concatenate([boxes, boxes, links]), pairs.margins)
+        count, first_link = len(obstacles), 2 * len(obstacles)
+        robot_near: list[bool] = np.any(meeting[:len(links), :count], axis=0).tolist()
+        near: list[list[bool]] = meeting.tolist()
+        carried_row = near[-1]
         # Every link counts: the lean carries the trunk and head forward over the table.
-        for k in np.flatnonzero(robot_near.any(axis=0) | carried_near[0]).tolist():
-            body = obstacles[k]
+        for k, body in enumerate(obstacles):
             margin = float(pairs.margins[k])
-            if any(p.getClosestPoints(robot.body, body, margin, linkIndexA=row - 1, physicsClientId=client)
-                   for row in np.flatnonzero(robot_near[:, k]).tolist()):
+            if robot_near[k] and any(near[row][k] and p.getClosestPoints(
+                    robot.body, body, margin, linkIndexA=row - 1, physicsClientId=client)
+                    for row in range(len(links))):
                 return self.name(body)
-            if carried is not None and carried_near[0, k] and p.getClosestPoints(
-                    carried.body, body, -PENETRATION, physicsClientId=client):
+            if held is not None and carried_row[count + k] and p.getClosestPoints(
+                    held, body, -PENETRATION, physicsClientId=client):
                 return f"{self.name(body)} with the object it carries"
-        arm_links, trunk_links = robot.arm_links[arm][1:], robot.trunk_links
-        self_near = _meeting(links[[link + 1 for link in arm_links]], links[[t + 1 for t in trunk_links]],
-                             np.zeros(len(trunk_links)))
-        for i, j in np.argwhere(self_near).tolist():
-            if p.getClosestPoints(robot.body, robot.body, 0.0, linkIndexA=arm_links[i],
-                                  linkIndexB=trunk_links[j], physicsClientId=client):
-                return "the robot's own body"
-        if carried is None or carried_box is None:
+        for link in robot.arm_links[arm][1:]:
+            row = near[link + 1]
+            for trunk in robot.trunk_links:
+                if row[first_link + trunk + 1] and p.getClosestPoints(
+                        robot.body, robot.body, 0.0, linkIndexA=link, linkIndexB=trunk, physicsClientId=client):
+                    return "the robot's own body"
+        if held is None:
             return None
         # What it carries may rest in the hand; any other link it pierces is hit.
         holding = (robot.hand_link[arm], robot.arm_links[arm][-2])
-        touching = _meeting(carried_box, links, np.zeros(len(links)))[0]
-        for row in np.flatnonzero(touching).tolist():
-            if row - 1 not in holding and p.getClosestPoints(carried.body, robot.body, -PENETRATION,
-                                                            linkIndexB=row - 1, physicsClientId=client):
+        for link in range(-1, robot.link_count):
+            if carried_row[first_link + link + 1] and link not in holding and p.getClosestPoints(
+                    held, robot.body, -PENETRATION, linkIndexB=link, physicsClientId=client):
                 return "the robot with the object it carries"
         return None
 
@@ -127,8 +130,8 @@ class CollisionChecker:
         for k, body in enumerate(obstacles):
             if body in fixtures:
                 boxes[k] = self._fixture_box(body)
-        margins = np.array([self.fixture_clearance if b in fixtures else OBJECT_CLEARANCE
-                            for b in obstacles])
+        margins = np.concatenate([[self.fixture_clearance if b in fixtures else OBJECT_CLEARANCE
+                                   for b in obstacles], np.zeros(len(obstacles) + self.robot.link_count + 1)])
         self._cached = _Pairs(list(obstacles), boxes,
                               [k for k, b in enumerate(obstacles) if b not in fixtures], margins)
         return self._cached
