@@ -54,6 +54,8 @@ ACCELERATION_LIMIT = np.array([LEAN_ACCELERATION] * len(LEAN_JOINTS) + [ARM_ACCE
 _WORKSPACE_CACHE: dict[tuple[str, bool], dict] = {}
 # How many of the samples nearest a goal in position `reach` scores.
 _REACH_NEIGHBOURS = 32
+# The hand points whose places at the workspace samples are kept (Pepper._tips).
+_TIP_CACHE_SIZE = 16
 # Samples further than this from an IK goal seldom converge to it.
 SEED_RADIUS = 0.10
 
@@ -70,6 +72,18 @@ def _tool_offsets() -> dict[str, tuple[float, float, float]]:
 
 def _skew(v: np.ndarray) -> np.ndarray:
     return np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
+
+
+@dataclass
+class _Tips:
+    """A hand point's places at the workspace samples, and a k-d tree of them once asked."""
+    places: np.ndarray
+    _tree: cKDTree | None = None
+
+    def tree(self) -> cKDTree:
+        if self._tree is None:
+            self._tree = cKDTree(self.places)
+        return self._tree
 
 
 @dataclass(frozen=True)
@@ -131,6 +145,7 @@ class Pepper:
         if sample and key not in _WORKSPACE_CACHE:
             _WORKSPACE_CACHE[key] = _sample_workspace_elsewhere(reduced)
         self._seeds = _WORKSPACE_CACHE.get(key)
+        self._tip_cache: dict[tuple, _Tips] = {}
         self._base_inertial = p.getDynamicsInfo(self.body, -1, physicsClientId=client)[3:5]
         self.stance = HOME
         self.go_home()
@@ -234,16 +249,30 @@ class Pepper:
         distance of its point, plus a little for the tilt of its axis."""
         if self._seeds is None:
             raise RuntimeError("a robot built with sample=False has no IK seeds")
-        qs, points, rots = self._seeds[arm]
-        hand_point = np.array(goal.point) - np.array(self.tool[arm])
+        qs, _, rots = self._seeds[arm]
         # The samples were taken with the base at home; the goal is read in the base frame.
         # Turning about the vertical changes no hand's view of world up.
-        reach = points + rots @ hand_point - stance.to_local(goal.target)
+        reach = self._tips(arm, goal.point).places - stance.to_local(goal.target)
         score = np.linalg.norm(reach, axis=1)
         if goal.axis is not None:
             up = (rots @ np.array(goal.axis))[:, 2]
             score = score + 0.05 * np.arccos(np.clip(up, -1.0, 1.0))
         return qs, score
+
+    def _tips(self, arm: str, point) -> _Tips:
+        """Where `point` (in the hand frame) is at each workspace sample, in the base frame.
+        A plan asks again and again for the same few points (the tool point, the carried
+        object's centre), so each is worked out once."""
+        if self._seeds is None:
+            raise RuntimeError("a robot built with sample=False has no IK seeds")
+        key = (arm, tuple(float(v) for v in point))
+        found = self._tip_cache.get(key)
+        if found is None:
+            if len(self._tip_cache) >= _TIP_CACHE_SIZE:
+                self._tip_cache.pop(next(iter(self._tip_cache)))
+            _, points, rots = self._seeds[arm]
+            found = self._tip_cache[key] = _Tips(points + rots @ (np.array(point) - np.array(self.tool[arm])))
+        return found
 
     def reach(self, arm: str, goal: IKGoal, stances: list[Stance]) -> np.ndarray:
         """For each stance, the score of the nearest workspace sample: small where the arm
@@ -251,13 +280,12 @@ class Pepper:
         Only the samples nearest in position are scored: the tilt adds at most a few cm."""
         if self._seeds is None:
             raise RuntimeError("a robot built with sample=False has no IK seeds")
-        _, points, rots = self._seeds[arm]
-        hand_point = np.array(goal.point) - np.array(self.tool[arm])
-        tips = points + rots @ hand_point
-        tilt = np.zeros(len(points)) if goal.axis is None else 0.05 * np.arccos(
+        _, _, rots = self._seeds[arm]
+        tips = self._tips(arm, goal.point)
+        tilt = np.zeros(len(tips.places)) if goal.axis is None else 0.05 * np.arccos(
             np.clip((rots @ np.array(goal.axis))[:, 2], -1.0, 1.0))
-        distance, nearest = cKDTree(tips).query(np.array([s.to_local(goal.target) for s in stances]),
-                                                k=_REACH_NEIGHBOURS)
+        distance, nearest = tips.tree().query(np.array([s.to_local(goal.target) for s in stances]),
+                                              k=_REACH_NEIGHBOURS)
         return np.min(distance + tilt[nearest], axis=1)
 
     def seeds(self, arm: str, goal: IKGoal, per_lean: int = 3) -> list[np.ndarray]:
