@@ -9,9 +9,19 @@ what the field of view leaves out, or another body hides, is not seen.
 
 An object is seen where its mask has at least `MIN_PIXELS` pixels; where it is comes from the
 picture, not from the physics: the mask's pixels are turned back into points in the world
-through the depth buffer, their middle is the object's position and their spread its size.
-Which support it stands on follows from that position (a container's floor, else a surface's
-top). Nothing here knows the model that reads the result (runtime/vision_source.py).
+through the depth buffer, and their spread is its seen size. Its position is estimated from
+those points and the object's known shape and size (the domain's :shape and :size, which the
+robot knows as it knows the object's name): a cylinder stands upright, so the points of its
+side wall lie at its radius from its axis, and the circle of that radius fitted to them gives
+its centre even where part of it is hidden (a glass standing on a coaster hides the coaster's
+middle and far rim, and a picture's edge may cut it: the middle of the points the camera sees
+of it is then up to 1.3 cm off, the fitted centre about a millimetre); a box, and a cylinder of
+which too little side wall is seen, is placed at the middle of its seen points, which is off by
+up to half of what is hidden. Each sighting says whether it is partly seen: cut by the
+picture's edge, or bordered by pixels of something nearer than itself (what hides part of it).
+A look keeps, for each object, the picture that saw most of it. Which support it
+stands on follows from its position (a container's floor, else a surface's top). Nothing here
+knows the model that reads the result (runtime/vision_source.py).
 """
 from __future__ import annotations
 
@@ -27,21 +37,29 @@ from .scene import World
 
 if TYPE_CHECKING:
     from .interface import Body
-from .spec import ContainerSpec, SurfaceSpec, Vec3
+from .spec import ContainerSpec, ObjectSpec, SurfaceSpec, Vec3
 from .urdf import source_urdf
 
 HFOV_DEG, VFOV_DEG = 56.3, 43.7  # Pepper's top camera (qibullet's CameraRgbTop)
 WIDTH, HEIGHT = 320, 240  # QVGA, the resolution qibullet's camera defaults to
 NEAR, FAR = 0.05, 5.0
 MIN_PIXELS = 4  # fewer visible pixels than this is noise at the edge of an occluder
+# A neighbouring pixel this much nearer than the object's own is something in front of it (a
+# table's pixel just in front of an object's foot is a few millimetres nearer, no more).
+OCCLUDER_GAP = 0.015
+# Points this far below the highest seen point of a cylinder are on its side wall, not its top.
+TOP_BAND = 0.003
+MIN_WALL_POINTS = 8  # fewer side-wall points than this do not fix a circle
 _HEAD_YAW, _HEAD_PITCH = "HeadYaw", "HeadPitch"
 
 
 @dataclass(frozen=True)
 class Sighting:
-    """One object as one look saw it. `position` is the middle of its visible points (world
-    metres), `size` their extent (x, y, z), `support` the surface or container it stands on
-    (None if on neither), `pixels` how much of it was visible."""
+    """One object as one look saw it. `position` is where the camera estimates it (world
+    metres: its centre in x and y, the middle of its seen points in z), `size` the extent of
+    its seen points (x, y, z), `support` the surface or container it stands on (None if on
+    neither), `pixels` how much of it was visible; `in_frame` is false when the picture's edge
+    cuts it, `hidden` true when something nearer hides part of it."""
 
     name: str
     position: Vec3
@@ -49,6 +67,13 @@ class Sighting:
     support: str | None
     pixels: int
     view: str
+    in_frame: bool = True
+    hidden: bool = False
+
+    @property
+    def partly(self) -> bool:
+        """Only part of it was seen (cut by the frame or hidden in part)."""
+        return self.hidden or not self.in_frame
 
 
 def _camera_offset() -> tuple[float, float, float]:
@@ -148,16 +173,18 @@ class HeadCamera:
         bodies = seg & ((1 << 24) - 1)  # the low bits are the body, the rest the link
         found = []
         for name, body in self.world.objects.items():
-            rows, cols = np.nonzero((bodies == body) & (seg >= 0))
+            mask = (bodies == body) & (seg >= 0)
+            rows, cols = np.nonzero(mask)
             if len(rows) < MIN_PIXELS:
                 continue
             points = self._points(rows, cols, depth)
             low, high = points.min(axis=0), points.max(axis=0)
-            middle = (low + high) / 2
-            found.append(Sighting(name, (float(middle[0]), float(middle[1]), float(middle[2])),
+            x, y = centre(self.world.spec.known_object(name), points)
+            in_frame = bool(rows.min() > 0 and cols.min() > 0 and rows.max() < HEIGHT - 1 and cols.max() < WIDTH - 1)
+            found.append(Sighting(name, (x, y, float(low[2] + high[2]) / 2),
                                   (float(high[0] - low[0]), float(high[1] - low[1]), float(high[2] - low[2])),
-                                  support_at(self.world, float(middle[0]), float(middle[1]), float(low[2])),
-                                  int(len(rows)), view))
+                                  support_at(self.world, x, y, float(low[2])),
+                                  int(len(rows)), view, in_frame, _hidden(mask, depth)))
         return found
 
     def survey(self) -> list[Sighting]:
@@ -185,6 +212,50 @@ class HeadCamera:
         views += [(s.name, (s.center[0], s.center[1], s.height)) for s in spec.surfaces]
         views += [(c.name, (c.center[0], c.center[1], self.world.support_top(c.name))) for c in spec.containers]
         return views
+
+
+def _hidden(mask: np.ndarray, depth: np.ndarray) -> bool:
+    """Whether a pixel next to the object's mask shows something nearer than the object there."""
+    for axis in (0, 1):
+        for step in (1, -1):
+            neighbour = np.roll(mask, step, axis=axis)
+            edge = neighbour & ~mask  # pixels just outside the mask, next to one inside
+            if axis == 0:
+                edge[0 if step == 1 else -1, :] = False
+            else:
+                edge[:, 0 if step == 1 else -1] = False
+            own = np.roll(depth, step, axis=axis)  # the object's depth at the pixel inside
+            if np.any(edge & (depth < own - OCCLUDER_GAP)):
+                return True
+    return False
+
+
+def centre(obj: ObjectSpec, points: np.ndarray) -> tuple[float, float]:
+    """Where an object's axis stands, from its seen points (N x 3, world metres) and its known
+    shape: for a cylinder the circle of its radius through its side wall's points (least
+    squares, Gauss-Newton from the points' middle), else the middle of the points."""
+    low, high = points[:, :2].min(axis=0), points[:, :2].max(axis=0)
+    middle = (low + high) / 2
+    if obj.shape != "cylinder":
+        return float(middle[0]), float(middle[1])
+    radius = obj.size[0]
+    wall = points[points[:, 2] < points[:, 2].max() - TOP_BAND][:, :2]
+    if len(wall) < MIN_WALL_POINTS:
+        return float(middle[0]), float(middle[1])
+    c = middle.copy()
+    for _ in range(20):
+        d = wall - c
+        n = np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-9)
+        jac = -d / n[:, None]
+        step, *_ = np.linalg.lstsq(jac, -(n - radius), rcond=None)
+        c = c + step
+        if np.hypot(*step) < 1e-6:
+            break
+    residual = np.hypot(*(wall - c).T) - radius
+    # a fit that wanders off the points or does not fit them is not a cylinder standing there
+    if np.hypot(*(c - middle)) > radius or np.sqrt(np.mean(residual ** 2)) > TOP_BAND:
+        return float(middle[0]), float(middle[1])
+    return float(c[0]), float(c[1])
 
 
 def _inside(x: float, y: float, thing: SurfaceSpec | ContainerSpec) -> bool:

@@ -52,10 +52,12 @@ def test_the_head_camera_sees_each_object_where_the_physics_has_it_and_on_what(s
             "coaster": "counter", "glass": "counter", "cup": "crate", "bottle": "crate", "straw": "crate",
             "tray": "crate"}
         for name, s in seen.items():
-            # the middle of what the camera saw of it, from its depth buffer, not the physics' pose
+            # estimated from its depth buffer and the object's known shape, not the physics' pose
             assert math.dist(s.position[:2], body.object_pose(name)[0][:2]) < 0.01, name
-        # the glass stands 7 cm tall: what the camera saw of it spans about that
-        assert seen["glass"].size[2] == pytest.approx(0.07, abs=0.01)
+        # the glass on the coaster hides the coaster's middle: seen in part, yet placed right
+        assert seen["coaster"].hidden and seen["coaster"].partly and not seen["glass"].partly
+        # what the camera saw of the glass spans its height as the scene gives it
+        assert seen["glass"].size[2] == pytest.approx(body.world.spec.known_object("glass").height, abs=0.01)
     finally:
         body.close()
 
@@ -101,10 +103,15 @@ def test_the_eyes_put_what_the_camera_sees_into_the_visicon_as_vision_features(s
         assert straw.get("ON") == "CRATE" and straw.get("ON-SETTING") is None
         # the domain's colours, named: the straw is (0.9 0.2 0.2), the bottle (0.2 0.45 0.2)
         assert straw.get("COLOR") == "RED" and features["BOTTLE"].get("COLOR") == "GREEN"
-        # millimetres from the anchor, as the robot looks at the table: the glass on the coaster
-        # at the anchor, the crate to the robot's right (+x) and nearer to it (+y)
+        # millimetres from the anchor, as the robot looks at the table (x to its right, y towards
+        # it): the glass on the coaster at the anchor, the straw where the physics has it in the
+        # crate, within the centimetre the camera's estimate is held to above
         assert abs(glass.get("SCREEN-X")) <= 10 and abs(glass.get("SCREEN-Y")) <= 10
-        assert straw.get("SCREEN-X") > 150 and straw.get("SCREEN-Y") < 0
+        x, y = body.object_pose("straw")[0][:2]
+        anchor = mind.eyes.anchor
+        assert abs(straw.get("SCREEN-X") - 1000 * (anchor[1] - y)) <= 10
+        assert abs(straw.get("SCREEN-Y") - 1000 * (anchor[0] - x)) <= 10
+        assert straw.get("SCREEN-X") > 150  # the crate is well to the robot's right
         assert mind.eyes.looks_s and mind.eyes.looks_s[-1] > 0
     finally:
         body.close()
