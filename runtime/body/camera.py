@@ -13,7 +13,7 @@ through the depth buffer, and their spread is its seen size. Its position is est
 those points and the object's known shape and size (the domain's :shape and :size, which the
 robot knows as it knows the object's name): a cylinder stands upright, so the points of its
 side wall lie at its radius from its axis, and the circle of that radius fitted to them gives
-its centre even where part of it is hidden (a glass standing on a coaster hides the coaster's
+its centre even where part of it is hidden (a thing standing on a flat disc hides the disc's
 middle and far rim, and a picture's edge may cut it: the middle of the points the camera sees
 of it is then up to 1.3 cm off, the fitted centre about a millimetre); a box, and a cylinder of
 which too little side wall is seen, is placed at the middle of its seen points, which is off by
