@@ -181,10 +181,12 @@ class HeadCamera:
             low, high = points.min(axis=0), points.max(axis=0)
             x, y = centre(self.world.spec.known_object(name), points)
             in_frame = bool(rows.min() > 0 and cols.min() > 0 and rows.max() < HEIGHT - 1 and cols.max() < WIDTH - 1)
+            # the mask's box and a pixel round it: all that the occlusion test needs to read
+            box = (slice(max(rows.min() - 1, 0), rows.max() + 2), slice(max(cols.min() - 1, 0), cols.max() + 2))
             found.append(Sighting(name, (x, y, float(low[2] + high[2]) / 2),
                                   (float(high[0] - low[0]), float(high[1] - low[1]), float(high[2] - low[2])),
                                   support_at(self.world, x, y, float(low[2])),
-                                  int(len(rows)), view, in_frame, _hidden(mask, depth)))
+                                  int(len(rows)), view, in_frame, _hidden(mask[box], depth[box])))
         return found
 
     def survey(self) -> list[Sighting]:
