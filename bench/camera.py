@@ -6,7 +6,8 @@ the model that looks built on it), the robot looks `--looks` times: Pepper's hea
 surface and container, PyBullet renders each picture with its segmentation mask and depth
 buffer (the tiny renderer, 320 × 240), the sightings become add-visicon-features calls, and
 the features of the look before are deleted. The figure is wall-clock time per look (one look
-per trial), split into the survey (pictures and their reading) and the visicon's part.
+per trial), split into the survey (pictures and their reading) and the visicon's part, and the
+survey's CPU time (which the load of a shared machine moves less than wall-clock time).
 """
 from __future__ import annotations
 
@@ -32,7 +33,7 @@ def main() -> None:
     args = parser.parse_args()
     tables = load_model(DOMAIN)
     runner = TrialRunner(tables, scene_spec(tables["DOMAIN"]))
-    looks, surveys, features = [], [], []
+    looks, surveys, cpu, features = [], [], [], []
     views = 0
     for name, context in sorted(runner.domain["contexts"].items()):
         body = runner.new_body()
@@ -42,9 +43,10 @@ def main() -> None:
             assert eyes is not None
             views = len(eyes.camera.world_views())
             for _ in range(args.looks):
-                start = time.perf_counter()
+                start, start_cpu = time.perf_counter(), time.process_time()
                 eyes.camera.survey()
                 surveys.append(time.perf_counter() - start)
+                cpu.append(time.process_time() - start_cpu)
                 seen = eyes.look()
                 looks.append(eyes.looks_s[-1])
                 features.append(len(seen))
@@ -54,7 +56,8 @@ def main() -> None:
     print(f"camera to visicon ({len(looks)} looks, {views} views each, {median(features):.0f} objects seen): "
           f"{1000 * median(looks):.1f} ms per look (median; mean {1000 * statistics.mean(looks):.1f} ms), "
           f"of which the survey {1000 * median(surveys):.1f} ms and the visicon "
-          f"{1000 * max(0.0, median(looks) - median(surveys)):.2f} ms")
+          f"{1000 * max(0.0, median(looks) - median(surveys)):.2f} ms; CPU time of a survey "
+          f"{1000 * median(cpu):.1f} ms (median)")
 
 
 if __name__ == "__main__":
