@@ -61,6 +61,9 @@ class ChunkStore:
     _counters: dict[str, int] = field(default_factory=lambda: defaultdict(int))
     # called with a chunk before it is copied (declarative memory settles its permanent noise)
     before_copy: Callable[[Chunk], None] | None = None
+    # called with (chunk, target) when a chunk is merged into target, so that what modules keep
+    # about chunks (ACT-R's chunk extensions) merges too
+    on_merge: list[Callable[[Chunk, Chunk], None]] = field(default_factory=list)
 
     def reset(self) -> None:
         self.chunks.clear()
@@ -120,3 +123,5 @@ class ChunkStore:
         """`chunk` was merged into `target`: its name now refers to `target`."""
         self.chunks.pop(chunk.name, None)
         self.aliases[chunk.name] = target.name
+        for hook in self.on_merge:
+            hook(chunk, target)

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from runtime.engine.chunks import Chunk
 from runtime.engine.lisp import is_number, is_tagged, lisp_princ, lisp_repr, list_items, make_list
@@ -32,6 +32,9 @@ from runtime.engine.visicon import (Feature, FeatureError, Visicon, angle_betwee
                                     build_feature, distance, matching, objs_extreme, same_values, size_of,
                                     string_features,
                                     xyz_of)
+
+if TYPE_CHECKING:
+    from runtime.engine.model import Model
 
 LOCATION, VISUAL = "VISUAL-LOCATION", "VISUAL"
 EXTREMES = ("LOWEST", "HIGHEST")
@@ -79,7 +82,7 @@ class _Copy:
     """A location chunk a buffer holds, and what it was copied from (ACT-R's chunk extensions)."""
 
     feature: Feature
-    slots: dict[str, Any]
+    slots: dict[str, Any] | None  # None: not a copy (a chunk another was merged into)
     tstamp: int
 
 
@@ -123,6 +126,10 @@ class Vision(Module):
     def __init__(self) -> None:
         super().__init__()
         self._reset_state()
+
+    def attach(self, model: Model) -> None:
+        super().attach(model)
+        model.chunks.on_merge.append(self._merge_copy)
 
     def _reset_state(self) -> None:
         self.visicon = Visicon()
@@ -590,6 +597,18 @@ class Vision(Module):
     def _schedule_location(self, feature: Feature, requested: bool, overwrite: bool = False) -> None:
         self._schedule_put(LOCATION, feature.loc, feature, requested, overwrite)
         self._lock()
+
+    def _merge_copy(self, chunk: Chunk, target: Chunk) -> None:
+        """A chunk merged into `target` (declarative memory's merging of a cleared location):
+        `target` stands for the merged chunk's feature if it has one and keeps the later time
+        stamp, as ACT-R merges its visicon-entry and visual-tstamp extensions; whether `target` is
+        an unmodified copy stays its own."""
+        merged = self._copies.get(chunk.name)
+        if merged is None:
+            return
+        kept = self._copies.get(target.name)
+        tstamp = merged.tstamp if kept is None else max(kept.tstamp, merged.tstamp)
+        self._copies[target.name] = _Copy(merged.feature, kept.slots if kept is not None else None, tstamp)
 
     def _unmodified(self, chunk: Chunk) -> _Copy | None:
         """What the chunk was copied from, if it has not been changed since (chunk-copied-from)."""

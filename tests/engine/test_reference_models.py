@@ -120,8 +120,10 @@ MODELS = {
     "condition_defaults": "conditions isa a chunk-type with default slot values (inherited): the defaults tested, "
                           "replaced by a test of the slot, kept beside a negated one",
     "utility_alpha": "utility learning's α·(R − U) as a product of single floats (the default :alpha 0.2)",
+    "vis_merge": "vision: a cleared location copy merged into an equal one of a deleted scene stands for the new "
+                 "feature, so attending it chooses no twin at random (seeded draws after it)",
 }
-NOISY = ["conflict_set", "vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent", "vis_more", "compile_vision", "vis_attend", "vis_stuff",
+NOISY = ["conflict_set", "vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent", "vis_more", "compile_vision", "vis_attend", "vis_stuff", "vis_merge",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 
