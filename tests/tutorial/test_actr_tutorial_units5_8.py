@@ -128,3 +128,20 @@ def test_bst_seeded_as_in_lisp_chooses_and_learns_what_lisp_actr_does(home):
     choice, time, *utilities = ast.literal_eval(result_of(out))
     assert (choice, time) == ("over", 6475)
     assert utilities == pytest.approx([13, 13, 10.96, 10, 10.132784, 10.347803, 3.9900002], abs=1e-6)
+
+
+def test_bst_seeded_over_its_15_problems_stays_in_step_with_lisp_actr(home):
+    # Lisp ACT-R, bst.lisp loaded, (sgp :seed (42 0)) and (bst-set nil nil *exp-stims*): these
+    # choices, done at 129.723 s with these :u (problem 2 on re-attends the Reset button's location
+    # merged in memory with problem 1's, which must not draw a number)
+    out = script(home, "import bst, actr\nactr.set_parameter_value(':seed', [42, 0])\n"
+                       "choices = bst.bst_set(False, False, bst.exp_stims)\n"
+                       "print('RESULT', [choices, actr.get_time()] + [actr.spp(p, ':u')[0][0] for p in "
+                       "['decide-over', 'decide-under', 'force-over', 'force-under', 'move-mouse', 'click-mouse', "
+                       "'read-done']])")
+    choices, time, *utilities = ast.literal_eval(result_of(out))
+    assert choices == ["over", "under", "over", "under", "over", "under", "under", "over", "over", "over",
+                       "under", "over", "over", "under", "over"]
+    assert time == 129723
+    assert utilities == pytest.approx([13, 13.6352005, 11.515442, 4.4037547, 15.219434, 15.56928, 19.248074],
+                                      abs=1e-6)
