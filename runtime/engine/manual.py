@@ -182,10 +182,14 @@ class Manual(PmModule):
 
     # ------------------------------------------------------------------ requests
 
+    def request_defaults(self, isa: str) -> dict[str, Any]:
+        # `isa press-key`: the chunk-type's default cmd, as ACT-R 7 defines each command's type
+        return {"CMD": isa} if isa in COMMANDS else super().request_defaults(isa)
+
     def request(self, request: Request) -> None:
         cmd = request.get("CMD")
-        if cmd is None and request.isa in COMMANDS:
-            cmd = request.isa  # `isa press-key`: the chunk-type's default cmd, as ACT-R 7 defines it
+        if cmd is None and request.isa is not None:
+            cmd = self.request_defaults(request.isa).get("CMD")
         slots = request.slots()
         clear = set(slots) == {"CLEAR"} and slots["CLEAR"] is not None
         self._request(request, "CLEAR" if clear else cmd, slots)

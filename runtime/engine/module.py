@@ -130,6 +130,11 @@ class Module:
         """Handle a `+buffer>` request for one of this module's buffers."""
         raise ModuleError(f"the {self.name} module takes no requests (+{request.buffer.lower()}>)")
 
+    def request_defaults(self, isa: str) -> dict[str, Any]:
+        """The slot values a request `isa` the type carries unless it tests those slots: the
+        chunk-type's defaults (a module whose request types are its own says what they are)."""
+        return self.model.type_defaults(isa)
+
     def request_selected(self, buffer: str) -> None:
         """A production that will request to `buffer` was just selected (ACT-R's module warning,
         which a module heeds by setting `warned_on_selection`); its request follows when it fires."""

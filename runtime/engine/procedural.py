@@ -364,7 +364,7 @@ class Procedural(Module):
             u = p.utility + self.rng.noise(egs) if egs else p.utility
             p.last_utility = u
             if traced_set:
-                self.model.output(instantiation_text(p.name, p.doc, p.lhs, p.rhs, b))
+                self.model.output(instantiation_text(p.name, p.doc, p.lhs, self._printed_rhs(p), b))
                 self.model.output(parameters_text(p.name, u, p.utility))
             if threshold is not None and u < threshold:
                 continue
@@ -622,6 +622,19 @@ class Procedural(Module):
             return cond
         extra = default_tests(cond["tests"], self.model.type_defaults(cond["isa"]))
         return {**cond, "tests": cond["tests"] + extra} if extra else cond
+
+    def _printed_rhs(self, p: Production) -> tuple[Action, ...]:
+        """The actions as Lisp prints an instantiation: an isa request with the defaults its
+        type gives (the modules add those when the request is made)."""
+        return tuple(self._with_request_defaults(a) for a in p.rhs)
+
+    def _with_request_defaults(self, action: Action) -> Action:
+        isa = action.get("isa")
+        if action["kind"] != ActionKind.REQUEST or not isa:
+            return action
+        module = self.model.buffers[action["buffer"]].module
+        extra = default_tests(action["tests"], module.request_defaults(isa))
+        return {**action, "tests": action["tests"] + extra} if extra else action
 
     def _linear_update(self, p: Production, target: float) -> None:
         """U ← U + α(target − U), in single floats as Lisp computes with the model's numbers."""

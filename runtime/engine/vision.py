@@ -194,6 +194,9 @@ class Vision(Module):
             return list(self.device_types[name])
         return list(type_defaults(name))
 
+    def request_defaults(self, isa: str) -> dict[str, Any]:
+        return dict(self._defaults(isa)) if self._is_type(isa) else {}
+
     def add_visicon_features(self, features: list[list[Any]]) -> list[str | None]:
         """ACT-R's add-visicon-features: one name per feature, None for one that could not be made."""
         names: list[str | None] = []

@@ -120,6 +120,8 @@ MODELS = {
     "condition_defaults": "conditions isa a chunk-type with default slot values (inherited): the defaults tested, "
                           "replaced by a test of the slot, kept beside a negated one",
     "utility_alpha": "utility learning's α·(R − U) as a product of single floats (the default :alpha 0.2)",
+    "cst_requests": ":cst prints an isa request with the defaults its type gives (vision's move-attention, the "
+                    "manual module's move-cursor and click-mouse, a retrieval's chunk-type)",
     "vis_merge": "vision: a cleared location copy merged into an equal one of a deleted scene stands for the new "
                  "feature, so attending it chooses no twin at random (seeded draws after it)",
 }
