@@ -179,6 +179,13 @@ class Model:
             self.rng.seed(*value[1])
         self._sync_trace()
 
+    def parameter(self, name: str) -> Any:
+        """A parameter's value as ACT-R reads it: `:seed` is where the stream is now (its seed
+        and the words drawn since), the others what was set."""
+        if name.upper() == ":SEED":
+            return lisp.make_list([self.rng.initial_seed, self.rng.count])
+        return self.params[name]
+
     def _sync_trace(self) -> None:
         self.trace.detail = self.params[":TRACE-DETAIL"].lower()
         self.trace.enabled = self.params[":V"] is True

@@ -286,14 +286,14 @@ class Session:
             model.sgp(key, decode(value))
         except Exception as exc:
             raise CommandError(str(exc)) from None
-        return [encode(model.params[key], True)]
+        return [encode(model.parameter(key), True)]
 
     def get_parameter_value(self, param: Any) -> list[Any]:
         model = self.current()
         key = name(param)
         if key not in model.params:
             raise CommandError(f"Parameter {key} is not the name of an available parameter")
-        return [encode(model.params[key], True)]
+        return [encode(model.parameter(key), True)]
 
     def install_device(self, device: Any) -> list[Any]:
         self._microphone(device, True)

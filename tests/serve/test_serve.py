@@ -474,3 +474,17 @@ def test_the_microphone_removed_hears_nothing(client):
     assert client.evaluate("remove-device", ["speech", "microphone"]) == [True]
     client.evaluate("run", 10)
     assert heard == []
+
+
+def test_the_seed_reads_as_where_the_stream_is(client, tmp_path):
+    # Lisp ACT-R 7.27: (sgp :seed (42 0)) in the model, then (get-parameter-value :seed) gives
+    # (42 0), after (act-r-random 10) and (act-r-random 1.0) (42 2), and after (reset) (42 0)
+    model = tmp_path / "seeded.lisp"
+    model.write_text("(clear-all)\n(define-model seeded (sgp :seed (42 0)))\n")
+    client.evaluate("load-act-r-model", str(model))
+    assert client.evaluate("get-parameter-value", ":seed") == [[42, 0]]
+    client.evaluate("act-r-random", 10)
+    client.evaluate("act-r-random", 1.0)
+    assert client.evaluate("get-parameter-value", ":seed") == [[42, 2]]
+    client.evaluate("reset")
+    assert client.evaluate("get-parameter-value", ":seed") == [[42, 0]]
