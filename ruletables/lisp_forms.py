@@ -146,6 +146,8 @@ MODEL_COMMANDS: dict[str, tuple[int, int | None]] = {
     "ADD-ITEMS-TO-EXP-WINDOW": (1, None),
     "REMOVE-ITEMS-FROM-EXP-WINDOW": (1, None),
     "VISIBLE-VIRTUALS-AVAILABLE?": (0, 0),
+    # the dispatcher's: a command (a client's, or the model's own) called by its name
+    "CALL-ACT-R-COMMAND": (1, None),
 }
 SAFE_FORMS.update(MODEL_COMMANDS)
 

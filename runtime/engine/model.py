@@ -40,7 +40,9 @@ M = TypeVar("M", bound=Module)
 
 class Model:
     def __init__(self, tables: dict[str, Any], *, modules: Iterable[Module] | None = None, seed: int = 0,
-                 sinks: Iterable[TraceSink] = (), sgp: Iterable[tuple[str, Any]] = ()) -> None:
+                 sinks: Iterable[TraceSink] = (), sgp: Iterable[tuple[str, Any]] = (),
+                 connect: Callable[[Model], None] | None = None) -> None:
+        """`connect` is called with the model before its first reset (what a server hooks up)."""
         if tables.get("FORMAT") != FORMAT:
             raise ModelError(f"rule tables of format {tables.get('FORMAT')!r}; this runtime reads format {FORMAT}")
         self.tables = tables
@@ -55,7 +57,7 @@ class Model:
         # how `!eval! ("command" ...)` reaches ACT-R commands (set by innerspeech serve)
         self.dispatch: Callable[[str, list[Any]], Any] | None = None
         # the ACT-R commands the model's own modules serve (install-device ...), by name
-        self.commands: dict[str, Callable[..., Any]] = {}
+        self.commands: dict[str, Callable[..., Any]] = {"call-act-r-command": self._call_command}
         self.chunks = ChunkStore()
         self.buffers = BufferSet(self.chunks)
         self.trace = Trace()
@@ -73,6 +75,8 @@ class Model:
         for module in [self.goal, self.imaginal, self.declarative, self.procedural, *extra]:
             self.add_module(module)
         self.procedural.load(tables["PRODUCTIONS"])
+        if connect is not None:
+            connect(self)
         self.reset()
 
     # ------------------------------------------------------------------ structure
@@ -110,6 +114,12 @@ class Model:
             raise lisp.LispError(f'the ACT-R command "{command}" is not available: commands come from the clients of '
                                  f"innerspeech serve", command)
         return self.dispatch(command, values)
+
+    def _call_command(self, command: Any, *params: Any) -> Any:
+        """ACT-R's call-act-r-command: the command a string names, with the params."""
+        if not lisp.is_tagged(command, "str"):
+            raise lisp.LispError(f"call-act-r-command: {lisp.lisp_repr(command)} is not a command's name", "call-act-r-command")
+        return self.call(command[1], list(params))
 
     def where(self, loc: tuple[int, int] | None) -> str:
         """`file:line` of a table location, for messages."""

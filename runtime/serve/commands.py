@@ -143,7 +143,16 @@ class Session:
             raise CommandError(f"{path}: {exc.strerror or exc}") from None
         if tables.get("MODEL_NAME") is None:
             raise CommandError(f"{path} defines no model")
-        model = Model(tables, seed=self.seed, sinks=[_TraceSink(self)])
+        before = self.model, self.source
+        try:
+            Model(tables, seed=self.seed, sinks=[_TraceSink(self)], connect=lambda model: self._connect(model, path))
+        except BaseException:
+            self.model, self.source = before
+            raise
+
+    def _connect(self, model: Model, path: Path) -> None:
+        # before the model's first reset, which may already call the clients' commands (a
+        # call-act-r-command in its definition) and they the model
         model.dispatch = lambda command, values: self._dispatch(model, command, values)
         speech: Any = model.modules.get("SPEECH")
         if speech is not None:

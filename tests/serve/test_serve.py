@@ -488,3 +488,26 @@ def test_the_seed_reads_as_where_the_stream_is(client, tmp_path):
     assert client.evaluate("get-parameter-value", ":seed") == [[42, 2]]
     client.evaluate("reset")
     assert client.evaluate("get-parameter-value", ":seed") == [[42, 0]]
+
+
+def test_a_model_calls_a_client_command_among_its_own_as_call_act_r_command_does(client, tmp_path):
+    # the tutorial's categorize model: (call-act-r-command "create-example-memories") in its
+    # define-model adds the training examples through the client, at the load and at each reset
+    source = tmp_path / "examples.lisp"
+    source.write_text("(clear-all)\n(define-model examples\n  (chunk-type example category size)\n"
+                      "  (call-act-r-command \"make-examples\" 2))\n")
+    calls = []
+
+    def make_examples(n):
+        calls.append(n)
+        for k in range(n):
+            client.evaluate("add-dm", ["isa", "example", "category", k + 1, "size", 10 * (k + 1)])
+
+    client.add_command("make-examples", make_examples)
+    client.evaluate("load-act-r-model", str(source))
+    assert calls == [2]
+    assert client.evaluate("sdm", "category", 2) == [["EXAMPLE1"]]
+    assert client.evaluate("chunk-slot-value", "EXAMPLE1", "size") == [20]
+    client.evaluate("reset")
+    assert calls == [2, 2]
+    assert client.evaluate("sdm", "isa", "example") == [["EXAMPLE0", "EXAMPLE1"]]
