@@ -16,6 +16,7 @@ BUFFERS: dict[str, dict[str, tuple | None]] = {
     "GOAL": dict(_COMMON),
     "RETRIEVAL": {**_COMMON, "RECENTLY-RETRIEVED": (True, None)},
     "IMAGINAL": dict(_COMMON),
+    "IMAGINAL-ACTION": dict(_COMMON),
     "AURAL-LOCATION": {**_COMMON, "ATTENDED": (True, None)},
     "AURAL": dict(_COMMON),
     "VISUAL-LOCATION": {**_COMMON, "ATTENDED": (True, None, "NEW")},
@@ -53,6 +54,9 @@ CHUNK_TYPES: dict[str, tuple[str, ...]] = {
     "CLICK-MOUSE": ("CMD",),
     "EXECUTE": ("CMD",),
     "PREPARE": ("CMD", "STYLE", "HAND", "FINGER", "R", "THETA"),
+    # the imaginal-action buffer's requests
+    "GENERIC-ACTION": ("ACTION", "SLOTS", "RESULT"),
+    "SIMPLE-ACTION": ("ACTION", "SLOTS", "SIMPLE"),
 }
 
 # Slots a request to each buffer takes when it names no chunk-type (ACT-R 7 style).
@@ -64,6 +68,7 @@ REQUEST_SLOTS: dict[str, tuple[str, ...]] = {
     "VISUAL-LOCATION": CHUNK_TYPES["VISUAL-LOCATION"] + ("SET-VISLOC-DEFAULT",),
     "VISUAL": ("CMD", "SCREEN-POS", "SCALE", "OBJECT", "LOCATION", "CLEAR"),
     "MANUAL": ("CMD", "KEY", "HAND", "FINGER", "R", "THETA", "LOC", "OBJECT", "TO-KEY", "OFFSETS", "STYLE", "CLEAR"),
+    "IMAGINAL-ACTION": ("ACTION", "SLOTS", "SIMPLE"),
 }
 
 # The buffers of modules whose times ACT-R varies with :randomize-time and this project does not.

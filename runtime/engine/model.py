@@ -263,10 +263,15 @@ class Model:
         except lisp.LispError as exc:
             raise ModelError(f"{self.where(loc)}: {exc}") from None
 
-    def _scheduled_call(self, action: Any, params: tuple[Any, ...], loc: tuple[int, int] | None) -> None:
+    def apply(self, action: Any, params: tuple[Any, ...]) -> Any:
+        """ACT-R's dispatch-apply: a command (a string) or one of the model's functions (a
+        symbol) called with the params; raises lisp.LispError."""
         call = ("list", (action, *(("quote", p) for p in params)))
+        return lisp.evaluate(call, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.call))
+
+    def _scheduled_call(self, action: Any, params: tuple[Any, ...], loc: tuple[int, int] | None) -> None:
         try:
-            lisp.evaluate(call, lisp.Env({}, self.globals, self.rng, self.functions, dispatch=self.call))
+            self.apply(action, params)
         except lisp.LispError as exc:
             raise ModelError(f"{self.where(loc)}: schedule-event: {exc}") from None
 

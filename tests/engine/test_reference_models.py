@@ -122,6 +122,8 @@ MODELS = {
     "utility_alpha": "utility learning's α·(R − U) as a product of single floats (the default :alpha 0.2)",
     "cst_requests": ":cst prints an isa request with the defaults its type gives (vision's move-attention, the "
                     "manual module's move-cursor and click-mouse, a retrieval's chunk-type)",
+    "imaginal_action": "the imaginal-action buffer: simple actions giving a chunk, nothing (the error state) and a "
+                       "chunk's spec (the module left busy, as in Lisp), a generic action naming set-imaginal-free",
     "vis_merge": "vision: a cleared location copy merged into an equal one of a deleted scene stands for the new "
                  "feature, so attending it chooses no twin at random (seeded draws after it)",
 }

@@ -4,5 +4,5 @@
      =temporal> isa chunk
      ?manuel> state free
      ==>
-     +imaginal-action> isa chunk
+     +imagined> isa chunk
      =goal>))
