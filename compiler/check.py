@@ -102,7 +102,7 @@ def _check_slots(slots: list[tuple[Symbol, Datum]], type_slots: tuple[str, ...] 
     if type_slots is None:
         return
     for slot, _ in slots:
-        if slot.name.startswith(":"):
+        if slot.name.startswith(":") or slot.is_variable:  # a variable names its slot only as it runs
             continue
         if slot.name not in type_slots:
             report.warn(slot.span, f"slot {slot.text} is not in {owner}; ACT-R 7 accepts it {where}")
@@ -196,6 +196,9 @@ class _Production:
     queried: set[str] = field(default_factory=set)
     # variables in -, <, >, queries: ACT-R needs them bound by an = test
     tested_only: list[Symbol] = field(default_factory=list)
+    # variables naming slots of conditions, and those the conditions' = tests bind (ACT-R needs one of these)
+    slot_names: list[Symbol] = field(default_factory=list)
+    test_bound: set[str] = field(default_factory=set)
     # what the right-hand side may use: the left-hand side's bindings, then its own !bind!s
     bound: dict[str, Span] = field(default_factory=dict)
 
@@ -223,9 +226,13 @@ def _check_buffer_test(cond: n.BufferTest, c: _Production) -> None:
     _check_slots([(t.slot, t.value) for t in cond.tests], type_slots, _owner(cond.isa), c.report,
                  "as a test of an extended slot")
     for test in cond.tests:
+        if test.slot.is_variable:
+            c.variables.use(test.slot)
+            c.slot_names.append(test.slot)
         for var in _variables_in(test.value):
             if test.op == "=" and var.name not in c.variables.bound:
                 c.variables.bind(var)
+                c.test_bound.add(var.name)
             else:
                 c.variables.use(var)
                 c.tested_only.append(var)
@@ -269,6 +276,7 @@ def _check_modify(action: n.Modify, c: _Production) -> None:
     if "=" + action.buffer.name not in c.variables.bound:
         c.report.error(action.buffer.span, f"={action.buffer.text}> modifies a buffer the left-hand side does not test")
     for slot in action.slots:
+        c.use_all(slot.slot, where)
         c.use_all(slot.value, where)
 
 
@@ -293,6 +301,7 @@ def _check_request(action: n.Request, c: _Production) -> None:
             # ACT-R 7.27 refuses the production: "Request parameters may not use a modifier other than ="
             c.report.error(test.span, f"request parameter {test.slot.text} may not use a modifier other than = "
                                       f"(found {test.op}), as ACT-R refuses it")
+        c.use_all(test.slot, where)
         c.use_all(test.value, where)
 
 
@@ -305,6 +314,7 @@ def _check_overwrite(action: n.Overwrite, c: _Production) -> None:
     if where is None:
         return
     for slot in action.slots:
+        c.use_all(slot.slot, where)
         c.use_all(slot.value, where)
     if action.chunk is not None:
         _check_named_chunk(action.chunk, where, c)
@@ -327,6 +337,7 @@ def _check_mod_request(action: n.ModRequest, c: _Production) -> None:
         c.report.error(action.buffer.span, f"{where}: the {action.buffer.text} buffer's module takes no "
                                            f"modification requests (only {takers} take them)")
     for slot in action.slots:
+        c.use_all(slot.slot, where)
         c.use_all(slot.value, where)
 
 
@@ -365,6 +376,9 @@ def _check_production(p: n.Production, scope: _Scope, report: Report) -> None:
     for var in c.tested_only:
         if var.name not in c.variables.bound:
             report.error(var.span, f"variable {var.text} is only tested, never bound by an = test on the left-hand side")
+    for var in c.slot_names:
+        if var.name not in c.test_bound:
+            report.error(var.span, f"variable {var.text} names a slot but no = test of a buffer's slot binds it")
     c.bound = dict(c.variables.bound)
     for action in p.rhs:
         ACTION_CHECKS[type(action)](action, c)

@@ -55,8 +55,9 @@ def _all_symbols(items: tuple[Datum, ...]) -> TypeGuard[tuple[Symbol, ...]]:
     return all(isinstance(x, Symbol) for x in items)
 
 
-def _slot_tests(cur: Cursor, allow_modifiers: bool) -> list[n.SlotTest]:
-    """`[modifier] slot value` triples up to the end of the section."""
+def _slot_tests(cur: Cursor, allow_modifiers: bool, variable_names: bool = False) -> list[n.SlotTest]:
+    """`[modifier] slot value` triples up to the end of the section. With `variable_names` a slot
+    may be named by a variable (ACT-R's dynamic pattern matching), which the checker sees bound."""
     tests = []
     while (first := cur.peek()) is not None:
         op = "="
@@ -68,8 +69,8 @@ def _slot_tests(cur: Cursor, allow_modifiers: bool) -> list[n.SlotTest]:
         slot = cur.take("a slot name")
         if not isinstance(slot, Symbol):
             raise ShapeError(slot.span, f"expected a slot name, found {describe(slot)}")
-        if slot.is_variable:
-            raise ShapeError(slot.span, f"a variable slot name ({slot.text}, as p* allows) is not supported")
+        if slot.is_variable and not variable_names:
+            raise ShapeError(slot.span, f"a slot may not be named by a variable ({slot.text}) here")
         if cur.peek() is None:
             raise ShapeError(cur.end, f"missing a value for slot {slot.text}")
         value = cur.take("a value")
@@ -97,7 +98,7 @@ def _section_span(marker: Symbol, items: tuple[Datum, ...]) -> Span:
 def _buffer_test(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
     cur = Cursor(items, end)
     isa = _isa(cur)
-    return n.BufferTest(_section_span(marker, items), buffer, isa, _slot_tests(cur, True))
+    return n.BufferTest(_section_span(marker, items), buffer, isa, _slot_tests(cur, True, True))
 
 
 def _buffer_query(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
@@ -108,7 +109,7 @@ def _buffer_query(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end:
 def _modify(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
     cur = Cursor(items, end)
     _isa(cur)  # ACT-R 7 accepts and ignores isa in a modification
-    return n.Modify(_section_span(marker, items), buffer, _slot_tests(cur, False))
+    return n.Modify(_section_span(marker, items), buffer, _slot_tests(cur, False, True))
 
 
 def _request(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
@@ -130,7 +131,7 @@ def _request(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Span
         i += 1
     cur = Cursor(tuple(rest), end)
     isa = _isa(cur)
-    return n.Request(span, buffer, isa, _slot_tests(cur, True), outputs=outputs)
+    return n.Request(span, buffer, isa, _slot_tests(cur, True, True), outputs=outputs)
 
 
 def _clear(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
@@ -142,7 +143,7 @@ def _clear(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Span) 
 def _mod_request(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Span) -> n.Node:
     cur = Cursor(items, end)
     _isa(cur)  # as in a modification
-    return n.ModRequest(_section_span(marker, items), buffer, _slot_tests(cur, False))
+    return n.ModRequest(_section_span(marker, items), buffer, _slot_tests(cur, False, True))
 
 
 def _names_a_chunk(items: tuple[Datum, ...]) -> bool:
@@ -157,7 +158,7 @@ def _overwrite(marker: Symbol, buffer: Symbol, items: tuple[Datum, ...], end: Sp
         return n.Overwrite(span, buffer, [], chunk=items[0])
     cur = Cursor(items, end)
     _isa(cur)
-    return n.Overwrite(span, buffer, _slot_tests(cur, False))
+    return n.Overwrite(span, buffer, _slot_tests(cur, False, True))
 
 
 # A section's node from its marker (=goal>), its buffer (GOAL), what follows it and where it ends.

@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 from functools import cmp_to_key
 from typing import TYPE_CHECKING, Any
 
+from runtime.engine.errors import ProductionError
 from runtime.engine.lisp import lisp_repr
 from runtime.engine.slot_equality import slot_equal
 from ruletables.codec import is_tagged, is_var
@@ -234,6 +235,12 @@ def _rhs_item(action: Action) -> tuple[str, str, Any]:
     if kind == ActionKind.STOP:
         return ("!", "STOP", ())
     return ("!", kind.upper(), action)
+
+
+def names_slots_by_variables(p: Production) -> bool:
+    tests = [slot for item in (*p.lhs, *p.rhs) for _, slot, _ in item.get("tests", ())]
+    slots = [slot for item in p.rhs for slot, _ in item.get("slots", ())]
+    return any(slot.startswith("=") for slot in tests + slots)
 
 
 def shape(p: Production, user: bool) -> Shape:
@@ -935,6 +942,10 @@ class Compilation:
     # -------------------------------------------------------------- ACT-R's compile-productions
 
     def fired(self, p2: Production, bindings: Bindings) -> None:
+        if names_slots_by_variables(p2):
+            # ACT-R composes these too (instantiating the slot names); not built here yet
+            raise ProductionError(f"{p2.where}: production {p2.name}: production compilation (:epl t) of a production "
+                                  f"whose slots are named by variables is not supported", p2.name)
         self.say(f"Production Compilation process started for {p2.name}")
         s2 = self.shape(p2)
         b2 = [[("var", k), v] for k, v in bindings.items()]

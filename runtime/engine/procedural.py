@@ -59,12 +59,22 @@ def _split1(value: Any) -> tuple[Any, str | None]:
     return (None, value[1]) if is_var(value) else (value, None)
 
 
-def _split(pairs) -> tuple[tuple[str, Any, str | None], ...]:
-    return tuple((slot, *_split1(v)) for slot, v in pairs)
+def slot_variable(slot: str) -> str | None:
+    """The variable naming a slot (`=slot`, ACT-R's dynamic pattern matching), or None for a name."""
+    return slot[1:] if slot.startswith("=") else None
 
 
-def _resolve(p: Production, items: tuple[tuple[str, Any, str | None], ...], b: Bindings) -> tuple:
-    return tuple((slot, value if var is None else _bound(p, b, var)) for slot, value, var in items)
+def _split(pairs) -> tuple[tuple[str, Any, str | None, str | None], ...]:
+    return tuple((slot, *_split1(v), slot_variable(slot)) for slot, v in pairs)
+
+
+def _slot_name(p: Production, b: Bindings, slot: str, var: str | None) -> str:
+    return slot if var is None else _bound(p, b, var)
+
+
+def _resolve(p: Production, items: tuple[tuple[str, Any, str | None, str | None], ...], b: Bindings) -> tuple:
+    return tuple((_slot_name(p, b, slot, sv), value if var is None else _bound(p, b, var))
+                 for slot, value, var, sv in items)
 
 
 _CODE = (ActionKind.EVAL, ActionKind.BIND, ActionKind.OUTPUT)
@@ -93,6 +103,19 @@ class _BufferMatch:
     binds: list[tuple[str, str]]  # (slot, variable) first bindings
 
 
+@dataclass(frozen=True)
+class _DynamicTest:
+    """A test of a slot a variable names, made once that variable is bound: it binds its value's
+    variable (`binding`) when it is the first to, or compares with a constant or a bound variable."""
+
+    buffer: Buffer
+    op: str
+    slot_var: str
+    value: Any
+    var: str | None
+    binding: str | None
+
+
 @dataclass(eq=False)
 class Production:
     name: str
@@ -102,6 +125,7 @@ class Production:
     rhs: tuple[Action, ...]
     matches: list[_BufferMatch]
     var_tests: list[tuple[Buffer, str, str, str]]  # (buffer, op, slot, variable)
+    dynamic: list[_DynamicTest]  # in an order where each slot's variable is bound before it
     lhs_queries: list[tuple[str, str, str, Any]]  # (buffer, op, query, value), as written
     lhs_code: list[Condition]  # !eval! / !bind! conditions, in order
     lhs_reads: list[tuple[str, str]]  # ("BUFFER-READ-ACTION" | "QUERY-BUFFER-ACTION", buffer), LHS order
@@ -198,6 +222,7 @@ class Procedural(Module):
             if handler is None:
                 raise ProductionError(f"{where}: unknown condition kind {cond['kind']!r}")
             handler(lhs, cond)
+        dynamic = _order_dynamic(lhs, where, table["name"])
         for buffer, op, slot, var in lhs.var_tests:
             if var not in lhs.bound:
                 raise ProductionError(f"{where}: production {table['name']}: variable ={var.lower()} "
@@ -219,7 +244,7 @@ class Procedural(Module):
                       a["buffer"] for a in table["rhs"] if a["kind"] in (ActionKind.REQUEST, ActionKind.REQUEST_CHUNK))
                   if (module := self.model.buffers[buffer].module).warned_on_selection]
         return Production(table["name"], order, where, table["lhs"], table["rhs"], lhs.matches, lhs.var_tests,
-                          lhs.queries, lhs.code, lhs.reads, lhs.tested, kept, key, requested, unqueried,
+                          dynamic, lhs.queries, lhs.code, lhs.reads, lhs.tested, kept, key, requested, unqueried,
                           queries=list(lhs.queries), reads=list(lhs.reads), doc=table.get("doc"), warned=warned)
 
     def _buffer(self, name: str, where: str) -> Buffer:
@@ -298,6 +323,18 @@ class Procedural(Module):
                     return None
                 # a buffer copy merged back into memory is known by the chunk it merged into
                 b[var] = aliases.get(value, value) if aliases and type(value) is str else value
+        for d in p.dynamic:
+            slot = b[d.slot_var]
+            held = d.buffer.chunk
+            if type(slot) is not str or held is None:
+                return None
+            value = held.slots.get(slot)
+            if d.binding is not None:
+                if value is None:
+                    return None
+                b[d.binding] = aliases.get(value, value) if aliases and type(value) is str else value
+            elif not compare(d.op, value, d.value if d.var is None else b[d.var]):
+                return None
         for buffer, op, slot, var in p.var_tests:
             tested = buffer.chunk  # held: the buffer was matched above
             if tested is None or not compare(op, tested.slots.get(slot), b[var]):
@@ -542,7 +579,7 @@ class Procedural(Module):
                 raise ProductionError(f"{p.where}: production {p.name}: @{action['buffer'].lower()}> "
                                       f"names no chunk", p.name)
         else:
-            slots = {slot: self._value(p, v, b) for slot, v in action["slots"]}
+            slots = dict(_resolve(p, _split(action["slots"]), b))
             chunk = self.model.chunks.create(None, slots)
         buffers.overwrite(action["buffer"], chunk)
 
@@ -646,10 +683,10 @@ def _action_table(item: tuple) -> Action:
 def _statement_slots(item: Condition | Action) -> list[str]:
     """The chunk slots one LHS or RHS statement names (not request parameters or queries)."""
     if item["kind"] == ConditionKind.MATCH or item["kind"] == ActionKind.REQUEST:
-        return [slot for _, slot, _ in item["tests"] if not slot.startswith(":")]
+        return [slot for _, slot, _ in item["tests"] if not slot.startswith((":", "="))]
     if item["kind"] in (ActionKind.MODIFY, ActionKind.OVERWRITE, ActionKind.MOD_REQUEST):
         slots: Any = item.get("slots", ())  # an overwrite with a chunk has none
-        return [slot for slot, _ in slots]
+        return [slot for slot, _ in slots if slot_variable(slot) is None]
     return []
 
 
@@ -680,6 +717,7 @@ class _Lhs:
     bound: set[str] = field(default_factory=set)
     matches: list[_BufferMatch] = field(default_factory=list)
     var_tests: list[tuple[Buffer, str, str, str]] = field(default_factory=list)
+    dynamic: list[tuple[Buffer, str, str, Any]] = field(default_factory=list)  # (buffer, op, slot variable, value)
     queries: list[tuple[str, str, str, Any]] = field(default_factory=list)
     code: list[Condition] = field(default_factory=list)
     reads: list[tuple[str, str]] = field(default_factory=list)
@@ -692,7 +730,10 @@ def _lhs_match(lhs: _Lhs, cond: Condition) -> None:
     m = _BufferMatch(buffer, name, [], [], [])
     lhs.bound.add(name)
     for op, slot, value in cond["tests"]:
-        if not is_var(value):
+        slot_var = slot_variable(slot)
+        if slot_var is not None:
+            lhs.dynamic.append((buffer, op, slot_var, value))
+        elif not is_var(value):
             (m.equal.append((slot, value)) if op == "=" else m.other.append((op, slot, value)))
         elif op == "=" and value[1] not in lhs.bound:
             lhs.bound.add(value[1])
@@ -702,6 +743,25 @@ def _lhs_match(lhs: _Lhs, cond: Condition) -> None:
     lhs.matches.append(m)
     lhs.tested.append(name)
     lhs.reads.append(("BUFFER-READ-ACTION", name))
+
+
+def _order_dynamic(lhs: _Lhs, where: str, name: str) -> list[_DynamicTest]:
+    """The tests of slots named by variables, each once its slot's variable is bound (by the
+    conditions' own slots or by an earlier such test), as ACT-R orders a dynamic pattern."""
+    ordered, waiting = [], list(lhs.dynamic)
+    while waiting:
+        ready = [t for t in waiting if t[2] in lhs.bound]
+        if not ready:
+            raise ProductionError(f"{where}: production {name}: variable ={waiting[0][2].lower()} names a slot "
+                                  f"but is never bound")
+        for buffer, op, slot_var, value in ready:
+            const, var = _split1(value)
+            binding = var if op == "=" and var is not None and var not in lhs.bound else None
+            if binding is not None:
+                lhs.bound.add(binding)
+            ordered.append(_DynamicTest(buffer, op, slot_var, const, var, binding))
+            waiting.remove((buffer, op, slot_var, value))
+    return ordered
 
 
 def _lhs_query(lhs: _Lhs, cond: Condition) -> None:
@@ -730,14 +790,16 @@ def _modify_step(proc: Procedural, p: Production, action: Action) -> Step:
 
 def _request_step(proc: Procedural, p: Production, action: Action) -> Step:
     sched, buffer = proc.schedule_ms, action["buffer"]
-    tests = tuple((op, slot, *_split1(v)) for op, slot, v in action["tests"] if not slot.startswith(":"))
+    tests = tuple((op, slot, *_split1(v), slot_variable(slot)) for op, slot, v in action["tests"]
+                  if not slot.startswith(":"))
     params = _split((slot, _negated(v) if op == "-" else v)
                     for op, slot, v in action["tests"] if slot.startswith(":"))
     isa = action["isa"]
     details = f"MODULE-REQUEST {buffer}"
 
     def request(b: Bindings) -> None:
-        values = tuple((op, slot, value if var is None else _bound(p, b, var)) for op, slot, value, var in tests)
+        values = tuple((op, _slot_name(p, b, slot, sv), value if var is None else _bound(p, b, var))
+                       for op, slot, value, var, sv in tests)
         req = Request(buffer, isa, values, dict(_resolve(p, params, b)) if params else {}, production=p.name)
         sched(0, proc._module_request, p, req, details=details, priority=50, output=proc._rhs_high)
     return request

@@ -60,6 +60,9 @@ MODELS = {
     "compile_vision": "production compilation of the perceptual style with the visual and visual-location buffers, "
                       "with utility learning and noise (seeded)",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
+    "var_slots": "slot names given by variables (dynamic pattern matching): bound in one buffer, tested in another "
+                 "and in the same buffer, a negated test, a modification and requests naming their slots so",
+    "var_slots_negated": "var_slots with a goal naming another value: a negated test of a slot a variable names",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
     "vis_merge": "a location merged into memory and attended again finds the newer feature (ACT-R's merged chunk "
                   "extensions) with no random draw, seeded retrievals after it",

@@ -1,3 +1,0 @@
-(define-model m
- (chunk-type a b)
- (p* x =goal> isa a b =s =s 1 ==> -goal>))
