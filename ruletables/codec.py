@@ -33,6 +33,11 @@ def is_var(value: Any) -> bool:
     return type(value) is tuple and len(value) == 2 and value[0] == VAR
 
 
+def slot_variable(slot: str) -> str | None:
+    """The variable naming a slot written `=NAME` (ACT-R's dynamic pattern matching), or None for a slot's name."""
+    return slot[1:] if slot.startswith("=") else None
+
+
 def lisp_string(text: str) -> tuple[str, str]:
     return (STR, text)
 

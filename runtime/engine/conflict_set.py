@@ -7,7 +7,7 @@ from collections.abc import Iterable, Mapping
 from typing import Any
 
 from runtime.engine.lisp import lisp_repr
-from ruletables.codec import is_tagged
+from ruletables.codec import VAR, is_tagged, slot_variable
 from ruletables.schema import Action, ActionKind, Condition, ConditionKind
 
 _MARKERS: dict[str, str] = {ConditionKind.MATCH: "=", ConditionKind.QUERY: "?", ActionKind.MODIFY: "=", ActionKind.REQUEST: "+",
@@ -26,9 +26,14 @@ def instantiated(value: Any, bindings: Mapping[str, Any]) -> Any:
     return value
 
 
+def _slot_shown(slot: str, b: Mapping[str, Any]) -> str:
+    var = slot_variable(slot)
+    return slot if var is None else lisp_repr(instantiated((VAR, var), b))
+
+
 def _slot_lines(tests: Iterable[tuple[str, str, Any]], b: Mapping[str, Any]) -> list[str]:
-    return [f"       {slot} {lisp_repr(instantiated(v, b))}" if op == "=" else
-            f"    {op:<2} {slot} {lisp_repr(instantiated(v, b))}" for op, slot, v in tests]
+    return [f"       {_slot_shown(slot, b)} {lisp_repr(instantiated(v, b))}" if op == "=" else
+            f"    {op:<2} {_slot_shown(slot, b)} {lisp_repr(instantiated(v, b))}" for op, slot, v in tests]
 
 
 def _item_lines(item: Mapping[str, Any], b: Mapping[str, Any]) -> list[str]:

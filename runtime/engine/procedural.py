@@ -20,7 +20,7 @@ production tested last (source order), or to a random one of them with `:er t`.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -34,7 +34,7 @@ from runtime.engine.module import Module, Request
 from runtime.engine.scheduler import MAX, MIN, Event, Waiting, seconds_to_ms
 from runtime.engine.slot_equality import slot_equal, slot_key
 from runtime.engine.slotmath import compare
-from ruletables.codec import is_tagged, is_var
+from ruletables.codec import is_tagged, is_var, slot_variable
 from ruletables.schema import Action, ActionKind, CommandName, Condition, ConditionKind, ProductionTable
 
 Bindings = dict[str, Any]
@@ -57,11 +57,6 @@ def _negated(value: Any) -> Any:
 def _split1(value: Any) -> tuple[Any, str | None]:
     """(constant, None) or (None, variable name)."""
     return (None, value[1]) if is_var(value) else (value, None)
-
-
-def slot_variable(slot: str) -> str | None:
-    """The variable naming a slot (`=slot`, ACT-R's dynamic pattern matching), or None for a name."""
-    return slot[1:] if slot.startswith("=") else None
 
 
 def _split(pairs) -> tuple[tuple[str, Any, str | None, str | None], ...]:
@@ -173,6 +168,10 @@ class Procedural(Module):
         self._rhs_high: str | None = "high"
         self._rhs_medium: str | None = "medium"
         self.compilation = Compilation(self)
+        # the slot names defined; a slot a variable names extends them as the production fires (ACT-R's
+        # extend-possible-slots), afresh at each reset as ACT-R defines the model afresh
+        self._defined_slots: frozenset[str] = frozenset()
+        self.slot_names: set[str] = set()
         self._user_productions = 0  # the model's own; the ones after them production compilation made
 
     # ------------------------------------------------------------------ building
@@ -180,7 +179,9 @@ class Procedural(Module):
     def load(self, tables: tuple[ProductionTable, ...]) -> None:
         self.productions = [self._compile(i, p) for i, p in enumerate(tables)]
         self._user_productions = len(self.productions)
-        self.definition_warnings = _undefined_slot_warnings(tables, self._known_slots())
+        known = self._known_slots()
+        self.definition_warnings = _undefined_slot_warnings(tables, known)  # known gains the productions' slots
+        self._defined_slots = frozenset(known)
         for p in self.productions:
             p.steps = self._compile_rhs(p)
         self._index()
@@ -260,6 +261,7 @@ class Procedural(Module):
         self.firings = 0
         self.last_fired = None
         self.disabled.clear()  # ACT-R's reset defines the productions afresh, all enabled
+        self.slot_names = set(self._defined_slots)
         if len(self.productions) > self._user_productions:  # … and only the model's own
             del self.productions[self._user_productions:]
             self._index()
@@ -565,6 +567,16 @@ class Procedural(Module):
         except LispError as exc:
             raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from exc
 
+    def _extend(self, buffer: str, slots: Iterable[str], priority: int | None) -> None:
+        """Slots a variable named that no chunk had yet become slots; a modification of a buffer
+        shows it in the trace (EXTEND-BUFFER-CHUNK, just before the modification, as ACT-R 7.27)."""
+        new = [slot for slot in slots if slot not in self.slot_names]
+        if new:
+            self.slot_names.update(new)
+            if priority is not None:
+                self.schedule_ms(0, _unchanged, details=f"EXTEND-BUFFER-CHUNK {buffer}", priority=priority,
+                                 output=self._rhs_high)
+
     def _modify(self, p: Production, buffer: str, slots: tuple) -> None:
         if self.model.buffers[buffer].chunk is None:
             self.model.warn(f"{p.where}: production {p.name} modifies the empty {buffer} buffer")
@@ -780,12 +792,28 @@ def _lhs_code(lhs: _Lhs, cond: Condition) -> None:
         lhs.bound.add(cond["var"])
 
 
+def _unchanged() -> None:
+    """ACT-R's extension event changes nothing itself: the modification after it does."""
+
+
+def _named(items: tuple, slots: Iterable[str]) -> list[str]:
+    """The slots of `slots` (as resolved) that variables named in `items` (as written)."""
+    return [slot for (_, _, _, sv), slot in zip(items, slots) if sv is not None]
+
+
 def _modify_step(proc: Procedural, p: Production, action: Action) -> Step:
     sched, buffer = proc.schedule_ms, action["buffer"]
     items = _split(action["slots"])
     details = f"MOD-BUFFER-CHUNK {buffer}"
-    return lambda b: sched(0, proc._modify, p, buffer, _resolve(p, items, b), details=details, priority=100,
-                           output=proc._rhs_high)
+    if all(sv is None for *_, sv in items):
+        return lambda b: sched(0, proc._modify, p, buffer, _resolve(p, items, b), details=details, priority=100,
+                               output=proc._rhs_high)
+
+    def modify(b: Bindings) -> None:
+        slots = _resolve(p, items, b)
+        sched(0, proc._modify, p, buffer, slots, details=details, priority=100, output=proc._rhs_high)
+        proc._extend(buffer, _named(items, (slot for slot, _ in slots)), 101)
+    return modify
 
 
 def _request_step(proc: Procedural, p: Production, action: Action) -> Step:
@@ -796,12 +824,15 @@ def _request_step(proc: Procedural, p: Production, action: Action) -> Step:
                     for op, slot, v in action["tests"] if slot.startswith(":"))
     isa = action["isa"]
     details = f"MODULE-REQUEST {buffer}"
+    named = any(sv is not None for *_, sv in tests)
 
     def request(b: Bindings) -> None:
         values = tuple((op, _slot_name(p, b, slot, sv), value if var is None else _bound(p, b, var))
                        for op, slot, value, var, sv in tests)
         req = Request(buffer, isa, values, dict(_resolve(p, params, b)) if params else {}, production=p.name)
         sched(0, proc._module_request, p, req, details=details, priority=50, output=proc._rhs_high)
+        if named:  # a request extends the slots too, unseen in the trace
+            proc._extend(buffer, (slot for (_, slot, _), (*_, sv) in zip(values, tests) if sv is not None), None)
     return request
 
 
@@ -825,8 +856,14 @@ def _overwrite_step(proc: Procedural, p: Production, action: Action) -> Step:
         return lambda b: sched(0, proc._overwrite, p, action, dict(b), priority=90, output=proc._rhs_high,
                                details=f"OVERWRITE-BUFFER-CHUNK {buffer} {proc._value(p, action['chunk'], b)} NIL")
     details = f"OVERWRITE-BUFFER-CHUNK-FROM-SPEC {buffer}  NIL"
-    return lambda b: sched(0, proc._overwrite, p, action, dict(b), details=details, priority=90,
-                           output=proc._rhs_high)
+    items = _split(action["slots"])
+    named = any(sv is not None for *_, sv in items)
+
+    def overwrite(b: Bindings) -> None:
+        sched(0, proc._overwrite, p, action, dict(b), details=details, priority=90, output=proc._rhs_high)
+        if named:
+            proc._extend(buffer, _named(items, (slot for slot, _ in _resolve(p, items, b))), 91)
+    return overwrite
 
 
 def _mod_request_step(proc: Procedural, p: Production, action: Action) -> Step:
@@ -836,8 +873,10 @@ def _mod_request_step(proc: Procedural, p: Production, action: Action) -> Step:
     details = f"MODULE-MOD-REQUEST {buffer}"
 
     def mod_request(b: Bindings) -> None:
-        sched(0, proc._module_call, p, module.mod_request, buffer, _resolve(p, items, b), details=details,
+        slots = _resolve(p, items, b)
+        sched(0, proc._module_call, p, module.mod_request, buffer, slots, details=details,
               priority=50, output=proc._rhs_high)
+        proc._extend(buffer, _named(items, (slot for slot, _ in slots)), 51)
     return mod_request
 
 

@@ -63,6 +63,9 @@ MODELS = {
     "var_slots": "slot names given by variables (dynamic pattern matching): bound in one buffer, tested in another "
                  "and in the same buffer, a negated test, a modification and requests naming their slots so",
     "var_slots_negated": "var_slots with a goal naming another value: a negated test of a slot a variable names",
+    "var_slots_extend": "slots variables name that no chunk has yet: EXTEND-BUFFER-CHUNK for a modification, a "
+                        "modification request and an overwrite, a request extending them unseen; :cst with the "
+                        "slot names instantiated",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
     "vis_merge": "a location merged into memory and attended again finds the newer feature (ACT-R's merged chunk "
                   "extensions) with no random draw, seeded retrievals after it",
