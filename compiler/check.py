@@ -561,8 +561,7 @@ def _set_params(model: n.Model, name: str) -> list[n.Param]:
 def _check_compiled_buffers(model: n.Model, report: Report) -> None:
     """Production compilation composes the buffers of ACT-R's modules this project has: a model
     that turns it on with the motor buffer (the robot's body) is refused, not compiled as ACT-R
-    would compile its manual module. So are !safe-eval! and !safe-bind!, which ACT-R compiles and !eval! and !bind!
-    (what they act as here) it does not."""
+    would compile its manual module."""
     settings = _set_params(model, ":EPL")
     if not settings:
         return
@@ -574,11 +573,6 @@ def _check_compiled_buffers(model: n.Model, report: Report) -> None:
                                             f"{', '.join(b.lower() for b in others)} buffer(s): production "
                                             f"compilation composes the goal, imaginal, retrieval, aural, aural-location, visual, "
                                             f"visual-location, vocal and manual buffers only")
-    for p in productions:
-        for node in (*p.lhs, *p.rhs):
-            if isinstance(node, (n.EvalForm, n.BindForm)) and node.safe:
-                report.error(node.span, f"{'!safe-eval!' if isinstance(node, n.EvalForm) else '!safe-bind!'} "
-                                        f"is not supported with :epl (production compilation)")
 
 
 def check_files(files: list[n.ModelFile], report: Report,

@@ -4,7 +4,7 @@ from __future__ import annotations
 from collections import defaultdict
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, TypeVar
 
 from dsl import nodes as n
 from dsl.errors import Span
@@ -48,20 +48,34 @@ def _query(node: n.BufferQuery, loc: Loc) -> Condition:
     return {"kind": ConditionKind.QUERY.value, "buffer": node.buffer.name, "tests": _tests(node.tests), "loc": loc}
 
 
+_Item = TypeVar("_Item", Condition, Action)
+
+
 def _eval(node: n.EvalForm, loc: Loc) -> Condition:
-    return {"kind": ConditionKind.EVAL.value, "expr": encode(node.expr), "loc": loc}
+    cond: Condition = {"kind": ConditionKind.EVAL.value, "expr": encode(node.expr), "loc": loc}
+    return _marked(cond, node)
 
 
 def _bind(node: n.BindForm, loc: Loc) -> Condition:
-    return {"kind": ConditionKind.BIND.value, "var": node.var.name[1:], "expr": encode(node.expr), "loc": loc}
+    cond: Condition = {"kind": ConditionKind.BIND.value, "var": node.var.name[1:], "expr": encode(node.expr), "loc": loc}
+    return _marked(cond, node)
 
 
 def _eval_action(node: n.EvalForm, loc: Loc, sources: Sources) -> list[Action]:
-    return [{"kind": ActionKind.EVAL.value, "expr": encode(node.expr), "loc": loc}]
+    action: Action = {"kind": ActionKind.EVAL.value, "expr": encode(node.expr), "loc": loc}
+    return [_marked(action, node)]
 
 
 def _bind_action(node: n.BindForm, loc: Loc, sources: Sources) -> list[Action]:
-    return [{"kind": ActionKind.BIND.value, "var": node.var.name[1:], "expr": encode(node.expr), "loc": loc}]
+    action: Action = {"kind": ActionKind.BIND.value, "var": node.var.name[1:], "expr": encode(node.expr), "loc": loc}
+    return [_marked(action, node)]
+
+
+def _marked(item: _Item, node: n.EvalForm | n.BindForm) -> _Item:
+    """!safe-eval! and !safe-bind! are marked (production compilation composes them); the others hold no key."""
+    if node.safe:
+        item["safe"] = True
+    return item
 
 
 def _modify(node: n.Modify, loc: Loc, sources: Sources) -> list[Action]:

@@ -78,6 +78,7 @@ class Condition(TypedDict, total=False):
     tests: tuple[SlotTest, ...]
     var: str
     expr: Any
+    safe: bool  # written !safe-eval! / !safe-bind! (only then present)
     loc: Loc
 
 
@@ -93,6 +94,7 @@ class Action(TypedDict, total=False):
     args: Any
     var: str
     expr: Any
+    safe: bool
     loc: Loc
 
 

@@ -94,6 +94,42 @@ def _replaced(value: Any, table: dict[Any, Any]) -> Any:
     return value
 
 
+def replace_for_eval(expr: Any, table: dict[Any, Any]) -> Any:
+    """Lisp ACT-R's replace-variables-for-eval: in a !safe-eval!/!safe-bind! expression a variable's
+    constant value is quoted (a string or another variable is put in as it is)."""
+    if is_var(expr):
+        if expr not in table:
+            return expr
+        value = table[expr]
+        return value if is_var(value) or is_tagged(value, "str") else ("quote", value)
+    if is_tagged(expr, "quote"):
+        return _replaced(expr, table)
+    if is_tagged(expr, "list") and expr[1]:
+        head, *args = expr[1]
+        head = replace_for_eval(head, table) if is_tagged(head, "list") else _replaced(head, table)
+        return ("list", (head, *(replace_for_eval(a, table) for a in args)))
+    return expr
+
+
+def _replace_special(rep: Rep, bindings: Alist) -> Rep:
+    """replace-variables-special: the statements' variables replaced, the !safe-…! ones for evaluation."""
+    table: dict[Any, Any] = {}
+    for pair in bindings:
+        if pair is not None and is_var(pair[0]):
+            table.setdefault(pair[0], pair[1])
+    if not table:
+        return rep
+
+    def item(x: Item) -> Item:
+        (op, name, _), slots = x
+        if name == "SAFE-EVAL" and op == "!":
+            return (x[0], (replace_for_eval(slots[0], table),))
+        if name == "SAFE-BIND" and op == "!":
+            return (x[0], (slots[0], replace_for_eval(slots[1], table)))
+        return (x[0], _replaced(slots, table))
+    return ([item(x) for x in rep[0]], [item(x) for x in rep[1]])
+
+
 def find_variables(value: Any) -> list:
     if is_var(value):
         return [value]
@@ -206,13 +242,24 @@ def _test_slots(tests: Iterable[tuple[str, str, Any]]) -> tuple:
     return tuple(stable_sort(((op, slot, v) for op, slot, v in tests), _slot_less))
 
 
+def _code_item(item: Condition | Action) -> tuple[str, str, Any]:
+    """!safe-eval! (its expression) and !safe-bind! (its variable and expression), which compilation
+    composes; !eval! and !bind! whole, which it does not."""
+    kind = item["kind"]
+    if not item.get("safe"):
+        return ("!", kind.upper(), item)
+    if kind in (ConditionKind.EVAL, ActionKind.EVAL):
+        return ("!", "SAFE-EVAL", (item["expr"],))
+    return ("!", "SAFE-BIND", (("var", item["var"]), item["expr"]))
+
+
 def _lhs_item(cond: Condition) -> tuple[str, str, Any]:
     kind = cond["kind"]
     if kind == ConditionKind.MATCH:
         return ("=", cond["buffer"], _test_slots(cond["tests"]))
     if kind == ConditionKind.QUERY:
         return ("?", cond["buffer"], _test_slots(cond["tests"]))
-    return ("!", kind.upper(), cond)
+    return _code_item(cond)
 
 
 def _rhs_item(action: Action) -> tuple[str, str, Any]:
@@ -234,7 +281,7 @@ def _rhs_item(action: Action) -> tuple[str, str, Any]:
         return ("!", "OUTPUT", (("list", args) if isinstance(args, tuple) and not is_tagged(args) else args,))
     if kind == ActionKind.STOP:
         return ("!", "STOP", ())
-    return ("!", kind.upper(), action)
+    return _code_item(action)
 
 
 def names_slots_by_variables(p: Production) -> bool:
@@ -256,10 +303,20 @@ def shape(p: Production, user: bool) -> Shape:
         indices[b] = ((8 if b in lhs_buffers else 0) + (16 if any(op == "?" and t == b for op, t, _ in lhs) else 0)
                       + (1 if "=" in rhs_ops else 0) + (2 if "-" in rhs_ops else 0) + (4 if "+" in rhs_ops else 0)
                       + (32 if "*" in rhs_ops else 0))
-    variables = remove_duplicates(find_variables([slots for op, _, slots in lhs if op != "!"])
-                                  + find_variables([slots for op, name, slots in rhs if op != "!" or name == "OUTPUT"])
+    variables = remove_duplicates(find_variables([slots for op, name, slots in lhs if op != "!" or name in _SAFE])
+                                  + find_variables([slots for op, name, slots in rhs
+                                                    if op != "!" or name == "OUTPUT" or name in _SAFE])
                                   + [buffer_var(b) for b in lhs_buffers])
     return Shape(lhs, rhs, lhs_buffers, rhs_buffers, indices, variables, _invalid(lhs, rhs), _not_first(rhs), user)
+
+
+_SAFE = ("SAFE-EVAL", "SAFE-BIND")
+
+
+def _nested_binds(items: list) -> bool:
+    """A !safe-bind! variable used in a !safe-bind! expression on the same side."""
+    binds = [slots for op, name, slots in items if op == "!" and name == "SAFE-BIND"]
+    return any(recursive_find(var, [expr for _, expr in binds]) for var, _ in binds)
 
 
 def _invalid(lhs: list, rhs: list) -> str | None:
@@ -272,6 +329,10 @@ def _invalid(lhs: list, rhs: list) -> str | None:
         return "it contains one or more buffer overwrite actions."
     if any(m != "=" for op, _, slots in lhs if op != "!" for m, _, _ in slots):
         return "it has conditions with modifiers on slot tests"
+    if _nested_binds(lhs):
+        return "it has nested safe-bind variables on the LHS"
+    if _nested_binds(rhs):
+        return "it has nested safe-bind variables on the RHS"
     indirect = next((b for op, b, slots in rhs if op in "=*+" and isinstance(slots, list)), None)
     if indirect is not None:
         return f"it has an indirect action with the {indirect} buffer"
@@ -1053,15 +1114,23 @@ class Compilation:
         mappings: list = []
         for buffer in used:
             mappings = self.style(buffer).map(pair, buffer, p1s, p2s) + mappings
+        # the first production's !safe-bind! actions become the values they bound (and so do the
+        # variables their expressions used)
+        for (op, name, _), slots in p1s[1]:
+            if op == "!" and name == "SAFE-BIND":
+                mappings += [assoc(v, pair.b1) for v in [slots[0], *find_variables(slots[1])]]
         # a binding the first production lacks is NIL to ACT-R, and a NIL mapping ends the unification
         mappings = remove_duplicates(mappings, lambda a, b: a is b)
         mappings.sort(key=lambda m: 1 if m is None else (1 if self.constant(m[0]) else 2) if self.constant(m[1]) else 0)
+        bind_vars = [slots[0] for rep in (p1s, p2s) for (op, name, _), slots in rep[0] if op == "!" and name == "SAFE-BIND"]
         while mappings:
             mapping = mappings.pop(0)
             if mapping is None:
                 break
-            p1s = replace_variables(p1s, [mapping])
-            p2s = replace_variables(p2s, [mapping])
+            if mapping[0] in bind_vars:
+                continue
+            p1s = _replace_special(p1s, [mapping])
+            p2s = _replace_special(p2s, [mapping])
             for i, other in enumerate(mappings):
                 if other is not None and other[0] == mapping[0]:
                     mappings[i] = [mapping[1], other[1]]
@@ -1071,16 +1140,12 @@ class Compilation:
             c, a = self.style(buffer).compose(pair, buffer, p1s, p2s)
             conditions += c
             actions += a
-        for item in p2s[1]:
-            if item[0][0] == "!" and item[0][1] in ("OUTPUT", "STOP"):
-                actions.insert(0, item)
-        for item in p1s[1]:
-            if item[0][0] == "!" and item[0][1] == "OUTPUT":
-                actions.insert(0, item)
+        conditions, actions = _carried_code(p1s, p2s, conditions, actions)
         # a variable only the dropped conditions bound takes the second production's value
         lhs_vars = find_variables([x[1] for x in conditions])
+        rhs_binds = [x[1][0] for x in actions if x[0][0] == "!" and x[0][1] == "SAFE-BIND"]
         for v in find_variables([x[1] for x in actions]):
-            if v not in lhs_vars and v[1] not in self.model.buffers:
+            if v not in lhs_vars and v not in rhs_binds and v[1] not in self.model.buffers:
                 found = assoc(v, pair.instan)
                 actions = replace_variables(actions, [found]) if found is not None else actions
         dropped = sorted((b, self._origin(_value(pair.b2, buffer_var(b)))) for b in s2.lhs_buffers
@@ -1128,10 +1193,53 @@ class Compilation:
         self.made_from.setdefault(doc, []).append(p3)
 
 
+def _bangs(rep_side: list, names: tuple[str, ...]) -> list:
+    return [x for x in rep_side if x[0][0] == "!" and x[0][1] in names]
+
+
+def _carried_code(p1s: Rep, p2s: Rep, conditions: list[Item], actions: list[Item]) -> tuple[list[Item], list[Item]]:
+    """What the new production takes over besides the buffers, as ACT-R 7.27 adds it (each put in
+    front): the second's !safe-eval! conditions, its !safe-eval!, !output! and !stop! actions,
+    then its !safe-bind! actions and conditions; the first's !safe-bind! conditions (one computing
+    what one of the second's does is that one, its variable renamed), its !safe-eval! conditions
+    and its !safe-eval! and !output! actions, a !safe-eval! already there not twice."""
+    conditions, actions = list(conditions), list(actions)
+    for x in _bangs(p2s[0], ("SAFE-EVAL",)):
+        conditions.insert(0, x)
+    for x in _bangs(p2s[1], ("SAFE-EVAL", "OUTPUT", "STOP")):
+        actions.insert(0, x)
+    for x in _bangs(p2s[1], ("SAFE-BIND",)):
+        actions.insert(0, x)
+    existing = _bangs(p2s[0], ("SAFE-BIND",))
+    for x in existing:
+        conditions.insert(0, x)
+    duplicates: Alist = []
+    for x in _bangs(p1s[0], ("SAFE-BIND",)):
+        same = next((y for y in existing if y[1][1] == x[1][1]), None)
+        if same is None:
+            conditions.insert(0, x)
+        else:
+            duplicates.insert(0, [x[1][0], same[1][0]])
+    if duplicates:
+        conditions, actions = _replace_special((conditions, actions), duplicates)
+    p1_lhs, p1_rhs = _replace_special(p1s, duplicates) if duplicates else p1s
+    for x in _bangs(p1_lhs, ("SAFE-EVAL",)):
+        if x not in conditions:
+            conditions.insert(0, x)
+    for x in _bangs(p1_rhs, ("SAFE-EVAL", "OUTPUT")):
+        if not (x[0][1] == "SAFE-EVAL" and x in actions):
+            actions.insert(0, x)
+    return conditions, actions
+
+
 def production_text(name: str, doc: str, conditions: list[Item], actions: list[Item]) -> str:
     """The new production as ACT-R's print-production prints it."""
     lines = [f"(P {name}", f"  {lisp_repr(('str', doc))}"]
-    for (op, buffer, token), slots in conditions:
+    # the !safe-…! conditions first, as ACT-R holds a production's conditions
+    for (op, buffer, token), slots in sorted(conditions, key=lambda x: x[0][0] != "!"):
+        if op == "!":
+            lines.append(f"   {token} " + " ".join(lisp_repr(x) for x in slots))
+            continue
         lines.append(f"   {token}")
         lines += [_slot_line(s) for s in slots]
     lines.append(" ==>")

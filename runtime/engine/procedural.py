@@ -670,8 +670,17 @@ def _fixed(value: Any) -> str:
     return f"{lisp.lisp_repr(value):>6}"
 
 
+def _code_table(name: str, slots: tuple, eval_kind: str, bind_kind: str) -> dict[str, Any]:
+    """A composed !safe-eval! (its expression) or !safe-bind! (its variable and expression)."""
+    if name == "SAFE-EVAL":
+        return {"kind": eval_kind, "expr": slots[0], "safe": True}
+    return {"kind": bind_kind, "var": slots[0][1], "expr": slots[1], "safe": True}
+
+
 def _condition_table(item: tuple) -> Condition:
     (op, buffer, _), slots = item
+    if op == "!":
+        return _code_table(buffer, slots, ConditionKind.EVAL, ConditionKind.BIND)  # type: ignore[return-value]
     if op == "?":
         return {"kind": ConditionKind.QUERY, "buffer": buffer, "tests": tuple(slots)}
     return {"kind": ConditionKind.MATCH, "buffer": buffer, "isa": None, "tests": tuple(slots)}
@@ -682,6 +691,8 @@ def _action_table(item: tuple) -> Action:
     if op == "!":
         if buffer == "STOP":
             return {"kind": ActionKind.STOP}
+        if buffer in ("SAFE-EVAL", "SAFE-BIND"):
+            return _code_table(buffer, slots, ActionKind.EVAL, ActionKind.BIND)  # type: ignore[return-value]
         value = slots[0]
         return {"kind": ActionKind.OUTPUT, "args": value[1] if is_tagged(value, "list") else value}
     if op == "-":

@@ -66,6 +66,9 @@ MODELS = {
     "var_slots_extend": "slots variables name that no chunk has yet: EXTEND-BUFFER-CHUNK for a modification, a "
                         "modification request and an overwrite, a request extending them unseen; :cst with the "
                         "slot names instantiated",
+    "compile_safe": "production compilation of !safe-eval! and !safe-bind!: a first production's !safe-bind! "
+                    "action made its value, the second's carried over, two !safe-bind! conditions computing the "
+                    "same made one, renamed variables, composed productions composed again",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
     "vis_merge": "a location merged into memory and attended again finds the newer feature (ACT-R's merged chunk "
                   "extensions) with no random draw, seeded retrievals after it",

@@ -30,7 +30,6 @@ REPO = Path(__file__).resolve().parents[2]
 NOT_YET = {
     "unit8/bst-ppm-model.lisp": ":ppm (partial matching of productions)",
     "unit8/categorize-model.lisp": ":act (the activation trace) and :ppm",
-    "unit7/past-tense-model.lisp": "!safe-eval! under production compilation",
 }
 MODEL_FILES = sorted(str(p.relative_to(TUTORIAL)) for p in TUTORIAL.glob("unit*/*.lisp")) if FOLDER else []
 
