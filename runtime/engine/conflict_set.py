@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from typing import Any
 
-from runtime.engine.lisp import lisp_repr
+from runtime.engine.lisp import lisp_princ, lisp_repr
 from ruletables.codec import VAR, is_tagged, slot_variable
 from ruletables.schema import Action, ActionKind, Condition, ConditionKind
 
@@ -31,12 +31,25 @@ def _slot_shown(slot: str, b: Mapping[str, Any]) -> str:
     return slot if var is None else lisp_repr(instantiated((VAR, var), b))
 
 
-def _slot_lines(tests: Iterable[tuple[str, str, Any]], b: Mapping[str, Any]) -> list[str]:
-    return [f"       {_slot_shown(slot, b)} {lisp_repr(instantiated(v, b))}" if op == "=" else
-            f"    {op:<2} {_slot_shown(slot, b)} {lisp_repr(instantiated(v, b))}" for op, slot, v in tests]
+# (buffer, slot) -> (desired, real, similarity) of the slots a production matched partially (:ppm)
+Partials = Mapping[tuple[str, str], tuple[Any, Any, float]]
 
 
-def _item_lines(item: Mapping[str, Any], b: Mapping[str, Any]) -> list[str]:
+def _value_shown(buffer: str, slot: str, v: Any, b: Mapping[str, Any], partials: Partials) -> str:
+    partial = partials.get((buffer, slot)) if partials else None
+    if partial is None:
+        return lisp_repr(instantiated(v, b))
+    desired, real, sim = partial
+    return f"[{lisp_repr(desired)}, {lisp_repr(real)}, {lisp_princ(sim)}]"
+
+
+def _slot_lines(buffer: str, tests: Iterable[tuple[str, str, Any]], b: Mapping[str, Any],
+                partials: Partials) -> list[str]:
+    return [f"       {_slot_shown(slot, b)} {_value_shown(buffer, _slot_shown(slot, b), v, b, partials)}" if op == "="
+            else f"    {op:<2} {_slot_shown(slot, b)} {lisp_repr(instantiated(v, b))}" for op, slot, v in tests]
+
+
+def _item_lines(item: Mapping[str, Any], b: Mapping[str, Any], partials: Partials) -> list[str]:
     """One condition or action (their table dicts), as print-production-text prints it."""
     kind = item["kind"]
     if kind in _MARKERS:
@@ -44,7 +57,9 @@ def _item_lines(item: Mapping[str, Any], b: Mapping[str, Any]) -> list[str]:
         if kind == ActionKind.REQUEST_CHUNK:
             return [f"{head} {lisp_repr(instantiated(item['chunk'], b))}"]
         tests = item.get("tests") or tuple(("=", s, v) for s, v in item.get("slots", ()))
-        return [head] + _slot_lines(tests, b)
+        # only conditions match partially: a buffer's actions show their values as they are
+        partly = partials if kind == ConditionKind.MATCH else {}
+        return [head] + _slot_lines(item["buffer"], tests, b, partly)
     if kind == ActionKind.OUTPUT:
         args = item["args"]
         shown = ("list", args) if isinstance(args, tuple) and not is_tagged(args) else args
@@ -58,13 +73,13 @@ def _item_lines(item: Mapping[str, Any], b: Mapping[str, Any]) -> list[str]:
 
 
 def instantiation_text(name: str, doc: str | None, lhs: Iterable[Condition], rhs: Iterable[Action],
-                       bindings: Mapping[str, Any]) -> str:
+                       bindings: Mapping[str, Any], partials: Partials | None = None) -> str:
     lines = [f"(P {name}"] + ([f"  {lisp_repr(('str', doc))}"] if doc else [])
     for item in lhs:
-        lines += _item_lines(dict(item), bindings)
+        lines += _item_lines(dict(item), bindings, partials or {})
     lines.append(" ==>")
     for action in rhs:
-        lines += _item_lines(dict(action), bindings)
+        lines += _item_lines(dict(action), bindings, {})
     lines.append(")")
     return "\n".join(lines)
 

@@ -125,7 +125,7 @@ CORE: tuple[Parameter, ...] = (
     Parameter(":VPFT", None, t_or_nil, "vary production firing times by :randomize-time"),
     Parameter(":UTRACE", None, t_or_nil),
     Parameter(":ULT", None, t_or_nil, "the utility-learning trace"),
-    Parameter(":PPM", None, number_or_nil, "partial matching of productions (only NIL here: not implemented)"),
+    Parameter(":PPM", None, number_or_nil, "partial matching of productions: nil (off) or the mismatch penalty's scale"),
     # production compilation
     Parameter(":EPL", None, t_or_nil, "production compilation"),
     Parameter(":PCT", None, t_or_nil, "the production-compilation trace"),

@@ -142,6 +142,7 @@ class Production:
     fixed: bool = False  # :fixed-utility — utility learning leaves it alone
     doc: str | None = None
     last_utility: float | None = None  # its utility (noise included) when it last matched
+    partials: list | None = None  # its partial matches (:ppm) when it was last matched
     # (module, buffer) of each +request whose module asks to hear of it at selection (ACT-R's module warning)
     warned: list[tuple[Module, str]] = field(default_factory=list)
 
@@ -165,6 +166,7 @@ class Procedural(Module):
         # who hears of each trigger-reward (innerspeech serve: the clients monitoring it)
         self.reward_listeners: list[Callable[[Any], None]] = []
         self._lhs_trace = True
+        self._ppm: float | None = None  # :ppm, as the run found it
         self._rhs_high: str | None = "high"
         self._rhs_medium: str | None = "medium"
         self.compilation = Compilation(self)
@@ -306,6 +308,9 @@ class Procedural(Module):
     def match(self, p: Production) -> Bindings | None:
         b: Bindings = {}
         aliases = self.model.chunks.aliases
+        # with :ppm, an = test that fails may match partially: (buffer, slot, desired, real, similarity)
+        partials: list[tuple[str, str, Any, Any, float]] | None = None if self._ppm is None else []
+        p.partials = partials
         for m in p.matches:
             chunk = m.buffer.chunk
             if chunk is None:
@@ -314,7 +319,8 @@ class Procedural(Module):
             for slot, value in m.equal:
                 # most tests are of symbols, for which ACT-R's equality is plain ==
                 if (slots.get(slot) != value) if type(value) is str else not slot_equal(slots.get(slot), value):
-                    return None
+                    if partials is None or not self._partially(partials, m.var, slot, value, slots.get(slot)):
+                        return None
             for op, slot, value in m.other:
                 if not compare(op, slots.get(slot), value):
                     return None
@@ -335,12 +341,16 @@ class Procedural(Module):
                 if value is None:
                     return None
                 b[d.binding] = aliases.get(value, value) if aliases and type(value) is str else value
-            elif not compare(d.op, value, d.value if d.var is None else b[d.var]):
-                return None
+            elif not compare(d.op, value, desired := d.value if d.var is None else b[d.var]):
+                if d.op != "=" or partials is None or not self._partially(partials, d.buffer.name, slot, desired, value):
+                    return None
         for buffer, op, slot, var in p.var_tests:
             tested = buffer.chunk  # held: the buffer was matched above
-            if tested is None or not compare(op, tested.slots.get(slot), b[var]):
+            if tested is None:
                 return None
+            if not compare(op, real := tested.slots.get(slot), b[var]):
+                if op != "=" or partials is None or not self._partially(partials, buffer.name, slot, b[var], real):
+                    return None
         if p.queries:
             query = self.model.buffers.query
             for name, op, q, value in p.queries:
@@ -356,6 +366,19 @@ class Procedural(Module):
                 return None
         return b
 
+    def _partially(self, partials: list, buffer: str, slot: str, desired: Any, real: Any) -> bool:
+        """ACT-R's partial matching of a production's = test: it matches when the similarity of
+        the value wanted and the value there is above :md, and the production keeps it."""
+        sim = self.model.declarative.similarity(desired, real)
+        if isinstance(sim, (int, float)) and sim > self.model.params.values[":MD"]:
+            partials.append((buffer, slot, desired, real, sim))
+            return True
+        return False
+
+    def _ppm_offset(self, p: Production) -> float:
+        """The mismatch penalty :ppm adds to the utility: :ppm times the partial matches' similarities."""
+        return self._ppm * sum(sim for *_, sim in p.partials) if self._ppm is not None and p.partials else 0.0
+
     def _evaluate(self, p: Production, expr: Any, b: Bindings) -> Any:
         try:
             return lisp.evaluate(expr, lisp.Env(b, self.model.globals, self.rng, self.model.functions,
@@ -365,6 +388,8 @@ class Procedural(Module):
 
     def candidates(self) -> list[Production]:
         """The productions that can match the buffers now, in source order."""
+        if self._ppm is not None:  # any test may match partially, the one a production is filed under too
+            return self.productions
         keyed = self._keyed
         if len(keyed) == 1:
             buffer, slot, table = keyed[0]
@@ -400,9 +425,12 @@ class Procedural(Module):
             if b is None:
                 continue
             u = p.utility + self.rng.noise(egs) if egs else p.utility
+            if p.partials:
+                u += self._ppm_offset(p)
             p.last_utility = u
             if traced_set:
-                self.model.output(instantiation_text(p.name, p.doc, p.lhs, p.rhs, b))
+                partials = {(buffer, slot): (want, real, sim) for buffer, slot, want, real, sim in p.partials or ()}
+                self.model.output(instantiation_text(p.name, p.doc, p.lhs, p.rhs, b, partials))
                 self.model.output(parameters_text(p.name, u, p.utility))
             if threshold is not None and u < threshold:
                 continue
@@ -436,6 +464,7 @@ class Procedural(Module):
         values = self.model.params.values
         # :lhst and :rhst switch the trace of the conditions and the actions
         self._lhs_trace = values[":LHST"] is True
+        self._ppm = values[":PPM"]
         self._rhs_high, self._rhs_medium = ("high", "medium") if values[":RHST"] is True else (None, None)
         if self._waiting is None and self._due is None and not self.busy:
             self._wait()

@@ -69,6 +69,8 @@ MODELS = {
     "compile_safe": "production compilation of !safe-eval! and !safe-bind!: a first production's !safe-bind! "
                     "action made its value, the second's carried over, two !safe-bind! conditions computing the "
                     "same made one, renamed variables, composed productions composed again",
+    "ppm": ":ppm, partial matching of productions: a constant and a bound variable's value matched by similarity, "
+           "the mismatch penalty in the utility, :cst showing [wanted, found, similarity]",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
     "vis_merge": "a location merged into memory and attended again finds the newer feature (ACT-R's merged chunk "
                   "extensions) with no random draw, seeded retrievals after it",
