@@ -20,7 +20,7 @@ production tested last (source order), or to a random one of them with `:er t`.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -34,7 +34,7 @@ from runtime.engine.module import Module, Request, default_tests
 from runtime.engine.scheduler import MAX, MIN, Event, Waiting, seconds_to_ms
 from runtime.engine.slot_equality import slot_equal, slot_key
 from runtime.engine.slotmath import compare
-from ruletables.codec import is_tagged, is_var
+from ruletables.codec import is_tagged, is_var, slot_variable
 from ruletables.schema import Action, ActionKind, CommandName, Condition, ConditionKind, ProductionTable
 
 Bindings = dict[str, Any]
@@ -59,12 +59,17 @@ def _split1(value: Any) -> tuple[Any, str | None]:
     return (None, value[1]) if is_var(value) else (value, None)
 
 
-def _split(pairs) -> tuple[tuple[str, Any, str | None], ...]:
-    return tuple((slot, *_split1(v)) for slot, v in pairs)
+def _split(pairs) -> tuple[tuple[str, Any, str | None, str | None], ...]:
+    return tuple((slot, *_split1(v), slot_variable(slot)) for slot, v in pairs)
 
 
-def _resolve(p: Production, items: tuple[tuple[str, Any, str | None], ...], b: Bindings) -> tuple:
-    return tuple((slot, value if var is None else _bound(p, b, var)) for slot, value, var in items)
+def _slot_name(p: Production, b: Bindings, slot: str, var: str | None) -> str:
+    return slot if var is None else _bound(p, b, var)
+
+
+def _resolve(p: Production, items: tuple[tuple[str, Any, str | None, str | None], ...], b: Bindings) -> tuple:
+    return tuple((_slot_name(p, b, slot, sv), value if var is None else _bound(p, b, var))
+                 for slot, value, var, sv in items)
 
 
 _CODE = (ActionKind.EVAL, ActionKind.BIND, ActionKind.OUTPUT)
@@ -93,6 +98,19 @@ class _BufferMatch:
     binds: list[tuple[str, str]]  # (slot, variable) first bindings
 
 
+@dataclass(frozen=True)
+class _DynamicTest:
+    """A test of a slot a variable names, made once that variable is bound: it binds its value's
+    variable (`binding`) when it is the first to, or compares with a constant or a bound variable."""
+
+    buffer: Buffer
+    op: str
+    slot_var: str
+    value: Any
+    var: str | None
+    binding: str | None
+
+
 @dataclass(eq=False)
 class Production:
     name: str
@@ -102,6 +120,7 @@ class Production:
     rhs: tuple[Action, ...]
     matches: list[_BufferMatch]
     var_tests: list[tuple[Buffer, str, str, str]]  # (buffer, op, slot, variable)
+    dynamic: list[_DynamicTest]  # in an order where each slot's variable is bound before it
     lhs_queries: list[tuple[str, str, str, Any]]  # (buffer, op, query, value), as written
     lhs_code: list[Condition]  # !eval! / !bind! conditions, in order
     lhs_reads: list[tuple[str, str]]  # ("BUFFER-READ-ACTION" | "QUERY-BUFFER-ACTION", buffer), LHS order
@@ -123,6 +142,7 @@ class Production:
     fixed: bool = False  # :fixed-utility — utility learning leaves it alone
     doc: str | None = None
     last_utility: float | None = None  # its utility (noise included) when it last matched
+    partials: list | None = None  # its partial matches (:ppm) when it was last matched
     # (module, buffer) of each +request whose module asks to hear of it at selection (ACT-R's module warning)
     warned: list[tuple[Module, str]] = field(default_factory=list)
 
@@ -146,9 +166,14 @@ class Procedural(Module):
         # who hears of each trigger-reward (innerspeech serve: the clients monitoring it)
         self.reward_listeners: list[Callable[[Any], None]] = []
         self._lhs_trace = True
+        self._ppm: float | None = None  # :ppm, as the run found it
         self._rhs_high: str | None = "high"
         self._rhs_medium: str | None = "medium"
         self.compilation = Compilation(self)
+        # the slot names defined; a slot a variable names extends them as the production fires (ACT-R's
+        # extend-possible-slots), afresh at each reset as ACT-R defines the model afresh
+        self._defined_slots: frozenset[str] = frozenset()
+        self.slot_names: set[str] = set()
         self._user_productions = 0  # the model's own; the ones after them production compilation made
 
     # ------------------------------------------------------------------ building
@@ -156,7 +181,9 @@ class Procedural(Module):
     def load(self, tables: tuple[ProductionTable, ...]) -> None:
         self.productions = [self._compile(i, p) for i, p in enumerate(tables)]
         self._user_productions = len(self.productions)
-        self.definition_warnings = _undefined_slot_warnings(tables, self._known_slots())
+        known = self._known_slots()
+        self.definition_warnings = _undefined_slot_warnings(tables, known)  # known gains the productions' slots
+        self._defined_slots = frozenset(known)
         for p in self.productions:
             p.steps = self._compile_rhs(p)
         self._index()
@@ -199,6 +226,7 @@ class Procedural(Module):
             if handler is None:
                 raise ProductionError(f"{where}: unknown condition kind {cond['kind']!r}")
             handler(lhs, cond)
+        dynamic = _order_dynamic(lhs, where, table["name"])
         for buffer, op, slot, var in lhs.var_tests:
             if var not in lhs.bound:
                 raise ProductionError(f"{where}: production {table['name']}: variable ={var.lower()} "
@@ -220,7 +248,7 @@ class Procedural(Module):
                       a["buffer"] for a in table["rhs"] if a["kind"] in (ActionKind.REQUEST, ActionKind.REQUEST_CHUNK))
                   if (module := self.model.buffers[buffer].module).warned_on_selection]
         return Production(table["name"], order, where, table["lhs"], table["rhs"], lhs.matches, lhs.var_tests,
-                          lhs.queries, lhs.code, lhs.reads, lhs.tested, kept, key, requested, unqueried,
+                          dynamic, lhs.queries, lhs.code, lhs.reads, lhs.tested, kept, key, requested, unqueried,
                           queries=list(lhs.queries), reads=list(lhs.reads), doc=table.get("doc"), warned=warned)
 
     def _buffer(self, name: str, where: str) -> Buffer:
@@ -236,6 +264,7 @@ class Procedural(Module):
         self.firings = 0
         self.last_fired = None
         self.disabled.clear()  # ACT-R's reset defines the productions afresh, all enabled
+        self.slot_names = set(self._defined_slots)
         if len(self.productions) > self._user_productions:  # … and only the model's own
             del self.productions[self._user_productions:]
             self._index()
@@ -280,6 +309,9 @@ class Procedural(Module):
     def match(self, p: Production) -> Bindings | None:
         b: Bindings = {}
         aliases = self.model.chunks.aliases
+        # with :ppm, an = test that fails may match partially: (buffer, slot, desired, real, similarity)
+        partials: list[tuple[str, str, Any, Any, float]] | None = None if self._ppm is None else []
+        p.partials = partials
         for m in p.matches:
             chunk = m.buffer.chunk
             if chunk is None:
@@ -288,7 +320,8 @@ class Procedural(Module):
             for slot, value in m.equal:
                 # most tests are of symbols, for which ACT-R's equality is plain ==
                 if (slots.get(slot) != value) if type(value) is str else not slot_equal(slots.get(slot), value):
-                    return None
+                    if partials is None or not self._partially(partials, m.var, slot, value, slots.get(slot)):
+                        return None
             for op, slot, value in m.other:
                 if not compare(op, slots.get(slot), value):
                     return None
@@ -299,10 +332,26 @@ class Procedural(Module):
                     return None
                 # a buffer copy merged back into memory is known by the chunk it merged into
                 b[var] = aliases.get(value, value) if aliases and type(value) is str else value
+        for d in p.dynamic:
+            slot = b[d.slot_var]
+            held = d.buffer.chunk
+            if type(slot) is not str or held is None:
+                return None
+            value = held.slots.get(slot)
+            if d.binding is not None:
+                if value is None:
+                    return None
+                b[d.binding] = aliases.get(value, value) if aliases and type(value) is str else value
+            elif not compare(d.op, value, desired := d.value if d.var is None else b[d.var]):
+                if d.op != "=" or partials is None or not self._partially(partials, d.buffer.name, slot, desired, value):
+                    return None
         for buffer, op, slot, var in p.var_tests:
             tested = buffer.chunk  # held: the buffer was matched above
-            if tested is None or not compare(op, tested.slots.get(slot), b[var]):
+            if tested is None:
                 return None
+            if not compare(op, real := tested.slots.get(slot), b[var]):
+                if op != "=" or partials is None or not self._partially(partials, buffer.name, slot, b[var], real):
+                    return None
         if p.queries:
             query = self.model.buffers.query
             for name, op, q, value in p.queries:
@@ -318,6 +367,19 @@ class Procedural(Module):
                 return None
         return b
 
+    def _partially(self, partials: list, buffer: str, slot: str, desired: Any, real: Any) -> bool:
+        """ACT-R's partial matching of a production's = test: it matches when the similarity of
+        the value wanted and the value there is above :md, and the production keeps it."""
+        sim = self.model.declarative.similarity(desired, real)
+        if isinstance(sim, (int, float)) and sim > self.model.params.values[":MD"]:
+            partials.append((buffer, slot, desired, real, sim))
+            return True
+        return False
+
+    def _ppm_offset(self, p: Production) -> float:
+        """The mismatch penalty :ppm adds to the utility: :ppm times the partial matches' similarities."""
+        return self._ppm * sum(sim for *_, sim in p.partials) if self._ppm is not None and p.partials else 0.0
+
     def _evaluate(self, p: Production, expr: Any, b: Bindings) -> Any:
         try:
             return lisp.evaluate(expr, lisp.Env(b, self.model.globals, self.rng, self.model.functions,
@@ -327,6 +389,8 @@ class Procedural(Module):
 
     def candidates(self) -> list[Production]:
         """The productions that can match the buffers now, in source order."""
+        if self._ppm is not None:  # any test may match partially, the one a production is filed under too
+            return self.productions
         keyed = self._keyed
         if len(keyed) == 1:
             buffer, slot, table = keyed[0]
@@ -362,9 +426,12 @@ class Procedural(Module):
             if b is None:
                 continue
             u = p.utility + self.rng.noise(egs) if egs else p.utility
+            if p.partials:
+                u += self._ppm_offset(p)
             p.last_utility = u
             if traced_set:
-                self.model.output(instantiation_text(p.name, p.doc, p.lhs, self._printed_rhs(p), b))
+                partials = {(buffer, slot): (want, real, sim) for buffer, slot, want, real, sim in p.partials or ()}
+                self.model.output(instantiation_text(p.name, p.doc, p.lhs, self._printed_rhs(p), b, partials))
                 self.model.output(parameters_text(p.name, u, p.utility))
             if threshold is not None and u < threshold:
                 continue
@@ -398,6 +465,7 @@ class Procedural(Module):
         values = self.model.params.values
         # :lhst and :rhst switch the trace of the conditions and the actions
         self._lhs_trace = values[":LHST"] is True
+        self._ppm = values[":PPM"]
         self._rhs_high, self._rhs_medium = ("high", "medium") if values[":RHST"] is True else (None, None)
         if self._waiting is None and self._due is None and not self.busy:
             self._wait()
@@ -536,6 +604,16 @@ class Procedural(Module):
         except LispError as exc:
             raise ProductionError(f"{p.where}: production {p.name}: {exc}", p.name) from exc
 
+    def _extend(self, buffer: str, slots: Iterable[str], priority: int | None) -> None:
+        """Slots a variable named that no chunk had yet become slots; a modification of a buffer
+        shows it in the trace (EXTEND-BUFFER-CHUNK, just before the modification, as ACT-R 7.27)."""
+        new = [slot for slot in slots if slot not in self.slot_names]
+        if new:
+            self.slot_names.update(new)
+            if priority is not None:
+                self.schedule_ms(0, _unchanged, details=f"EXTEND-BUFFER-CHUNK {buffer}", priority=priority,
+                                 output=self._rhs_high)
+
     def _modify(self, p: Production, buffer: str, slots: tuple) -> None:
         if self.model.buffers[buffer].chunk is None:
             self.model.warn(f"{p.where}: production {p.name} modifies the empty {buffer} buffer")
@@ -550,7 +628,7 @@ class Procedural(Module):
                 raise ProductionError(f"{p.where}: production {p.name}: @{action['buffer'].lower()}> "
                                       f"names no chunk", p.name)
         else:
-            slots = {slot: self._value(p, v, b) for slot, v in action["slots"]}
+            slots = dict(_resolve(p, _split(action["slots"]), b))
             chunk = self.model.chunks.create(None, slots)
         buffers.overwrite(action["buffer"], chunk)
 
@@ -653,8 +731,17 @@ def _fixed(value: Any) -> str:
     return f"{lisp.lisp_repr(value):>6}"
 
 
+def _code_table(name: str, slots: tuple, eval_kind: str, bind_kind: str) -> dict[str, Any]:
+    """A composed !safe-eval! (its expression) or !safe-bind! (its variable and expression)."""
+    if name == "SAFE-EVAL":
+        return {"kind": eval_kind, "expr": slots[0], "safe": True}
+    return {"kind": bind_kind, "var": slots[0][1], "expr": slots[1], "safe": True}
+
+
 def _condition_table(item: tuple) -> Condition:
     (op, buffer, _), slots = item
+    if op == "!":
+        return _code_table(buffer, slots, ConditionKind.EVAL, ConditionKind.BIND)  # type: ignore[return-value]
     if op == "?":
         return {"kind": ConditionKind.QUERY, "buffer": buffer, "tests": tuple(slots)}
     return {"kind": ConditionKind.MATCH, "buffer": buffer, "isa": None, "tests": tuple(slots)}
@@ -665,6 +752,8 @@ def _action_table(item: tuple) -> Action:
     if op == "!":
         if buffer == "STOP":
             return {"kind": ActionKind.STOP}
+        if buffer in ("SAFE-EVAL", "SAFE-BIND"):
+            return _code_table(buffer, slots, ActionKind.EVAL, ActionKind.BIND)  # type: ignore[return-value]
         value = slots[0]
         return {"kind": ActionKind.OUTPUT, "args": value[1] if is_tagged(value, "list") else value}
     if op == "-":
@@ -678,10 +767,10 @@ def _action_table(item: tuple) -> Action:
 def _statement_slots(item: Condition | Action) -> list[str]:
     """The chunk slots one LHS or RHS statement names (not request parameters or queries)."""
     if item["kind"] == ConditionKind.MATCH or item["kind"] == ActionKind.REQUEST:
-        return [slot for _, slot, _ in item["tests"] if not slot.startswith(":")]
+        return [slot for _, slot, _ in item["tests"] if not slot.startswith((":", "="))]
     if item["kind"] in (ActionKind.MODIFY, ActionKind.OVERWRITE, ActionKind.MOD_REQUEST):
         slots: Any = item.get("slots", ())  # an overwrite with a chunk has none
-        return [slot for slot, _ in slots]
+        return [slot for slot, _ in slots if slot_variable(slot) is None]
     return []
 
 
@@ -712,6 +801,7 @@ class _Lhs:
     bound: set[str] = field(default_factory=set)
     matches: list[_BufferMatch] = field(default_factory=list)
     var_tests: list[tuple[Buffer, str, str, str]] = field(default_factory=list)
+    dynamic: list[tuple[Buffer, str, str, Any]] = field(default_factory=list)  # (buffer, op, slot variable, value)
     queries: list[tuple[str, str, str, Any]] = field(default_factory=list)
     code: list[Condition] = field(default_factory=list)
     reads: list[tuple[str, str]] = field(default_factory=list)
@@ -724,7 +814,10 @@ def _lhs_match(lhs: _Lhs, cond: Condition) -> None:
     m = _BufferMatch(buffer, name, [], [], [])
     lhs.bound.add(name)
     for op, slot, value in cond["tests"]:
-        if not is_var(value):
+        slot_var = slot_variable(slot)
+        if slot_var is not None:
+            lhs.dynamic.append((buffer, op, slot_var, value))
+        elif not is_var(value):
             (m.equal.append((slot, value)) if op == "=" else m.other.append((op, slot, value)))
         elif op == "=" and value[1] not in lhs.bound:
             lhs.bound.add(value[1])
@@ -734,6 +827,25 @@ def _lhs_match(lhs: _Lhs, cond: Condition) -> None:
     lhs.matches.append(m)
     lhs.tested.append(name)
     lhs.reads.append(("BUFFER-READ-ACTION", name))
+
+
+def _order_dynamic(lhs: _Lhs, where: str, name: str) -> list[_DynamicTest]:
+    """The tests of slots named by variables, each once its slot's variable is bound (by the
+    conditions' own slots or by an earlier such test), as ACT-R orders a dynamic pattern."""
+    ordered, waiting = [], list(lhs.dynamic)
+    while waiting:
+        ready = [t for t in waiting if t[2] in lhs.bound]
+        if not ready:
+            raise ProductionError(f"{where}: production {name}: variable ={waiting[0][2].lower()} names a slot "
+                                  f"but is never bound")
+        for buffer, op, slot_var, value in ready:
+            const, var = _split1(value)
+            binding = var if op == "=" and var is not None and var not in lhs.bound else None
+            if binding is not None:
+                lhs.bound.add(binding)
+            ordered.append(_DynamicTest(buffer, op, slot_var, const, var, binding))
+            waiting.remove((buffer, op, slot_var, value))
+    return ordered
 
 
 def _lhs_query(lhs: _Lhs, cond: Condition) -> None:
@@ -752,26 +864,47 @@ def _lhs_code(lhs: _Lhs, cond: Condition) -> None:
         lhs.bound.add(cond["var"])
 
 
+def _unchanged() -> None:
+    """ACT-R's extension event changes nothing itself: the modification after it does."""
+
+
+def _named(items: tuple, slots: Iterable[str]) -> list[str]:
+    """The slots of `slots` (as resolved) that variables named in `items` (as written)."""
+    return [slot for (_, _, _, sv), slot in zip(items, slots) if sv is not None]
+
+
 def _modify_step(proc: Procedural, p: Production, action: Action) -> Step:
     sched, buffer = proc.schedule_ms, action["buffer"]
     items = _split(action["slots"])
     details = f"MOD-BUFFER-CHUNK {buffer}"
-    return lambda b: sched(0, proc._modify, p, buffer, _resolve(p, items, b), details=details, priority=100,
-                           output=proc._rhs_high)
+    if all(sv is None for *_, sv in items):
+        return lambda b: sched(0, proc._modify, p, buffer, _resolve(p, items, b), details=details, priority=100,
+                               output=proc._rhs_high)
+
+    def modify(b: Bindings) -> None:
+        slots = _resolve(p, items, b)
+        sched(0, proc._modify, p, buffer, slots, details=details, priority=100, output=proc._rhs_high)
+        proc._extend(buffer, _named(items, (slot for slot, _ in slots)), 101)
+    return modify
 
 
 def _request_step(proc: Procedural, p: Production, action: Action) -> Step:
     sched, buffer = proc.schedule_ms, action["buffer"]
-    tests = tuple((op, slot, *_split1(v)) for op, slot, v in action["tests"] if not slot.startswith(":"))
+    tests = tuple((op, slot, *_split1(v), slot_variable(slot)) for op, slot, v in action["tests"]
+                  if not slot.startswith(":"))
     params = _split((slot, _negated(v) if op == "-" else v)
                     for op, slot, v in action["tests"] if slot.startswith(":"))
     isa = action["isa"]
     details = f"MODULE-REQUEST {buffer}"
+    named = any(sv is not None for *_, sv in tests)
 
     def request(b: Bindings) -> None:
-        values = tuple((op, slot, value if var is None else _bound(p, b, var)) for op, slot, value, var in tests)
+        values = tuple((op, _slot_name(p, b, slot, sv), value if var is None else _bound(p, b, var))
+                       for op, slot, value, var, sv in tests)
         req = Request(buffer, isa, values, dict(_resolve(p, params, b)) if params else {}, production=p.name)
         sched(0, proc._module_request, p, req, details=details, priority=50, output=proc._rhs_high)
+        if named:  # a request extends the slots too, unseen in the trace
+            proc._extend(buffer, (slot for (_, slot, _), (*_, sv) in zip(values, tests) if sv is not None), None)
     return request
 
 
@@ -795,8 +928,14 @@ def _overwrite_step(proc: Procedural, p: Production, action: Action) -> Step:
         return lambda b: sched(0, proc._overwrite, p, action, dict(b), priority=90, output=proc._rhs_high,
                                details=f"OVERWRITE-BUFFER-CHUNK {buffer} {proc._value(p, action['chunk'], b)} NIL")
     details = f"OVERWRITE-BUFFER-CHUNK-FROM-SPEC {buffer}  NIL"
-    return lambda b: sched(0, proc._overwrite, p, action, dict(b), details=details, priority=90,
-                           output=proc._rhs_high)
+    items = _split(action["slots"])
+    named = any(sv is not None for *_, sv in items)
+
+    def overwrite(b: Bindings) -> None:
+        sched(0, proc._overwrite, p, action, dict(b), details=details, priority=90, output=proc._rhs_high)
+        if named:
+            proc._extend(buffer, _named(items, (slot for slot, _ in _resolve(p, items, b))), 91)
+    return overwrite
 
 
 def _mod_request_step(proc: Procedural, p: Production, action: Action) -> Step:
@@ -806,8 +945,10 @@ def _mod_request_step(proc: Procedural, p: Production, action: Action) -> Step:
     details = f"MODULE-MOD-REQUEST {buffer}"
 
     def mod_request(b: Bindings) -> None:
-        sched(0, proc._module_call, p, module.mod_request, buffer, _resolve(p, items, b), details=details,
+        slots = _resolve(p, items, b)
+        sched(0, proc._module_call, p, module.mod_request, buffer, slots, details=details,
               priority=50, output=proc._rhs_high)
+        proc._extend(buffer, _named(items, (slot for slot, _ in slots)), 51)
     return mod_request
 
 

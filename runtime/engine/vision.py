@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from runtime.engine.chunks import Chunk
 from runtime.engine.lisp import is_number, is_tagged, lisp_princ, lisp_repr, list_items, make_list
@@ -32,9 +32,6 @@ from runtime.engine.visicon import (Feature, FeatureError, Visicon, angle_betwee
                                     build_feature, distance, matching, objs_extreme, same_values, size_of,
                                     string_features,
                                     xyz_of)
-
-if TYPE_CHECKING:
-    from runtime.engine.model import Model
 
 LOCATION, VISUAL = "VISUAL-LOCATION", "VISUAL"
 EXTREMES = ("LOWEST", "HIGHEST")
@@ -82,7 +79,7 @@ class _Copy:
     """A location chunk a buffer holds, and what it was copied from (ACT-R's chunk extensions)."""
 
     feature: Feature
-    slots: dict[str, Any] | None  # None: not a copy (a chunk another was merged into)
+    slots: dict[str, Any]
     tstamp: int
 
 
@@ -126,10 +123,6 @@ class Vision(Module):
     def __init__(self) -> None:
         super().__init__()
         self._reset_state()
-
-    def attach(self, model: Model) -> None:
-        super().attach(model)
-        model.chunks.on_merge.append(self._merge_copy)
 
     def _reset_state(self) -> None:
         self.visicon = Visicon()
@@ -601,18 +594,6 @@ class Vision(Module):
         self._schedule_put(LOCATION, feature.loc, feature, requested, overwrite)
         self._lock()
 
-    def _merge_copy(self, chunk: Chunk, target: Chunk) -> None:
-        """A chunk merged into `target` (declarative memory's merging of a cleared location):
-        `target` stands for the merged chunk's feature if it has one and keeps the later time
-        stamp, as ACT-R merges its visicon-entry and visual-tstamp extensions; whether `target` is
-        an unmodified copy stays its own."""
-        merged = self._copies.get(chunk.name)
-        if merged is None:
-            return
-        kept = self._copies.get(target.name)
-        tstamp = merged.tstamp if kept is None else max(kept.tstamp, merged.tstamp)
-        self._copies[target.name] = _Copy(merged.feature, kept.slots if kept is not None else None, tstamp)
-
     def _unmodified(self, chunk: Chunk) -> _Copy | None:
         """What the chunk was copied from, if it has not been changed since (chunk-copied-from)."""
         copy = self._copies.get(chunk.name)
@@ -672,10 +653,18 @@ class Vision(Module):
         self.unstuff_event = self.schedule_ms(delay, self._unstuff, feature, output=None, maintenance=True)
 
     def buffer_cleared(self, buffer: str, chunk: Chunk) -> None:
+        copy = self._copies.get(chunk.name)
+        twin = self.model.chunks.get(chunk.name)
+        if copy is not None and twin is not None and twin is not chunk:
+            # merged into an equal chunk of memory: as ACT-R merges the chunk extensions, the
+            # twin stands for the newer chunk's feature (visicon-entry :second-if) with the greater
+            # time stamp, so attending it again finds that feature without a random draw
+            old = self._copies.get(twin.name)
+            self._copies[twin.name] = _Copy(copy.feature, dict(twin.slots),
+                                            max(copy.tstamp, old.tstamp) if old is not None else copy.tstamp)
         # ACT-R checks unstuffing as the event's precondition, so a cleared buffer's unstuffing
         # never happens (nor moves the clock)
         event = self.unstuff_event
-        copy = self._copies.get(chunk.name)
         if buffer == LOCATION and event is not None and copy is not None and copy.feature is event.args[0]:
             event.cancel()
             self.unstuff_event = None

@@ -28,12 +28,8 @@ REPO = Path(__file__).resolve().parents[2]
 # Each of the tutorial's model files, and what this project does not yet have for the ones that
 # do not check (each an error the checker positions).
 NOT_YET = {
-    "unit8/bst-ppm-model.lisp": ":ppm (partial matching of productions)",
-    "unit8/categorize-model.lisp": ":act (the activation trace) and :ppm",
-    "unit8/simple-dynamic-model.lisp": "p* productions' variable slot names",
-    "unit8/semantic-dynamic-model.lisp": "p* productions' variable slot names",
-    "unit8/paired-dynamic-model.lisp": "p* productions' variable slot names",
-    "unit7/past-tense-model.lisp": "!safe-eval! under production compilation",
+    "unit8/bst-ppm-model.lisp": "the imaginal-action buffer (ACT-R's imaginal-action module)",
+    "unit8/categorize-model.lisp": ":act (the activation trace) and call-act-r-command in a model file",
 }
 MODEL_FILES = sorted(str(p.relative_to(TUTORIAL)) for p in TUTORIAL.glob("unit*/*.lisp")) if FOLDER else []
 
@@ -78,11 +74,11 @@ def test_tutor_model_checks_with_lisps_warning():
     assert "warning: goal is not the name of a chunk in the current model - goal-focus failed" in result.stderr
 
 
-@pytest.fixture(scope="module")
-def home(tmp_path_factory):
-    """A running `innerspeech serve --root ACT-R-FOLDER`, its address files in a home of its own."""
+def serving(tmp_path_factory, seed: int):
+    """A running `innerspeech serve --root ACT-R-FOLDER --seed SEED`, its address files in a home
+    of its own."""
     home = tmp_path_factory.mktemp("home")
-    server = make_server(None, "127.0.0.1", 0, ROOT, 0)
+    server = make_server(None, "127.0.0.1", 0, ROOT, seed)
     server.bind()
     server.write_address_files(home)
     thread = threading.Thread(target=server.serve_forever, daemon=True)
@@ -90,6 +86,17 @@ def home(tmp_path_factory):
     yield home
     server.shutdown()
     thread.join(5)
+
+
+@pytest.fixture(scope="module")
+def home(tmp_path_factory):
+    yield from serving(tmp_path_factory, 0)
+
+
+@pytest.fixture(scope="module")
+def seeded_home(tmp_path_factory):
+    """--seed 1 is Lisp ACT-R's (sgp :seed (1 0)) set after the model is loaded."""
+    yield from serving(tmp_path_factory, 1)
 
 
 def task(home: Path, module: str, expression: str, timeout: float = 600) -> str:
@@ -120,6 +127,14 @@ def test_sperling_scores_what_lisp_actr_scores(home):
     assert result_of(task(home, "sperling", "one_block()")) == "[4, 2, 2, 2]"
 
 
+def test_paired_learns_as_lisp_actr_learns(home):
+    # paired-model sets :seed; Lisp ACT-R's (paired-experiment 2) prints these fits
+    out = task(home, "paired", "experiment(2)")
+    latency, accuracy = out.split("Accuracy")
+    assert "CORRELATION:  0.974" in latency and "MEAN DEVIATION:  0.171" in latency
+    assert "CORRELATION:  0.983" in accuracy and "MEAN DEVIATION:  0.094" in accuracy
+
+
 def test_grouped_recalls_what_lisp_actr_recalls(home):
     # grouped-model sets :seed; Lisp ACT-R's (grouped-recall) gives ("1" "2" "3" "4" "6" "5" "7" "8")
     assert result_of(task(home, "grouped", "recall()")) == "['1', '2', '3', '4', '6', '5', '7', '8']"
@@ -128,6 +143,16 @@ def test_grouped_recalls_what_lisp_actr_recalls(home):
 def test_fan_fits_the_data_as_unit5_reports(home):
     out = task(home, "fan", "experiment()")
     assert "CORRELATION:  0.864" in out and "MEAN DEVIATION:  0.053" in out
+
+
+def test_zbrodoff_times_are_lisp_actrs_with_the_same_seed(seeded_home):
+    # Lisp ACT-R: (load "tutorial/lisp/zbrodoff.lisp") (sgp :seed (1 0)) (zbrodoff-experiment nil t)
+    # prints blocks 1-3 of 2.389 3.047 3.647 / 2.404 3.037 3.658 / 2.400 3.047 3.645 (the task's
+    # own means: 3.6575 is a float sum just under it in Python)
+    times, counts = eval(result_of(task(seeded_home, "zbrodoff", "experiment(show=False)")))
+    assert counts == [64] * 9
+    lisp = [2.389, 3.047, 3.647, 2.404, 3.037, 3.6575, 2.400, 3.047, 3.645]
+    assert all(abs(got - want) < 0.0006 for got, want in zip(times, lisp))
 
 
 def test_zbrodoff_times_are_within_the_spread_unit4_reports(home):

@@ -1,43 +1,38 @@
-;; Vision: a location chunk merged into an equal one in declarative memory. The visual-location
-;; buffer's copy of a feature is cleared (by the +visual> that harvests it) and merges into the
-;; copy of an earlier, equal feature from a scene since deleted; the merged chunk stands for the
-;; new feature (ACT-R's visicon-entry and visual-tstamp extensions merge), so attending it encodes
-;; that feature without a random choice between it and its twin at the same place; the draws that
-;; follow (act-r-random from !bind!) stay in step with Lisp's.
+;; A location merged into memory and attended again: three words shown in turn at one place, so
+;; each new location equals the one before and merges with it when harvested; attending the
+;; merged chunk finds the new word's feature as ACT-R's merged chunk extensions make it (no
+;; random draw), and the seeded retrievals after it keep Lisp's noise.
 (clear-all)
+(defvar *window* (open-exp-window "Words" :visible nil :x 0 :y 0 :width 200 :height 200))
+(defun show (word) (clear-exp-window) (add-text-to-exp-window *window* word :x 50 :y 50))
+(show "dog")
 (define-model vis-merge
-  (sgp :v t :trace-detail high :seed (11 3))
-  (chunk-type goal state n)
-  (define-chunks (find) (attend) (again) (stop))
-  (add-dm (g isa goal state find n 0))
+  (sgp :esc t :ans 0.3 :rt -5 :lf 0.2 :seed (3 0) :trace-detail high)
+  (install-device *window*)
+  (schedule-event 1 'show :params '("cat"))
+  (schedule-event 2 'show :params '("pig"))
+  (chunk-type word name meaning)
+  (chunk-type task state)
+  (add-dm (attend isa chunk) (read isa chunk) (recall isa chunk)
+          (w1 isa word name "dog" meaning "bark") (w2 isa word name "cat" meaning "mew")
+          (w3 isa word name "pig" meaning "oink") (g isa task state attend))
   (goal-focus g)
-  (p find
-     =goal> state find
-     ==>
-     +visual-location> kind box
-     =goal> state attend)
   (p attend
-     =goal> state attend
+     =goal> isa task state attend
      =visual-location>
      ?visual> state free
-     ==>
+   ==>
      +visual> cmd move-attention screen-pos =visual-location
-     =goal> state again)
-  (p new-scene
-     =goal> state again n 0
-     =visual> value =v
-     ==>
-     !bind! =r (act-r-random 1000)
-     !output! (saw =v draw =r)
-     !eval! (delete-all-visicon-features)
-     !eval! (add-visicon-features '(screen-x 50 screen-y 60 kind box value box width 20 height 20)
-                                  '(screen-x 50 screen-y 60 kind box value box width 20 height 20))
-     =goal> state find n 1)
-  (p done
-     =goal> state again n 1
-     =visual> value =v
-     ==>
-     !bind! =r (act-r-random 1000)
-     !output! (saw =v draw =r)
-     -goal>))
-(add-visicon-features '(screen-x 50 screen-y 60 kind box value box width 20 height 20))
+     =goal> state read)
+  (p read
+     =goal> isa task state read
+     =visual> value =w
+   ==>
+     +retrieval> isa word name =w
+     =goal> state recall)
+  (p recall
+     =goal> isa task state recall
+     =retrieval> meaning =m
+   ==>
+     !output! (=m)
+     =goal> state attend))
