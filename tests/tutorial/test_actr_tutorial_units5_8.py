@@ -145,3 +145,18 @@ def test_bst_seeded_over_its_15_problems_stays_in_step_with_lisp_actr(home):
     assert time == 129723
     assert utilities == pytest.approx([13, 13.6352005, 11.515442, 4.4037547, 15.219434, 15.56928, 19.248074],
                                       abs=1e-6)
+
+
+def test_bst_ppm_seeded_over_its_15_problems_is_lisp_actrs(home):
+    # unit 8's building-sticks model with partial matching and the imaginal-action buffer; Lisp
+    # ACT-R, bst-ppm.lisp loaded, (sgp :seed (42 0)) and (bst-set nil nil *exp-stims*): these
+    # choices, done at 127.238 s with these :u
+    out = script(home, "import bst_ppm, actr\nactr.set_parameter_value(':seed', [42, 0])\n"
+                       "choices = bst_ppm.bst_set(False, False, bst_ppm.exp_stims)\n"
+                       "print('RESULT', [choices, actr.get_time()] + [actr.spp(p, ':u')[0][0] for p in "
+                       "['decide-over', 'decide-under']])")
+    choices, time, *utilities = ast.literal_eval(result_of(out))
+    assert choices == ["under", "under", "over", "under", "over", "under", "over", "over", "over", "over",
+                       "under", "under", "under", "over", "under"]
+    assert time == 127238
+    assert utilities == pytest.approx([10.368639, 6.7291136], abs=1e-6)
