@@ -160,3 +160,16 @@ def test_bst_ppm_seeded_over_its_15_problems_is_lisp_actrs(home):
                        "under", "under", "under", "over", "under"]
     assert time == 127238
     assert utilities == pytest.approx([10.368639, 6.7291136], abs=1e-6)
+
+
+def test_bst_ppm_fits_as_unit8_reports(home):
+    # unit 8, 100 runs: CORRELATION 0.876, MEAN DEVIATION 13.619, DECIDE-OVER 11.8611, DECIDE-UNDER
+    # 7.2320; Lisp ACT-R's own 100 runs here (seeds 1 and 2): 0.831 / 15.864 / 11.81 / 7.21 and
+    # 0.849 / 14.873 / 11.99 / 7.06
+    out = script(home, "import bst_ppm\nbst_ppm.experiment(100)")
+    assert figure(out, "CORRELATION") >= 0.78
+    assert figure(out, "MEAN DEVIATION") <= 18
+    overshoot = rows(out, "MEAN DEVIATION")
+    assert len(overshoot) == 15 and overshoot[0] < 35 and overshoot[4] > 75 and overshoot[11] < 35
+    assert abs(figure(out, r"decide-over\s*") - 11.86) < 0.6
+    assert abs(figure(out, r"decide-under\s*") - 7.23) < 0.6
