@@ -173,3 +173,11 @@ def test_bst_ppm_fits_as_unit8_reports(home):
     assert len(overshoot) == 15 and overshoot[0] < 35 and overshoot[4] > 75 and overshoot[11] < 35
     assert abs(figure(out, r"decide-over\s*") - 11.86) < 0.6
     assert abs(figure(out, r"decide-under\s*") - 7.23) < 0.6
+
+
+def test_past_tense_starting_model_inflects_nothing_as_in_lisp_actr(home):
+    # unit 7's past-tense model comes unfinished (the modeler adds its productions): Lisp ACT-R's
+    # (past-tense-trials 200) prints this row and warns of the missing reward on each trial
+    out = script(home, "import past_tense\npast_tense.trials(200)")
+    assert re.search(r"^\s+200\s+0\.000\s+0\.000\s+1\.000\s+0\.000$", out, re.M)
+    assert out.count("Model did not receive a reward when given") == 200
