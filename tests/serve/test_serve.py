@@ -511,3 +511,29 @@ def test_a_model_calls_a_client_command_among_its_own_as_call_act_r_command_does
     client.evaluate("reset")
     assert calls == [2, 2]
     assert client.evaluate("sdm", "isa", "example") == [["EXAMPLE0", "EXAMPLE1"]]
+
+
+def test_an_imaginal_action_calls_the_clients_command_and_takes_the_chunk_it_names(client, tmp_path):
+    # as the tutorial's bst-ppm task does: the action copies the imaginal chunk with a new slot
+    # value (copy-chunk, mod-chunk) and answers the copy's name, which is in the buffer 0.2 s later
+    source = tmp_path / "act.lisp"
+    source.write_text("(clear-all)\n(define-model act\n  (chunk-type pair a b)\n  (define-chunks (go) (done))\n"
+                      "  (add-dm (g isa chunk))\n  (goal-focus g)\n  (set-buffer-chunk 'imaginal '(a 1 b 2))\n"
+                      "  (p go =imaginal> a 1 ?imaginal-action> state free ==> +imaginal-action> action \"double\" simple t)\n"
+                      "  (p done =imaginal> a 2 ==> !stop!))\n")
+    seen = []
+
+    def double():
+        chunk = client.evaluate("buffer-read", "imaginal")[0]
+        copy = client.evaluate("copy-chunk", chunk)[0]
+        client.evaluate("mod-chunk", copy, "a", 2)
+        seen.append(client.evaluate("get-time")[0])
+        return copy
+
+    client.add_command("double", double)
+    client.evaluate("load-act-r-model", str(source))
+    client.evaluate("run", 5)
+    assert seen == [50]
+    # done, which wants a 2 in the imaginal buffer, fires then: 0.05 + :imaginal-delay 0.2 + 0.05,
+    # as Lisp ACT-R 7.27 stops the same model (its !stop! at 0.300)
+    assert client.evaluate("get-time")[0] == 300
