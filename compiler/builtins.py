@@ -16,6 +16,7 @@ BUFFERS: dict[str, dict[str, tuple | None]] = {
     "GOAL": dict(_COMMON),
     "RETRIEVAL": {**_COMMON, "RECENTLY-RETRIEVED": (True, None)},
     "IMAGINAL": dict(_COMMON),
+    "IMAGINAL-ACTION": dict(_COMMON),
     "AURAL-LOCATION": {**_COMMON, "ATTENDED": (True, None)},
     "AURAL": dict(_COMMON),
     "VISUAL-LOCATION": {**_COMMON, "ATTENDED": (True, None, "NEW")},
@@ -53,6 +54,9 @@ CHUNK_TYPES: dict[str, tuple[str, ...]] = {
     "CLICK-MOUSE": ("CMD",),
     "EXECUTE": ("CMD",),
     "PREPARE": ("CMD", "STYLE", "HAND", "FINGER", "R", "THETA"),
+    # the imaginal-action buffer's requests
+    "GENERIC-ACTION": ("ACTION", "SLOTS", "RESULT"),
+    "SIMPLE-ACTION": ("ACTION", "SLOTS", "SIMPLE"),
 }
 
 # Slots a request to each buffer takes when it names no chunk-type (ACT-R 7 style).
@@ -64,6 +68,7 @@ REQUEST_SLOTS: dict[str, tuple[str, ...]] = {
     "VISUAL-LOCATION": CHUNK_TYPES["VISUAL-LOCATION"] + ("SET-VISLOC-DEFAULT",),
     "VISUAL": ("CMD", "SCREEN-POS", "SCALE", "OBJECT", "LOCATION", "CLEAR"),
     "MANUAL": ("CMD", "KEY", "HAND", "FINGER", "R", "THETA", "LOC", "OBJECT", "TO-KEY", "OFFSETS", "STYLE", "CLEAR"),
+    "IMAGINAL-ACTION": ("ACTION", "SLOTS", "SIMPLE"),
 }
 
 # The buffers of modules whose times ACT-R varies with :randomize-time and this project does not.
@@ -92,7 +97,7 @@ SGP_PARAMETERS: frozenset[str] = frozenset(
         "ALPHA ANS BLC BLL CHAR-PER-SYLLABLE CMDT DAT DCNN DECLARATIVE-FINST-SPAN "
         "DECLARATIVE-NUM-FINSTS DIGIT-DETECT-DELAY DIGIT-DURATION DIGIT-RECODE-DELAY DO-NOT-HARVEST DO-NOT-QUERY EGS "
         "EPL ER ESC GA IMAGINAL-ACTIVATION IMAGINAL-DELAY IU LE LF LHST MAS MD MODEL-WARNINGS MP MS NCNAR "
-        "NEEDS-MOUSE NSJI NU OL OVERSTUFF-AURAL-LOCATION PAS PCT RANDOMIZE-TIME RETRIEVAL-ACTIVATION RHST "
+        "NEEDS-MOUSE NSJI NU OL OVERSTUFF-AURAL-LOCATION PAS PCT PPM RANDOMIZE-TIME RETRIEVAL-ACTIVATION RHST "
         "RT SACT SEED SHOW-FOCUS CST SIM-HOOK CACHE-SIM-HOOK-RESULTS SOUND-DECAY-TIME STYLE-WARNINGS SUBVOCALIZE-DETECT-DELAY SYLLABLE-RATE "
         "TONE-DETECT-DELAY TONE-RECODE-DELAY TRACE-DETAIL TRACE-FILTER TT UL ULT UNSTUFF-AURAL-LOCATION UT "
         "V VIDT VPFT "
@@ -132,7 +137,6 @@ SGP_REFUSED: dict[str, str] = {
 SGP_NIL_ONLY: dict[str, str] = {
     ":ACT": "the activation trace is not printed", ":CRT": "the conflict-resolution trace is not printed",
     ":UTRACE": "the utility trace is not printed",
-    ":PPM": "partial matching of productions is not implemented",
 }
 
 # Parameters a model may set only to T (their default): the alternative is not built.

@@ -60,6 +60,17 @@ MODELS = {
     "compile_vision": "production compilation of the perceptual style with the visual and visual-location buffers, "
                       "with utility learning and noise (seeded)",
     "chunk_names": "chunks by name alone: define-chunks and add-dm of bare names, an empty retrieval request",
+    "var_slots": "slot names given by variables (dynamic pattern matching): bound in one buffer, tested in another "
+                 "and in the same buffer, a negated test, a modification and requests naming their slots so",
+    "var_slots_negated": "var_slots with a goal naming another value: a negated test of a slot a variable names",
+    "var_slots_extend": "slots variables name that no chunk has yet: EXTEND-BUFFER-CHUNK for a modification, a "
+                        "modification request and an overwrite, a request extending them unseen; :cst with the "
+                        "slot names instantiated",
+    "compile_safe": "production compilation of !safe-eval! and !safe-bind!: a first production's !safe-bind! "
+                    "action made its value, the second's carried over, two !safe-bind! conditions computing the "
+                    "same made one, renamed variables, composed productions composed again",
+    "ppm": ":ppm, partial matching of productions: a constant and a bound variable's value matched by similarity, "
+           "the mismatch penalty in the utility, :cst showing [wanted, found, similarity]",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
     "vis_merge": "a location merged into memory and attended again finds the newer feature (ACT-R's merged chunk "
                   "extensions) with no random draw, seeded retrievals after it",
@@ -122,8 +133,14 @@ MODELS = {
     "condition_defaults": "conditions isa a chunk-type with default slot values (inherited): the defaults tested, "
                           "replaced by a test of the slot, kept beside a negated one",
     "utility_alpha": "utility learning's α·(R − U) as a product of single floats (the default :alpha 0.2)",
+    "cst_requests": ":cst prints an isa request with the defaults its type gives (vision's move-attention, the "
+                    "manual module's move-cursor and click-mouse, a retrieval's chunk-type)",
+    "imaginal_action": "the imaginal-action buffer: simple actions giving a chunk, nothing (the error state) and a "
+                       "chunk's spec (the module left busy, as in Lisp), a generic action naming set-imaginal-free",
+    "vis_merge_scene": "vision: a cleared location copy merged into an equal one of a deleted scene stands for the "
+                       "new feature, so attending it chooses no twin at random (seeded draws after it)",
 }
-NOISY = ["vis_merge", "conflict_set", "vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent", "vis_more", "compile_vision", "vis_attend", "vis_stuff",
+NOISY = ["vis_merge", "conflict_set", "vis_constraints", "manual_noise", "compile_noise", "noise_retrieval", "noise_utility", "randomize_time", "randomize_voice", "partial_negated", "er_ties", "er_ties_noesc", "noise_recent", "vis_more", "compile_vision", "vis_attend", "vis_stuff", "vis_merge_scene",
          "noise_recent_partial", "spreading", "procedural_params"]
 
 

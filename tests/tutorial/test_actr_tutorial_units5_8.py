@@ -128,3 +128,56 @@ def test_bst_seeded_as_in_lisp_chooses_and_learns_what_lisp_actr_does(home):
     choice, time, *utilities = ast.literal_eval(result_of(out))
     assert (choice, time) == ("over", 6475)
     assert utilities == pytest.approx([13, 13, 10.96, 10, 10.132784, 10.347803, 3.9900002], abs=1e-6)
+
+
+def test_bst_seeded_over_its_15_problems_stays_in_step_with_lisp_actr(home):
+    # Lisp ACT-R, bst.lisp loaded, (sgp :seed (42 0)) and (bst-set nil nil *exp-stims*): these
+    # choices, done at 129.723 s with these :u (problem 2 on re-attends the Reset button's location
+    # merged in memory with problem 1's, which must not draw a number)
+    out = script(home, "import bst, actr\nactr.set_parameter_value(':seed', [42, 0])\n"
+                       "choices = bst.bst_set(False, False, bst.exp_stims)\n"
+                       "print('RESULT', [choices, actr.get_time()] + [actr.spp(p, ':u')[0][0] for p in "
+                       "['decide-over', 'decide-under', 'force-over', 'force-under', 'move-mouse', 'click-mouse', "
+                       "'read-done']])")
+    choices, time, *utilities = ast.literal_eval(result_of(out))
+    assert choices == ["over", "under", "over", "under", "over", "under", "under", "over", "over", "over",
+                       "under", "over", "over", "under", "over"]
+    assert time == 129723
+    assert utilities == pytest.approx([13, 13.6352005, 11.515442, 4.4037547, 15.219434, 15.56928, 19.248074],
+                                      abs=1e-6)
+
+
+def test_bst_ppm_seeded_over_its_15_problems_is_lisp_actrs(home):
+    # unit 8's building-sticks model with partial matching and the imaginal-action buffer; Lisp
+    # ACT-R, bst-ppm.lisp loaded, (sgp :seed (42 0)) and (bst-set nil nil *exp-stims*): these
+    # choices, done at 127.238 s with these :u
+    out = script(home, "import bst_ppm, actr\nactr.set_parameter_value(':seed', [42, 0])\n"
+                       "choices = bst_ppm.bst_set(False, False, bst_ppm.exp_stims)\n"
+                       "print('RESULT', [choices, actr.get_time()] + [actr.spp(p, ':u')[0][0] for p in "
+                       "['decide-over', 'decide-under']])")
+    choices, time, *utilities = ast.literal_eval(result_of(out))
+    assert choices == ["under", "under", "over", "under", "over", "under", "over", "over", "over", "over",
+                       "under", "under", "under", "over", "under"]
+    assert time == 127238
+    assert utilities == pytest.approx([10.368639, 6.7291136], abs=1e-6)
+
+
+def test_bst_ppm_fits_as_unit8_reports(home):
+    # unit 8, 100 runs: CORRELATION 0.876, MEAN DEVIATION 13.619, DECIDE-OVER 11.8611, DECIDE-UNDER
+    # 7.2320; Lisp ACT-R's own 100 runs here (seeds 1 and 2): 0.831 / 15.864 / 11.81 / 7.21 and
+    # 0.849 / 14.873 / 11.99 / 7.06
+    out = script(home, "import bst_ppm\nbst_ppm.experiment(100)")
+    assert figure(out, "CORRELATION") >= 0.78
+    assert figure(out, "MEAN DEVIATION") <= 18
+    overshoot = rows(out, "MEAN DEVIATION")
+    assert len(overshoot) == 15 and overshoot[0] < 35 and overshoot[4] > 75 and overshoot[11] < 35
+    assert abs(figure(out, r"decide-over\s*") - 11.86) < 0.6
+    assert abs(figure(out, r"decide-under\s*") - 7.23) < 0.6
+
+
+def test_past_tense_starting_model_inflects_nothing_as_in_lisp_actr(home):
+    # unit 7's past-tense model comes unfinished (the modeler adds its productions): Lisp ACT-R's
+    # (past-tense-trials 200) prints this row and warns of the missing reward on each trial
+    out = script(home, "import past_tense\npast_tense.trials(200)")
+    assert re.search(r"^\s+200\s+0\.000\s+0\.000\s+1\.000\s+0\.000$", out, re.M)
+    assert out.count("Model did not receive a reward when given") == 200
