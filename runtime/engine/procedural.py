@@ -259,7 +259,10 @@ class Procedural(Module):
     def reset(self) -> None:
         super().reset()
         self._waiting = None
-        self._due = None
+        # ACT-R resolves conflicts once at the reset's time whatever the model holds, so a model
+        # whose buffers were filled without an event (set-buffer-chunk) still starts
+        self._due = self.schedule_ms(0, self.conflict_resolution, details="CONFLICT-RESOLUTION",
+                                     priority=MIN, output="medium", maintenance=True)
         self._fired_since_reward = []
         self.firings = 0
         self.last_fired = None
@@ -453,7 +456,8 @@ class Procedural(Module):
             self._selected(chosen, bindings)
 
     def wait_for_change(self) -> None:
-        """At the start of a run: resolve conflicts once something happens, unless already due."""
+        """At the start of a run: resolve conflicts once something happens, unless already due
+        (as it is at a reset)."""
         skip = self.model.do_not_harvest()
         unasked = self.model.do_not_query()
         # ACT-R gives a production without an spp :u the :iu in force when its utility is first used

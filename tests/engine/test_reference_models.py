@@ -14,6 +14,7 @@ REFERENCE = Path(__file__).resolve().parents[2] / "tests" / "data" / "reference"
 
 # model → what it shows
 MODELS = {
+    "start_without_event": "a goal set by set-buffer-chunk (no event): the reset's conflict resolution at 0 starts it",
     "noise_retrieval": "transient and permanent activation noise, chunks of two slot signatures",
     "noise_utility": "utility noise, a production below :ut",
     "randomize_time": ":randomize-time with :vpft and :vidt, with utility noise",
