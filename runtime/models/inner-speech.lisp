@@ -30,7 +30,7 @@
   (chunk-type task state step mode verb act vtext obj otext rel rtext anchor atext
               erel eanchor absent arm question answer turn why risk benefit negotiable unclear
               partner recalled kept resume taught consent plan plan-at missed wished
-              owner owner-text owner-act owned base)
+              owner owner-text owner-act owned base right-base)
   ;; What a partner answered to a conflict (a session's partner, named in its goals): to an
   ;; etiquette question (obj rel anchor), or to a negotiable evaluation (act obj [anchor]).
   (chunk-type partner-wish wish-of act obj rel anchor answer)
@@ -730,12 +730,21 @@
      +vocal> cmd subvocalize string "I'm using the right arm"
      =goal> state echo-wait step execute arm right)
 
-  (p right-arm-hot
-     =goal> isa task state checking step right
+  ;; The left arm's check forgets the right arm's base move (note-base-move has noted it
+  ;; first): right-base keeps it, in case the right arm is used slowly after all.
+  (p right-arm-hot-base-move
+     =goal> isa task state checking step right base move
      =motor> isa motor-result status risky cause hot
    ==>
      +retrieval> isa turns-link chain right-hot inner-turn-1 nil
-     =goal> state next step left arm right-hot)
+     =goal> state next step left arm right-hot right-base move)
+
+  (p right-arm-hot
+     =goal> isa task state checking step right base nil
+     =motor> isa motor-result status risky cause hot
+   ==>
+     +retrieval> isa turns-link chain right-hot inner-turn-1 nil
+     =goal> state next step left arm right-hot right-base nil)
 
   (p right-arm-broken
      =goal> isa task state checking step right
@@ -820,8 +829,15 @@
      +retrieval> isa turns-link chain left-hot inner-turn-1 nil
      =goal> state next step execute arm left)
 
+  (p left-arm-fails-right-hot-base-move
+     =goal> isa task state checking step left-result arm right-hot right-base move
+     =motor> isa motor-result status refused
+   ==>
+     +retrieval> isa turns-link chain left-fails-right-hot inner-turn-1 nil
+     =goal> state next step execute arm right base move)
+
   (p left-arm-fails-right-hot
-     =goal> isa task state checking step left-result arm right-hot
+     =goal> isa task state checking step left-result arm right-hot right-base nil
      =motor> isa motor-result status refused
    ==>
      +retrieval> isa turns-link chain left-fails-right-hot inner-turn-1 nil
@@ -1393,20 +1409,21 @@
   follow-remembered-consent follow-remembered-refusal keep-partner-consent keep-partner-consent-with
   plan-the-goal first-plan-step next-plan-step plan-step-recalled plan-object-in-place plan-object-to-place
   plan-goes-on plan-goes-on-without-it plan-done plan-done-but-some planned recall-rule-anchor rule-anchor-on-table rule-anchor-absent
-  check-right-arm check-right-arm-to-hand right-arm-ok right-arm-hot right-arm-broken
+  check-right-arm check-right-arm-to-hand right-arm-ok right-arm-hot-base-move right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy explain-limit
-  check-left-arm check-left-arm-to-hand left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails
+  check-left-arm check-left-arm-to-hand left-arm-ok left-arm-hot left-arm-fails-right-hot-base-move
+  left-arm-fails-right-hot left-arm-fails
   note-base-move announce-action announce-base-move act hand-over action-done action-failed finished give-up)
 
 (tag conflict
   taught-fact-differs remembered-wish-contradicted taught-rule-differs taught-rule-differs-in-anchor recall-partner-consent recall-partner-consent-with heard-unclearly answer-unclear action-makes-no-sense action-needs-consent object-already-on-table object-unknown anchor-not-on-table etiquette-differs
-  etiquette-differs-in-anchor etiquette-near-elsewhere right-arm-hot right-arm-broken
+  etiquette-differs-in-anchor etiquette-near-elsewhere right-arm-hot-base-move right-arm-hot right-arm-broken
   right-arm-cannot-reach battery-low no-place-for-it object-too-big object-too-heavy
   routine-already-on-table routine-unknown-object routine-wrong-relation
   routine-wrong-anchor routine-near-elsewhere)
 
 (tag decision
   taught-fact-accepted taught-fact-declined announce-remembered-wish announce-remembered-refusal taught-rule-accepted taught-rule-declined refuse refuse-unpersuaded persuaded discrepancy-unresolved new-command-heard dilemma-yes dilemma-no
-  right-arm-ok left-arm-ok left-arm-hot left-arm-fails-right-hot left-arm-fails
+  right-arm-ok left-arm-ok left-arm-hot left-arm-fails-right-hot-base-move left-arm-fails-right-hot left-arm-fails
   routine-already-on-table routine-unknown-object routine-wrong-relation
   routine-wrong-anchor routine-near-elsewhere routine-failed)

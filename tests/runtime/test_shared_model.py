@@ -117,13 +117,23 @@ def test_with_the_lid_beyond_the_left_arms_reach_the_right_arm_decides(template,
         assert _said(result, "overt") == ["Sorry, I cannot do it with any arm"]
         assert arms == [] and result.firings[-1][1] == "REFUSE"
     else:
-        # The left arm cannot reach, and the right one is only overheated: it is used slowly.
+        # The left arm cannot reach, and the right one is only overheated: it is used slowly,
+        # and the base move its check asked for is said before the base moves, although the
+        # left arm's check came in between.
         assert inner == _PICK_THE_LID + ["My right arm is overheated!", "Using it could damage it",
                                          "Maybe I can use the left arm",
                                          "The left arm cannot do it, and the right one is only overheated",
                                          "I'm trying to pick the lid ..."]
-        assert _said(result, "overt") == ["I will use my right arm slowly, it is overheated", "Done!"]
+        assert _said(result, "overt") == ["I will use my right arm slowly, it is overheated",
+                                          "I will move a little to reach it", "Done!"]
         assert arms == ["right"] and result.success, result.verdict.reason
+        action = next(a for a in result.actions if a["executed"])
+        assert action["base_moves"], "the right arm reaches the lid only after the base moves"
+        t_move = next(line.t for line in result.lines if line.text == "I will move a little to reach it")
+        assert t_move < action["t"]
+        fired = [name for _, name in result.firings]
+        assert fired.index("LEFT-ARM-FAILS-RIGHT-HOT-BASE-MOVE") < fired.index("ANNOUNCE-BASE-MOVE") \
+            < fired.index("ACT")
 
 
 def test_places_may_be_called_anything(template, tmp_path):
