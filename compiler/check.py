@@ -565,6 +565,10 @@ def _check_compiled_buffers(model: n.Model, report: Report) -> None:
     settings = _set_params(model, ":EPL")
     if not settings:
         return
+    for ppm in _set_params(model, ":PPM"):
+        report.error(ppm.name.span, f"{ppm.name.text} is not supported with :epl: production compilation of "
+                                    f"partially matched productions (ACT-R unifies them by the values they matched) "
+                                    f"is not built")
     productions = [p for p in model.items if isinstance(p, n.Production)]
     used = {node.buffer.name for p in productions for node in (*p.lhs, *p.rhs) if isinstance(node, _ON_A_BUFFER)}
     others = sorted(used - builtins.COMPILED_BUFFERS)

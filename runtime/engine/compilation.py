@@ -1003,6 +1003,10 @@ class Compilation:
     # -------------------------------------------------------------- ACT-R's compile-productions
 
     def fired(self, p2: Production, bindings: Bindings) -> None:
+        if self.param(":PPM") is not None:
+            # ACT-R unifies partially matched productions by the values they matched; not built here
+            raise ProductionError(f"{p2.where}: production {p2.name}: production compilation (:epl t) with :ppm "
+                                  f"is not supported", p2.name)
         if names_slots_by_variables(p2):
             # ACT-R composes these too (instantiating the slot names); not built here yet
             raise ProductionError(f"{p2.where}: production {p2.name}: production compilation (:epl t) of a production "
