@@ -235,6 +235,7 @@ class Shape:
     invalid: str | None  # why it cannot be compiled at all
     not_first: str | None  # why it cannot be the first of a pair
     user: bool  # a production of the model, not one compilation made
+    dynamic: bool = False  # it names slots by variables
     standard: tuple | None = None  # the canonical form duplicates are found by
 
 
@@ -307,7 +308,8 @@ def shape(p: Production, user: bool) -> Shape:
                                   + find_variables([slots for op, name, slots in rhs
                                                     if op != "!" or name == "OUTPUT" or name in _SAFE])
                                   + [buffer_var(b) for b in lhs_buffers])
-    return Shape(lhs, rhs, lhs_buffers, rhs_buffers, indices, variables, _invalid(lhs, rhs), _not_first(rhs), user)
+    return Shape(lhs, rhs, lhs_buffers, rhs_buffers, indices, variables, _invalid(lhs, rhs), _not_first(rhs), user,
+                 names_slots_by_variables(p))
 
 
 _SAFE = ("SAFE-EVAL", "SAFE-BIND")
@@ -1003,16 +1005,16 @@ class Compilation:
     # -------------------------------------------------------------- ACT-R's compile-productions
 
     def fired(self, p2: Production, bindings: Bindings) -> None:
+        s2 = self.shape(p2)
+        if s2.dynamic:
+            # ACT-R composes these too (instantiating the slot names); not built here yet
+            raise ProductionError(f"{p2.where}: production {p2.name}: production compilation (:epl t) of a production "
+                                  f"whose slots are named by variables is not supported", p2.name)
         if self.param(":PPM") is not None:
             # ACT-R unifies partially matched productions by the values they matched; not built here
             raise ProductionError(f"{p2.where}: production {p2.name}: production compilation (:epl t) with :ppm "
                                   f"is not supported", p2.name)
-        if names_slots_by_variables(p2):
-            # ACT-R composes these too (instantiating the slot names); not built here yet
-            raise ProductionError(f"{p2.where}: production {p2.name}: production compilation (:epl t) of a production "
-                                  f"whose slots are named by variables is not supported", p2.name)
         self.say(f"Production Compilation process started for {p2.name}")
-        s2 = self.shape(p2)
         b2 = [[("var", k), v] for k, v in bindings.items()]
         previous = self.previous
         if s2.invalid is not None:
