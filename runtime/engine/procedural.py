@@ -274,6 +274,10 @@ class Procedural(Module):
             p.fixed = False
             p.last_utility = None
         self.compilation.reset()
+        # ACT-R's reset schedules the first conflict resolution, so a model whose buffers start
+        # empty resolves once at the start too
+        self._due = self.schedule_ms(0, self.conflict_resolution, details="CONFLICT-RESOLUTION", priority=MIN,
+                                     output="medium", maintenance=True)
 
     def find(self, name: str) -> Production | None:
         return self._by_name.get(name)

@@ -71,6 +71,8 @@ MODELS = {
                     "same made one, renamed variables, composed productions composed again",
     "ppm": ":ppm, partial matching of productions: a constant and a bound variable's value matched by similarity, "
            "the mismatch penalty in the utility, :cst showing [wanted, found, similarity]",
+    "first_resolution": "the first conflict resolution comes with the reset: a model whose buffers all start "
+                        "empty resolves once at 0",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
     "vis_merge": "a location merged into memory and attended again finds the newer feature (ACT-R's merged chunk "
                   "extensions) with no random draw, seeded retrievals after it",
