@@ -259,10 +259,7 @@ class Procedural(Module):
     def reset(self) -> None:
         super().reset()
         self._waiting = None
-        # ACT-R resolves conflicts once at the reset's time whatever the model holds, so a model
-        # whose buffers were filled without an event (set-buffer-chunk) still starts
-        self._due = self.schedule_ms(0, self.conflict_resolution, details="CONFLICT-RESOLUTION",
-                                     priority=MIN, output="medium", maintenance=True)
+        self._due = None
         self._fired_since_reward = []
         self.firings = 0
         self.last_fired = None
