@@ -94,7 +94,7 @@ FEATURE_PARAMETERS: tuple[str, ...] = (":X-SLOT", ":Y-SLOT", ":Z-SLOT")
 
 SGP_PARAMETERS: frozenset[str] = frozenset(
     ":" + name for name in (
-        "ALPHA ANS BLC BLL CHAR-PER-SYLLABLE CMDT DAT DCNN DECLARATIVE-FINST-SPAN "
+        "ACT ALPHA ANS BLC BLL CHAR-PER-SYLLABLE CMDT DAT DCNN DECLARATIVE-FINST-SPAN "
         "DECLARATIVE-NUM-FINSTS DIGIT-DETECT-DELAY DIGIT-DURATION DIGIT-RECODE-DELAY DO-NOT-HARVEST DO-NOT-QUERY EGS "
         "EPL ER ESC GA IMAGINAL-ACTIVATION IMAGINAL-DELAY IU LE LF LHST MAS MD MODEL-WARNINGS MP MS NCNAR "
         "NEEDS-MOUSE NSJI NU OL OVERSTUFF-AURAL-LOCATION PAS PCT PPM RANDOMIZE-TIME RETRIEVAL-ACTIVATION RHST "
@@ -135,7 +135,7 @@ SGP_REFUSED: dict[str, str] = {
 # What this project does not have, where the parameter's default (NIL) turns it off: a model may
 # set these only to NIL (traces not printed, partial matching of productions not done).
 SGP_NIL_ONLY: dict[str, str] = {
-    ":ACT": "the activation trace is not printed", ":CRT": "the conflict-resolution trace is not printed",
+    ":CRT": "the conflict-resolution trace is not printed",
     ":UTRACE": "the utility trace is not printed",
 }
 

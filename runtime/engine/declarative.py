@@ -26,11 +26,14 @@ from __future__ import annotations
 
 import math
 from collections import defaultdict
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+
 from runtime.engine import lisp
+from runtime.engine.actr_random import single
 from runtime.engine.buffers import Buffer
 from runtime.engine.chunks import Chunk, MergeKey, is_chunk_value
 from runtime.engine.errors import LispError
@@ -69,6 +72,27 @@ def _listed(chunk: Chunk) -> tuple[int, int]:
 def _listed_first(chunk: Chunk) -> tuple[int, int]:
     """The reverse of `_listed`, the order partial matching scores chunks in."""
     return chunk.dm_group, chunk.dm_order
+
+
+def _f(x: float) -> str:
+    """A number as ACT-R's ~f prints its single-floats: plain notation, the shortest digits."""
+    return np.format_float_positional(np.float32(x), unique=True, trim="0")
+
+
+def _silent(text: str) -> None:
+    """The lines of an :act level that does not show them."""
+
+
+def _trace_best(out: Callable[[str], None], chunk: Chunk, a: float, best: list[Chunk], best_a: float,
+                shown: float) -> None:
+    """ACT-R's :act line on how a newly scored chunk (activation `a`, printed as `shown`) stands
+    against the best so far."""
+    if not best:
+        out(f"Chunk {chunk.name} has the current best activation {_f(shown)}")
+    elif a == best_a:
+        out(f"Chunk {chunk.name} matches the current best activation {_f(shown)}")
+    elif a > best_a:
+        out(f"Chunk {chunk.name} is now the current best with activation {_f(shown)}")
 
 
 @dataclass(frozen=True, slots=True)
@@ -254,36 +278,45 @@ class Declarative(Module):
 
     def base_level(self, chunk: Chunk) -> float:
         values = self.model.params.values
-        d = values[":BLL"]
-        if d is None:
+        if values[":BLL"] is None:
             return chunk.base_level if chunk.base_level is not None else values[":BLC"]
+        return self._learned(chunk) + values[":BLC"]
+
+    def _kept_references(self, chunk: Chunk) -> Sequence[float]:
+        """The reference times :ol keeps, oldest first."""
+        ol = self.model.params.values[":OL"]
+        return chunk.ref_times_ms if ol is None else chunk.ref_times_ms[-ol:] if ol is not True else ()
+
+    def _learned(self, chunk: Chunk) -> float:
+        """B_i of base-level learning, before :blc."""
+        values = self.model.params.values
         now = self.now_ms
-        ol = values[":OL"]
-        refs = chunk.ref_times_ms if ol is None else chunk.ref_times_ms[-ol:] if ol is not True else ()
-        ages = [(now - t) / 1000 for t in reversed(refs)]
-        return base_level_learned(chunk.n_refs, (now - chunk.creation_ms) / 1000, ages, d, ol) + values[":BLC"]
+        ages = [(now - t) / 1000 for t in reversed(self._kept_references(chunk))]
+        return base_level_learned(chunk.n_refs, (now - chunk.creation_ms) / 1000, ages, values[":BLL"], values[":OL"])
 
     def sources(self) -> list[tuple[Any, float]]:
         """(j, W_j) for every slot value j of the chunks in source buffers."""
+        return [(j, w / len(js)) for _, _, w, js in self._source_buffers() for j in js]
+
+    def _source_buffers(self) -> list[tuple[str, str, float, list[Any]]]:
+        """(buffer, its chunk, W, the chunk's slot values that are chunks) of every buffer spreading."""
         values = self.model.params.values
         if values[":MAS"] is None:
             return []
-        out: list[tuple[Any, float]] = []
+        out: list[tuple[str, str, float, list[Any]]] = []
         store = self.model.chunks
         for buffer in self.model.buffers.buffers.values():
             if buffer.activation_param is None or buffer.chunk is None:
                 continue
             w = values[buffer.activation_param]
-            js = [store.canonical(v) for v in buffer.chunk.slots.values() if is_chunk_value(v)]
-            if w and js:
-                out.extend((j, w / len(js)) for j in js)
+            if w:
+                out.append((buffer.name, buffer.chunk.name, w,
+                            [store.canonical(v) for v in buffer.chunk.slots.values() if is_chunk_value(v)]))
         return out
 
     def sji(self, j: Any, chunk: Chunk) -> float:
         """S_ji = S − ln(fan_j / n_ji), 0 when j is not associated with the chunk."""
-        canonical = self.model.chunks.canonical
-        n = sum(1 for v in chunk.slots.values() if is_chunk_value(v) and canonical(v) == j)
-        n += j == chunk.name
+        n = self._links(j, chunk)
         if not n:
             return 0.0
         value = self.model.params.values[":MAS"] - math.log(self.fan(j) / n)
@@ -294,14 +327,22 @@ class Declarative(Module):
             return 0.0
         return value
 
+    def _links(self, j: Any, chunk: Chunk) -> int:
+        """n_ji: the chunk's slots holding j, plus one when j is the chunk itself."""
+        canonical = self.model.chunks.canonical
+        return sum(1 for v in chunk.slots.values() if is_chunk_value(v) and canonical(v) == j) + (j == chunk.name)
+
     def spreading(self, chunk: Chunk, sources: list[tuple[Any, float]]) -> float:
         return sum(w * self.sji(j, chunk) for j, w in sources)
 
     def similarity(self, a: Any, b: Any) -> float:
         values = self.model.params.values
         hooked = self._hooked_similarity(values[":SIM-HOOK"], a, b, values[":CACHE-SIM-HOOK-RESULTS"] is True)
-        if hooked is not None:
-            return hooked
+        return self._listed_similarity(a, b) if hooked is None else hooked
+
+    def _listed_similarity(self, a: Any, b: Any) -> float:
+        """The similarity of two values from set-similarities, :ms and :md."""
+        values = self.model.params.values
         if not (is_chunk_value(a) and is_chunk_value(b)):
             return values[":MS"] if slot_equal(a, b) else values[":MD"]
         found = self.similarities.get((a, b))
@@ -368,6 +409,117 @@ class Declarative(Module):
             pas = self.model.params.values[":PAS"]
             chunk.permanent_noise = self.rng.noise(pas) if pas else 0.0
         return chunk.permanent_noise
+
+    def traced_activation(self, chunk: Chunk, scored: Sequence[tuple[str, str, Any]], mp: float | None,
+                          medium: bool) -> tuple[float, float]:
+        """`activation` (the same value from the same draws) and the activation ACT-R prints for it,
+        printing ACT-R's :act lines as it goes: the components at medium and high, the total at
+        every level. ACT-R computes the printed numbers in single floats, step by step, so the
+        numbers shown are worked out so too."""
+        values = self.model.params.values
+        out = self.model.output if medium else _silent
+        out(f"Computing activation for chunk {chunk.name}")
+        out("Computing base-level")
+        a = self.base_level(chunk)
+        blc = single(values[":BLC"])
+        if values[":BLL"] is not None:
+            out(f"Starting with blc: {_f(blc)}")
+            learned = NO_REFERENCES
+            if chunk.n_refs > 0:
+                refs = list(reversed(self._kept_references(chunk)))
+                n = int(chunk.n_refs) if float(chunk.n_refs).is_integer() else chunk.n_refs
+                out(f"Computing base-level from {n} references ({' '.join(f'{t / 1000:.3f}' for t in refs)})")
+                out(f"  creation time: {chunk.creation_ms / 1000:.3f} decay: {_f(values[':BLL'])}  "
+                    f"Optimized-learning: {lisp.lisp_repr(values[':OL'])}")
+                learned = self._single_learned(chunk, refs)
+                out(f"base-level value: {_f(learned)}")
+            shown = single(blc + learned)
+        else:
+            shown = blc if chunk.base_level is None else single(chunk.base_level)
+            out(f"User provided chunk base-level: {_f(shown)}" if chunk.base_level is not None
+                else f"Starting with blc: {_f(shown)}")
+        out(f"Total base-level: {_f(shown)}")
+        if values[":MAS"] is not None:
+            out("Computing activation spreading from buffers")
+            spread = shown_spread = 0.0
+            for buffer, held, w, js in self._source_buffers():
+                out(f"  Spreading {_f(w)} from buffer {buffer} chunk {held}")
+                out(f"    sources of activation are: {lisp.lisp_repr(('list', tuple(js)))}")
+                level = single(single(w) / len(js)) if js else 0.0
+                for j in js:
+                    sji = self.sji(j, chunk)
+                    shown_sji = 0.0 if sji == 0.0 else single(
+                        single(values[":MAS"]) - single(math.log(single(self.fan(j) / self._links(j, chunk)))))
+                    out(f"    Spreading activation  {_f(single(level * shown_sji))} from source {j} level  "
+                        f"{_f(level)} times Sji {_f(shown_sji)}")
+                    spread += w / len(js) * sji
+                    shown_spread = single(shown_spread + single(level * shown_sji))
+            out(f"Total spreading activation: {_f(shown_spread)}")
+            a += spread
+            shown = single(shown + shown_spread)
+        if mp is not None:
+            pm, shown_pm = self._traced_mismatch(chunk, scored, mp, out)
+            a += pm
+            shown = single(shown + shown_pm)
+        ans = values[":ANS"]
+        transient = self.rng.noise(ans) if ans else 0.0
+        permanent = self._permanent_noise(chunk)
+        out(f"Adding transient noise {_f(transient)}")
+        out(f"Adding permanent noise {_f(permanent)}")
+        if ans:
+            a += transient
+        a += permanent
+        shown = single(shown + single(single(transient) + single(permanent)))
+        self.model.output(f"Chunk {chunk.name} has an activation of: {_f(shown)}")
+        return a, shown
+
+    def _single_learned(self, chunk: Chunk, refs: list[float]) -> float:
+        """B_i before :blc as ACT-R works it out, in single floats over whole-ms ages (the
+        references, most recent first, are those :ol keeps)."""
+        values = self.model.params.values
+        d, ol, n = single(values[":BLL"]), values[":OL"], chunk.n_refs
+        now = self.now_ms
+        scale = single(math.log(single(0.001 ** -d)))
+        if ol is True:
+            life = single(max(0.05, single((now - chunk.creation_ms) / 1000)))
+            return single(math.log(single(single(n * single(life ** -d)) / single(1 - d))))
+        value = 0.0
+        for t in refs:
+            value = single(value + single(max(50.0, now - t) ** -d))
+        if ol is not None and n > ol and refs:
+            power = single(1 - d)
+            last, born = refs[-1], chunk.creation_ms
+            value = single(value + single(
+                single((n - ol) * single(single(max(0.0, now - born) ** power) - single(max(0.0, now - last) ** power)))
+                / single(max(50.0, last - born) * power)))
+        return single(single(math.log(value)) + scale)
+
+    def _traced_mismatch(self, chunk: Chunk, tests: Sequence[tuple[str, str, Any]], mp: float,
+                         out: Callable[[str], None]) -> tuple[float, float]:
+        """`mismatch` and the single-float total ACT-R prints, with its lines for each slot compared."""
+        values = self.model.params.values
+        ms, md = values[":MS"], values[":MD"]
+        out("Computing partial matching component")
+        total = shown_total = 0.0
+        for op, slot, v in tests:
+            have = self.model.chunks.canonical(chunk.slots.get(slot))
+            out(f"  comparing slot {slot}")
+            out(f"  Requested: {op} {lisp.lisp_repr(v)}  Chunk's slot value: {lisp.lisp_repr(have)}")
+            hooked = self._hooked_similarity(values[":SIM-HOOK"], v, have, values[":CACHE-SIM-HOOK-RESULTS"] is True)
+            sim = self._listed_similarity(v, have) if hooked is None else hooked
+            out(f"  similarity: {_f(sim)}" if hooked is None else f"  similarity hook returns: {_f(sim)}")
+            if op == "=":
+                effect, shown = mp * sim, single(single(mp) * single(sim))
+            elif sim == ms:
+                effect, shown = mp * md, single(single(mp) * single(md))
+            else:
+                out("  negation test with similarity not ms has no effect")
+                effect = shown = 0.0
+            out(f"  effective similarity value is {_f(shown)}")
+            total += effect
+            shown_total = single(shown_total + shown)
+        out(f"Total similarity score {_f(shown_total)}")
+        return total, shown_total
 
     def latency_ms(self, activation: float) -> int:
         # ACT-R keeps :lf in whole ms and rounds the product
@@ -455,29 +607,47 @@ class Declarative(Module):
             else:
                 if all(compare(op, canonical(slots.get(slot)), v) for op, slot, v in other):
                     matching.append(chunk)
-        random = values[":ANS"] or values[":PAS"] or values[":ER"]
-        if random and len(matching) > 1:
+        act = values[":ACT"]
+        # ACT-R's order matters to the draws, and to the :act trace
+        if (act is not None or values[":ANS"] or values[":PAS"] or values[":ER"]) and len(matching) > 1:
             if recent is not None and recently is True:
                 # ACT-R takes the marked chunks in the order of its finsts, oldest first
                 rank = {name: i for i, name in enumerate(recent)}
                 matching.sort(key=lambda c: rank[c.name], reverse=partial)
             else:
                 matching.sort(key=_listed_first if partial else _listed)
+        if act is not None and not partial and act != "LOW":
+            for chunk in matching:
+                self.model.output(f"Chunk {chunk.name} matches")
         if not esc:
             return Retrieval(self._pick(matching), None, 0)  # ACT-R picks among them as they are listed
         sources = self.sources()
         best: list[Chunk] = []
         best_a = -math.inf
+        shown: dict[str, float] = {}  # under :act, the activations ACT-R prints
         for chunk in matching:
-            a = self.activation(chunk, sources, scored, mp=mp)
+            if act is None:
+                a = self.activation(chunk, sources, scored, mp=mp)
+            else:
+                a, shown[chunk.name] = self.traced_activation(chunk, scored, mp, act != "LOW")
+                _trace_best(self.model.output if act != "LOW" else _silent, chunk, a, best, best_a,
+                            shown[chunk.name])
             if not best or a > best_a:
                 best, best_a = [chunk], a
             elif a == best_a:
                 best.append(chunk)
         if not best or best_a < threshold:
+            if act is not None:
+                self.model.output(f"No chunk above the retrieval threshold: {_f(threshold)}" if best
+                                  else "No matching chunk found retrieval failure")
             return Retrieval(None, None, self.latency_ms(threshold))
         # ACT-R gathers the tied by pushing each onto its list: the last scored comes first
-        return Retrieval(self._pick(best[::-1]), best_a, self.latency_ms(best_a))
+        chosen = self._pick(best[::-1])
+        if act is not None and chosen is not None:
+            value = _f(shown[chosen.name])
+            self.model.output(f"Chunk {chosen.name} with activation {value} is the best" if len(best) == 1
+                              else f"Chunk {chosen.name} chosen among the chunks with activation {value}")
+        return Retrieval(chosen, best_a, self.latency_ms(best_a))
 
     def _spec_of(self, request: Request) -> Request:
         """`+retrieval> =chunk` asks, as in ACT-R 7, for a chunk with that chunk's slot values."""

@@ -50,6 +50,10 @@ def detail(v: Any) -> bool:
     return v in ("LOW", "MEDIUM", "HIGH")
 
 
+def trace_level(v: Any) -> bool:
+    return v is None or v is True or detail(v)
+
+
 def symbols(v: Any) -> bool:
     if v is None or isinstance(v, str):
         return True
@@ -78,6 +82,7 @@ def seed_pair(v: Any) -> bool:
 _WHAT: dict[Callable[[Any], bool], str] = {number: "a number", number_or_nil: "a number or NIL", t_or_nil: "T or NIL",
          non_negative: "a non-negative number", positive: "a positive number", positive_int: "a positive integer",
          optimized_learning: "T, NIL or a positive integer", detail: "LOW, MEDIUM or HIGH",
+         trace_level: "T, NIL, HIGH, MEDIUM or LOW",
          symbols: "a symbol or a list of symbols", anything: "any value",
          seed_pair: "a list of two non-negative integers", t_nil_or_int: "T, NIL or an integer",
          function_or_nil: "a function, string naming a command, or nil"}
@@ -147,7 +152,7 @@ CORE: tuple[Parameter, ...] = (
     Parameter(":PAS", None, number_or_nil, "permanent activation noise s"),
     Parameter(":DECLARATIVE-NUM-FINSTS", 4, positive_int, "how many chunks are marked recently retrieved"),
     Parameter(":DECLARATIVE-FINST-SPAN", 3.0, non_negative, "how long a chunk stays recently retrieved"),
-    Parameter(":ACT", None, anything),
+    Parameter(":ACT", None, trace_level, "the activation trace: t, high, medium, low or nil"),
     Parameter(":SACT", None, anything),
     Parameter(":NCNAR", True, anything),
     Parameter(":DCNN", True, anything),

@@ -72,6 +72,9 @@ MODELS = {
                     "same made one, renamed variables, composed productions composed again",
     "ppm": ":ppm, partial matching of productions: a constant and a bound variable's value matched by similarity, "
            "the mismatch penalty in the utility, :cst showing [wanted, found, similarity]",
+    "act_trace": ":act t: each chunk's base-level (learned, :ol nil), spreading from the goal, partial matching "
+                 "and seeded noise, as ACT-R prints them in single floats",
+    "act_low": ":act low: only each chunk's activation and the chunk chosen",
     "first_resolution": "the first conflict resolution comes with the reset: a model whose buffers all start "
                         "empty resolves once at 0",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",

@@ -1,2 +1,2 @@
 (define-model m
-  (sgp :rir t :cia nil :crt t :cst t :act t :utility-hook nil :declarative-stuffing t :optimize-visual nil))
+  (sgp :rir t :cia nil :crt t :cst t :utility-hook nil :declarative-stuffing t :optimize-visual nil))
