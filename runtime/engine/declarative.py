@@ -616,9 +616,8 @@ class Declarative(Module):
                 matching.sort(key=lambda c: rank[c.name], reverse=partial)
             else:
                 matching.sort(key=_listed_first if partial else _listed)
-        if act is not None and not partial and act != "LOW":
-            for chunk in matching:
-                self.model.output(f"Chunk {chunk.name} matches")
+        if act is not None and act != "LOW":
+            self._trace_matches(request.tests, recent, recently, matching, partial, act != "MEDIUM")
         if not esc:
             return Retrieval(self._pick(matching), None, 0)  # ACT-R picks among them as they are listed
         sources = self.sources()
@@ -648,6 +647,38 @@ class Declarative(Module):
             self.model.output(f"Chunk {chosen.name} with activation {value} is the best" if len(best) == 1
                               else f"Chunk {chosen.name} chosen among the chunks with activation {value}")
         return Retrieval(chosen, best_a, self.latency_ms(best_a))
+
+    def _trace_matches(self, tests: Sequence[tuple[str, str, Any]], recent: dict[str, int] | None, recently: Any,
+                       matching: list[Chunk], partial: bool, high: bool) -> None:
+        """ACT-R's :act lines before the activations (medium: the chunks that match exactly; high:
+        also those of the request's slots that do not, and the recently retrieved ones set aside),
+        over the chunks ACT-R considers: those filling the slots the request needs filled and
+        leaving empty those it needs empty, in memory's order."""
+        out = self.model.output
+        filled = {slot for op, slot, v in tests if (op == "-") == (v is None)}
+        empty = {slot for op, slot, v in tests if op == "=" and v is None}
+        listed = sorted((c for c in self.chunks if all(c.slots.get(s) is not None for s in filled)
+                         and all(c.slots.get(s) is None for s in empty)), key=_listed)
+        if recent is not None:
+            if recently is True:
+                rank = {name: i for i, name in enumerate(recent)}
+                listed = sorted((c for c in listed if c.name in recent), key=lambda c: rank[c.name])
+                if high:
+                    out(f"Only recently retrieved chunks: {lisp.lisp_repr(('list', tuple(c.name for c in listed)))}")
+            else:
+                if high:
+                    out("Removing recently retrieved chunks:")
+                    for c in listed:
+                        if c.name in recent:
+                            out(c.name)
+                listed = [c for c in listed if c.name not in recent]
+        found = {c.name for c in matching}
+        for c in listed:
+            if c.name not in found:
+                if high:
+                    out(f"Chunk {c.name} does not match")
+            elif not partial:
+                out(f"Chunk {c.name} matches")
 
     def _spec_of(self, request: Request) -> Request:
         """`+retrieval> =chunk` asks, as in ACT-R 7, for a chunk with that chunk's slot values."""

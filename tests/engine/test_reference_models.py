@@ -75,6 +75,9 @@ MODELS = {
     "act_trace": ":act t: each chunk's base-level (learned, :ol nil), spreading from the goal, partial matching "
                  "and seeded noise, as ACT-R prints them in single floats",
     "act_low": ":act low: only each chunk's activation and the chunk chosen",
+    "act_exact": ":act t under exact matching: chunks that match and do not, recently retrieved chunks removed, "
+                 "set-base-levels and :blc base levels, a failure below :rt",
+    "act_exact_medium": ":act medium: act_exact without the chunks that do not match and the removed ones",
     "first_resolution": "the first conflict resolution comes with the reset: a model whose buffers all start "
                         "empty resolves once at 0",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
