@@ -27,10 +27,7 @@ REPO = Path(__file__).resolve().parents[2]
 
 # Each of the tutorial's model files, and what this project does not yet have for the ones that
 # do not check (each an error the checker positions).
-NOT_YET = {
-    "unit8/bst-ppm-model.lisp": "the imaginal-action buffer (ACT-R's imaginal-action module)",
-    "unit8/categorize-model.lisp": ":act (the activation trace) and call-act-r-command in a model file",
-}
+NOT_YET: dict[str, str] = {}
 MODEL_FILES = sorted(str(p.relative_to(TUTORIAL)) for p in TUTORIAL.glob("unit*/*.lisp")) if FOLDER else []
 
 
