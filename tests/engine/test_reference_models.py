@@ -78,6 +78,7 @@ MODELS = {
     "act_exact": ":act t under exact matching: chunks that match and do not, recently retrieved chunks removed, "
                  "set-base-levels and :blc base levels, a failure below :rt",
     "act_exact_medium": ":act medium: act_exact without the chunks that do not match and the removed ones",
+    "act_recent": ":act t with :recently-retrieved nil, then t: the chunks set aside, only the marked one considered",
     "first_resolution": "the first conflict resolution comes with the reset: a model whose buffers all start "
                         "empty resolves once at 0",
     "dynamic_slots": "a slot no chunk-type declares, added by a modification, with ACT-R's warning",
