@@ -10,8 +10,12 @@ from __future__ import annotations
 import json
 import socket
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
 from typing import Any
+
+from runtime.serve.server import Server, make_server
 
 END = b"\x04"
 
@@ -125,3 +129,17 @@ class Client:
         except OSError:
             pass
         self.sock.close()
+
+
+@contextmanager
+def serving(source: Path | None = None, root: Path | None = None) -> Iterator[Server]:
+    """`innerspeech serve` on a free local port in a thread of this process, shut down after."""
+    server = make_server(source, "127.0.0.1", 0, root, 0)
+    server.bind()
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    try:
+        yield server
+    finally:
+        server.shutdown()
+        thread.join(5)

@@ -11,9 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from remote_client import Client, RemoteError
+from remote_client import Client, RemoteError, serving
 from runtime.cli import main
-from runtime.serve.server import make_server
 
 ROOT = Path(__file__).resolve().parents[2]
 REFERENCE = ROOT / "tests" / "data" / "reference"
@@ -22,13 +21,8 @@ GATHER = REFERENCE / "gather_words.lisp"
 
 @pytest.fixture
 def server():
-    srv = make_server(None, "127.0.0.1", 0, ROOT / "tests" / "data", 0)
-    srv.bind()
-    thread = threading.Thread(target=srv.serve_forever, daemon=True)
-    thread.start()
-    yield srv
-    srv.shutdown()
-    thread.join(5)
+    with serving(root=ROOT / "tests" / "data") as srv:
+        yield srv
 
 
 @pytest.fixture

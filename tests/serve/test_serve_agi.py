@@ -6,13 +6,11 @@ Lisp; key_task.LEVEL.trace are its traces at :trace-detail low, medium and high:
 395 ms, the click at 1957 ms)."""
 from __future__ import annotations
 
-import threading
 from pathlib import Path
 
 import pytest
 
-from remote_client import Client
-from runtime.serve.server import make_server
+from remote_client import Client, serving
 
 ROOT = Path(__file__).resolve().parents[2]
 AGI = ROOT / "tests" / "data" / "agi"
@@ -31,15 +29,10 @@ def root(tmp_path, request) -> Path:
 
 @pytest.fixture
 def client(root):
-    srv = make_server(None, "127.0.0.1", 0, root, 0)
-    srv.bind()
-    thread = threading.Thread(target=srv.serve_forever, daemon=True)
-    thread.start()
-    c = Client("127.0.0.1", srv.port)
-    yield c
-    c.close()
-    srv.shutdown()
-    thread.join(5)
+    with serving(root=root) as srv:
+        c = Client("127.0.0.1", srv.port)
+        yield c
+        c.close()
 
 
 def build_task(client: Client) -> list:

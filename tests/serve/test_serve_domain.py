@@ -2,28 +2,21 @@
 robot's speech and actions through the same remote interface."""
 from __future__ import annotations
 
-import threading
 from pathlib import Path
 
 import pytest
 
-from remote_client import Client, RemoteError
-from runtime.serve.server import make_server
+from remote_client import Client, RemoteError, serving
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture(scope="module")
 def client():
-    srv = make_server(ROOT / "domains" / "table_setting", "127.0.0.1", 0, None, 0)
-    srv.bind()
-    thread = threading.Thread(target=srv.serve_forever, daemon=True)
-    thread.start()
-    c = Client("127.0.0.1", srv.port, timeout=300)
-    yield c
-    c.close()
-    srv.shutdown()
-    thread.join(5)
+    with serving(ROOT / "domains" / "table_setting") as srv:
+        c = Client("127.0.0.1", srv.port, timeout=300)
+        yield c
+        c.close()
 
 
 def test_a_trial_driven_and_watched_over_the_protocol(client):

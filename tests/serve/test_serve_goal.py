@@ -2,13 +2,11 @@
 sets each hand's cards and results with mod-focus and then runs the model)."""
 from __future__ import annotations
 
-import threading
 from pathlib import Path
 
 import pytest
 
-from remote_client import Client
-from runtime.serve.server import make_server
+from remote_client import Client, serving
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 
@@ -24,15 +22,10 @@ AFTER_MOD_FOCUS = """\
 
 @pytest.fixture
 def client():
-    server = make_server(None, "127.0.0.1", 0, DATA, 0)
-    server.bind()
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    c = Client("127.0.0.1", server.port)
-    yield c
-    c.close()
-    server.shutdown()
-    thread.join(5)
+    with serving(root=DATA) as server:
+        c = Client("127.0.0.1", server.port)
+        yield c
+        c.close()
 
 
 def test_mod_focus_is_an_event_that_wakes_the_model_at_its_next_run(client):
