@@ -507,16 +507,29 @@ class Session:
         model = self.current()
         given = {str(k).lower(): v for k, v in (options or [])}
         name_ = self._buffer_name(buffer)
-        source = self._chunk_or_spec(chunk)
         requested = given.get("requested", True) not in (None, False)
         delay_ms = self._event_time("schedule-set-buffer-chunk", at, options)
-        details = f"SET-BUFFER-CHUNK {name_} {source.name}" + ("" if requested else " NIL")
+        action: Callable[..., Any]
+        args: tuple[Any, ...]
+        if isinstance(chunk, list):
+            # ACT-R makes a spec's chunk only when the event runs, so its trace line names none
+            action, args = self._set_from_spec, (model, name_, self._mods("set-buffer-chunk", tuple(chunk)), requested)
+            details = f"SET-BUFFER-CHUNK-FROM-SPEC {name_} "
+        else:
+            source = self._chunk(chunk)
+            action, args = model.buffers.set_chunk, (name_, source, requested)
+            details = f"SET-BUFFER-CHUNK {name_} {source.name}" + ("" if requested else " NIL")
         level = given.get("output", "low")
         output = None if level in (None, False) else "low" if level is True else str(level).lower().lstrip(":")
-        event = model.scheduler.schedule_at(model.scheduler.now_ms + delay_ms, model.buffers.set_chunk, name_,
-                                            source, requested, module=str(given.get("module") or ":NONE").upper().lstrip(":"),
+        event = model.scheduler.schedule_at(model.scheduler.now_ms + delay_ms, action, *args,
+                                            module=str(given.get("module") or ":NONE").upper().lstrip(":"),
                                             details=details if output else None, output=output)
         return [event.seq]
+
+    @staticmethod
+    def _set_from_spec(model: Model, buffer: str, slots: dict[str, Any], requested: bool) -> None:
+        made = model.chunks.add(Chunk(model.chunks.new_name("CHUNK"), None, slots))
+        model.buffers.set_chunk(buffer, made, requested=requested, copy=False)
 
     def spp(self, *params: Any) -> list[Any]:
         """ACT-R's spp from a client: (production :param value ...) sets, (production :param ...)
