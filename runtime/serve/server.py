@@ -12,6 +12,8 @@ import argparse
 import socket
 import sys
 import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
@@ -47,6 +49,19 @@ class Server:
         """ACT-R's ~/act-r-address.txt and ~/act-r-port-num.txt, where actr.py looks first."""
         (home / "act-r-address.txt").write_text(self.host)
         (home / "act-r-port-num.txt").write_text(str(self.port))
+
+    @contextmanager
+    def in_background(self) -> Iterator[int]:
+        """Bind and serve from a thread of this process until the block ends (a server beside a
+        notebook's or a test's client); yields the port it listens on."""
+        port = self.bind()
+        thread = threading.Thread(target=self.serve_forever, daemon=True)
+        thread.start()
+        try:
+            yield port
+        finally:
+            self.shutdown()
+            thread.join(5)
 
     def serve_forever(self) -> None:
         assert self._listener is not None, "bind() first"

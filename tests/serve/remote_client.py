@@ -133,13 +133,7 @@ class Client:
 
 @contextmanager
 def serving(source: Path | None = None, root: Path | None = None) -> Iterator[Server]:
-    """`innerspeech serve` on a free local port in a thread of this process, shut down after."""
+    """`innerspeech serve` on a free local port in a thread of this process (Server.in_background)."""
     server = make_server(source, "127.0.0.1", 0, root, 0)
-    server.bind()
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    try:
+    with server.in_background():
         yield server
-    finally:
-        server.shutdown()
-        thread.join(5)

@@ -11,7 +11,6 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
-import threading
 from pathlib import Path
 
 import pytest
@@ -76,13 +75,9 @@ def serving(tmp_path_factory, seed: int):
     of its own."""
     home = tmp_path_factory.mktemp("home")
     server = make_server(None, "127.0.0.1", 0, ROOT, seed)
-    server.bind()
-    server.write_address_files(home)
-    thread = threading.Thread(target=server.serve_forever, daemon=True)
-    thread.start()
-    yield home
-    server.shutdown()
-    thread.join(5)
+    with server.in_background():
+        server.write_address_files(home)
+        yield home
 
 
 @pytest.fixture(scope="module")
